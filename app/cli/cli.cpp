@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <ostream>
+
+namespace trajfill::cli {
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
+{
+    Context ctx;
+    ctx.out = &out;
+    ctx.err = &err;
+
+    CLI::App app { "TrajFill: fill gaps in motion-capture marker trajectories (C3D, TRC, Mokka text, CSV)",
+                   "trajfill-cli" };
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string(TRAJFILL_VERSION));
+    app.footer("Exit status: 0 success, 1 bad usage, 2 unreadable input, 3 the operation failed.\n"
+               "Run 'trajfill-cli COMMAND --help' for a command's options.");
+    addInfoCommands(app, ctx);
+    addFillCommands(app, ctx);
+
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    if (!reversed.empty())
+        reversed.pop_back(); // argv[0]
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        out << app.help();
+        return kOk;
+    } catch (const CLI::CallForAllHelp&) {
+        out << app.help("", CLI::AppFormatMode::All);
+        return kOk;
+    } catch (const CLI::CallForVersion&) {
+        out << TRAJFILL_VERSION << '\n';
+        return kOk;
+    } catch (const CLI::ParseError& e) {
+        // Subcommand help is thrown with the subcommand as the help target.
+        if (e.get_exit_code() == 0) {
+            for (const CLI::App* sub : app.get_subcommands())
+                out << sub->help();
+            return kOk;
+        }
+        err << "trajfill-cli: " << e.what() << "\n";
+        err << "Run 'trajfill-cli --help' for usage.\n";
+        return kUsage;
+    }
+    return ctx.exitCode;
+}
+
+} // namespace trajfill::cli

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <trajfill/model/trial.h>
+#include <trajfill/util/result.h>
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace trajfill {
+
+struct ReadOptions
+{
+    /// Called with progress in [0,1]; return false to cancel (the reader then fails with Cancelled).
+    std::function<bool(double)> progress;
+};
+
+/// A trial plus the warnings a reader had (recoveries it made, disagreements it resolved).
+struct ReadOutcome
+{
+    Trial trial;
+    std::vector<std::string> warnings;
+};
+
+enum class MissingStyle { Empty, Zero };
+
+struct WriteOptions
+{
+    std::string separator = ",";          ///< text formats
+    MissingStyle missing = MissingStyle::Empty;
+    int precision = 6;                    ///< significant digits for text formats (Mokka style)
+    std::function<bool(double)> progress;
+};
+
+/// A file format TrajFill reads and/or writes. Readers parse from memory, never from a path.
+class TrialFormat
+{
+public:
+    virtual ~TrialFormat() = default;
+    virtual std::string id() const = 0;            ///< "c3d", "trc", "mokka", "nexus-csv", "csv"
+    virtual std::string displayName() const = 0;   ///< "C3D", "TRC (OpenSim / Motion Analysis)"
+    virtual std::vector<std::string> extensions() const = 0; ///< lower case, no dot
+    virtual bool canRead() const { return true; }
+    virtual bool canWrite() const { return false; }
+    /// Confidence 0..100 that these first bytes (up to 4 KiB) are this format.
+    virtual int sniff(std::span<const std::byte> head) const = 0;
+    /// Parse a whole file held in memory. `name` is used in messages only.
+    virtual Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
+                                     const ReadOptions& options) const = 0;
+    /// Serialise a trial. Called by writeTrialFile, which handles temp file + rename.
+    virtual Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const
+    {
+        (void)trial; (void)out; (void)options;
+        return makeError(ErrorCode::Unsupported, displayName() + " cannot be written");
+    }
+};
+
+class FormatRegistry
+{
+public:
+    void add(std::unique_ptr<TrialFormat> format);
+    const TrialFormat* find(const std::string& id) const;
+    const std::vector<std::unique_ptr<TrialFormat>>& formats() const { return m_formats; }
+    /// The best reader for this content: sniffing first, then the extension of `name`.
+    const TrialFormat* detect(std::span<const std::byte> head, const std::string& name) const;
+    /// The writer for a path's extension (".c3d" -> c3d, ".trc" -> trc, ".txt" -> mokka, ".csv" -> mokka).
+    const TrialFormat* writerForPath(const std::string& path) const;
+
+private:
+    std::vector<std::unique_ptr<TrialFormat>> m_formats;
+};
+
+void registerBuiltinFormats(FormatRegistry& registry);
+const FormatRegistry& builtinFormats();
+
+/// Read a file: maps it into memory, detects the format, parses. Errors name the file.
+Result<ReadOutcome> readTrialFile(const std::string& path, const ReadOptions& options = {});
+
+/// Parse bytes already in memory with format detection (tests and fuzzers use this).
+Result<ReadOutcome> readTrialBytes(std::span<const std::byte> bytes, const std::string& name,
+                                   const ReadOptions& options = {});
+
+/// Write a file in the given format (id; empty = from the extension), through a temporary file
+/// in the target folder that is renamed over the target only when complete.
+Status writeTrialFile(const Trial& trial, const std::string& path, const std::string& formatId = {},
+                      const WriteOptions& options = {});
+
+/// Atomic write of raw bytes (temp file + fsync + rename). Used by writeTrialFile.
+Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes);
+
+} // namespace trajfill

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <trajfill/model/c3d_meta.h>
+#include <trajfill/model/trajectory.h>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace trajfill {
+
+struct Marker
+{
+    std::string label;
+    std::string description;
+    Trajectory traj;
+};
+
+struct Event
+{
+    std::string label;   ///< e.g. "Foot Strike"
+    std::string context; ///< e.g. "Left"; may be empty
+    std::string subject; ///< may be empty
+    double time = 0.0;   ///< seconds, as in the file (C3D EVENT:TIMES)
+    std::string description;
+};
+
+/// Analog channels, decoded to physical values, kept for display and text export.
+/// C3D writers use C3dMeta's raw bytes to write them back bit for bit.
+struct AnalogData
+{
+    double rate = 0.0;                  ///< Hz; 0 when there is no analog data
+    int samplesPerFrame = 0;            ///< analog samples per point frame
+    std::vector<std::string> labels;
+    std::vector<std::string> units;
+    std::vector<std::vector<float>> channels; ///< channels[c][sample]
+    std::size_t channelCount() const { return labels.size(); }
+};
+
+/// Where a trial came from, for display (trajfill-cli info) and for choosing how to save.
+struct SourceInfo
+{
+    std::string path;
+    std::string format;        ///< reader id: "c3d", "trc", "mokka", "nexus-csv", "csv"
+    std::string detail;        ///< e.g. "Intel float", "DEC int16 (scale 0.0744)"
+};
+
+/// The record of one fill applied to a trial: which marker, which frames, which method.
+/// Written into C3D as parameter group TRAJFILL so a reopened file shows what was filled.
+struct FillRecord
+{
+    std::string marker;                        ///< marker label
+    FrameRange range;                          ///< 0-based frames filled
+    std::string method;                        ///< method id, e.g. "lagrange5"
+    std::map<std::string, std::string> params; ///< parameters as given
+    std::string note;                          ///< e.g. "auto chose cubic-spline (0.41 mm)"
+};
+
+/// A motion-capture trial: everything a reader found, in one value.
+struct Trial
+{
+    double frameRate = 0.0;     ///< point frames per second
+    std::int64_t firstFrame = 1; ///< the file's own number of frame index 0 (C3D: 1-based)
+    std::string units = "mm";   ///< point units
+    std::vector<Marker> markers;
+    std::vector<Event> events;
+    AnalogData analog;
+    std::vector<FillRecord> fills; ///< provenance of filled samples
+    SourceInfo source;
+    std::optional<C3dMeta> c3d;  ///< C3D pass-through (parameters, header, raw analog); set by the C3D reader
+
+    std::size_t frameCount() const { return markers.empty() ? m_frames : markers.front().traj.frameCount(); }
+    /// For trials with no markers, the frame count still matters (analog-only C3D).
+    void setFrameCountHint(std::size_t n) { m_frames = n; }
+
+    /// Index of the marker with this label, or -1.
+    int findMarker(const std::string& label) const;
+
+    /// Frame index (0-based) to the file's numbering and back.
+    std::int64_t toFileFrame(std::int64_t index) const { return index + firstFrame; }
+    std::int64_t toIndex(std::int64_t fileFrame) const { return fileFrame - firstFrame; }
+    double timeOf(std::int64_t index) const { return frameRate > 0 ? static_cast<double>(index) / frameRate : 0.0; }
+
+private:
+    std::size_t m_frames = 0;
+};
+
+} // namespace trajfill

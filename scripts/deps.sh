@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Install the Debian 12 packages TrajFill needs (as root, or through sudo).
+set -euo pipefail
+PKGS=(cmake ninja-build g++ pkgconf
+      qt6-base-dev libqcustomplot-dev libqcustomplot2.1-qt6 libeigen3-dev
+      libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
+      xvfb xauth x11-utils fonts-dejavu-core)
+missing=()
+for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+if ((${#missing[@]})); then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Each area keeps its tests in its own folder with its own CMakeLists.txt.
+set(TRAJFILL_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+get_filename_component(TRAJFILL_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+add_library(trajfill_test_support INTERFACE)
+target_include_directories(trajfill_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(trajfill_test_support INTERFACE
+  TRAJFILL_TEST_DATA_DIR="${TRAJFILL_TEST_DATA_DIR}"
+  TRAJFILL_SHARED_DATA_DIR="${TRAJFILL_SHARED_DATA_DIR}"
+  TRAJFILL_SAMPLES_DIR="${TRAJFILL_SAMPLES_DIR}")
+
+foreach(area model c3d text fill cli corpus ui bench fuzz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

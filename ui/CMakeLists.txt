@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+file(GLOB_RECURSE TRAJFILL_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(trajfill_ui STATIC ${TRAJFILL_UI_SOURCES})
+set_target_properties(trajfill_ui PROPERTIES AUTOMOC ON)
+target_include_directories(trajfill_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(trajfill_ui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
+target_link_libraries(trajfill_ui PUBLIC trajfill_core Qt6::Widgets Qt6::PrintSupport Qt6::Concurrent
+  QCustomPlotQt6::QCustomPlotQt6 PRIVATE trajfill_warnings)
