@@ -1,0 +1,10 @@
+# Google Benchmark targets (not run by ctest): one binary per *_bench.cpp.
+if(TRAJFILL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+  foreach(src IN LISTS _benches)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE trajfill_core trajfill_test_support benchmark::benchmark)
+  endforeach()
+endif()

@@ -1,0 +1,17 @@
+# libFuzzer targets, one per reader: cmake --preset fuzz && cmake --build build/fuzz
+# then e.g. ./build/fuzz/tests/fuzz/fuzz_c3d -max_total_time=600 corpus-dir tests/data/c3d
+# Inputs that once crashed a reader live in tests/data/fuzz-regressions/<format>/ and are
+# replayed by the normal test suite (tests/fuzz/regressions_test.cpp), fuzzers or not.
+if(TRAJFILL_BUILD_FUZZERS)
+  foreach(fmt c3d trc mokka nexus-csv csv)
+    string(REPLACE "-" "_" tgt "fuzz_${fmt}")
+    add_executable(${tgt} fuzz_reader.cpp)
+    target_compile_definitions(${tgt} PRIVATE TRAJFILL_FUZZ_FORMAT="${fmt}")
+    target_compile_options(${tgt} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${tgt} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${tgt} PRIVATE trajfill_core)
+  endforeach()
+endif()
+add_executable(fuzz_regressions_test regressions_test.cpp)
+target_link_libraries(fuzz_regressions_test PRIVATE trajfill_core trajfill_test_support GTest::gtest_main)
+gtest_discover_tests(fuzz_regressions_test DISCOVERY_TIMEOUT 30)
