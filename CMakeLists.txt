@@ -19,7 +19,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_library(trajfill_warnings INTERFACE)
-target_compile_options(trajfill_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_options(trajfill_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O2/-O3 (GCC PR 105651).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(TRAJFILL_WERROR)
   target_compile_options(trajfill_warnings INTERFACE -Werror)
 endif()

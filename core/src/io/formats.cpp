@@ -172,7 +172,11 @@ Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes
     const fs::path target(path);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::random_device rd;
-    const std::string tmpName = "." + target.filename().string() + ".trajfill-" + std::to_string(rd() % 1000000) + ".tmp";
+    std::string tmpName(".");
+    tmpName += target.filename().string();
+    tmpName += ".trajfill-";
+    tmpName += std::to_string(rd() % 1000000);
+    tmpName += ".tmp";
     const fs::path tmp = dir / tmpName;
 
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
