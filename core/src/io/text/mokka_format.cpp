@@ -1,0 +1,679 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Mokka "ASCII / Text files" export (btk::ASCIIFileWriter layout, /work/shared/docs/formats.md):
+// optional header (Frame number / First frame / Point frequency / Analog frequency), optional event
+// lines, the point block (Time + names, units, axes, rows) and an optional analog block, each section
+// ended by an empty line. Any separator string. Missing samples: 0,0,0 (Mokka) or empty cells.
+#include "io/formats_private.h"
+#include "io/text/text_common.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <new>
+
+namespace trajfill {
+
+namespace {
+
+using namespace text;
+
+bool isAlnum(char c)
+{
+    return std::isalnum(static_cast<unsigned char>(c)) != 0;
+}
+
+/// True when the line starts with the word "Time" (any case) not followed by a letter or digit.
+bool startsWithTimeWord(std::string_view line)
+{
+    std::size_t b = 0;
+    while (b < line.size() && line[b] == ' ')
+        ++b;
+    line.remove_prefix(b);
+    return startsWithNoCase(line, "time") && (line.size() == 4 || !isAlnum(line[4]));
+}
+
+/// The separator an axes line (S X S Y S Z ...) uses: the text before its first X. Empty if none.
+std::string_view axesSeparator(std::string_view line)
+{
+    const auto p = line.find_first_of("Xx");
+    if (p == std::string_view::npos || p == 0 || p > 16)
+        return {};
+    const auto sep = line.substr(0, p);
+    for (char c : sep)
+        if (isAlnum(c))
+            return {};
+    return sep;
+}
+
+/// Number of X/Y/Z triplets on an axes line, or 0 when it is not one.
+std::size_t axesTriplets(std::string_view line, std::string_view sep, std::vector<std::string_view>& cells)
+{
+    if (sep.empty())
+        return 0;
+    splitOn(line, sep, cells);
+    std::size_t n = cells.size();
+    while (n > 1 && trim(cells[n - 1]).empty())
+        --n;
+    if (n < 4 || !trim(cells[0]).empty() || (n - 1) % 3 != 0)
+        return 0;
+    static const char* axes[3] = { "X", "Y", "Z" };
+    for (std::size_t i = 1; i < n; ++i)
+        if (!equalsNoCase(trim(cells[i]), axes[(i - 1) % 3]))
+            return 0;
+    return (n - 1) / 3;
+}
+
+struct PointBlock
+{
+    std::size_t timeLine = 0;  ///< index into lines
+    std::size_t unitsLine = 0; ///< index, or npos
+    std::size_t axesLine = 0;
+    std::string sep;
+    std::size_t triplets = 0;
+};
+
+/// The point block whose Time line is line i, if it is one.
+std::optional<PointBlock> pointBlockAt(const std::vector<std::string_view>& lines, std::size_t i,
+                                       std::vector<std::string_view>& cells)
+{
+    if (!startsWithTimeWord(lines[i]))
+        return std::nullopt;
+    for (std::size_t j = i + 1; j <= i + 2 && j < lines.size(); ++j) {
+        const auto sep = axesSeparator(lines[j]);
+        if (sep.empty())
+            continue;
+        const std::size_t n = axesTriplets(lines[j], sep, cells);
+        if (n == 0)
+            continue;
+        PointBlock b;
+        b.timeLine = i;
+        b.unitsLine = j == i + 2 ? i + 1 : std::string_view::npos;
+        b.axesLine = j;
+        b.sep = std::string(sep);
+        b.triplets = n;
+        return b;
+    }
+    return std::nullopt;
+}
+
+/// Find the first point block at or after line `from`.
+std::optional<PointBlock> findPointBlock(const std::vector<std::string_view>& lines, std::size_t from,
+                                         std::vector<std::string_view>& cells)
+{
+    for (std::size_t i = from; i < lines.size(); ++i)
+        if (auto b = pointBlockAt(lines, i, cells))
+            return b;
+    return std::nullopt;
+}
+
+/// Split "Subject_Context_Label" / "Context_Label" / "Label" (Mokka event names).
+Event parseEventName(std::string_view name)
+{
+    static const char* contexts[] = { "Left", "Right", "General" };
+    auto isContext = [](std::string_view s) {
+        for (const char* c : contexts)
+            if (equalsNoCase(s, c))
+                return true;
+        return false;
+    };
+    Event e;
+    const auto u1 = name.find('_');
+    if (u1 != std::string_view::npos) {
+        const auto first = name.substr(0, u1);
+        const auto rest = name.substr(u1 + 1);
+        if (isContext(first) && !rest.empty()) {
+            e.context = std::string(first);
+            e.label = std::string(rest);
+            return e;
+        }
+        const auto u2 = rest.find('_');
+        if (u2 != std::string_view::npos && isContext(rest.substr(0, u2)) && u2 + 1 < rest.size()) {
+            e.subject = std::string(first);
+            e.context = std::string(rest.substr(0, u2));
+            e.label = std::string(rest.substr(u2 + 1));
+            return e;
+        }
+    }
+    e.label = std::string(name);
+    return e;
+}
+
+/// The names on a "Time S name S S ..." line, for a point block of n triplets.
+std::vector<std::string> pointNames(std::string_view line, std::string_view sep, std::size_t n,
+                                    std::vector<std::string_view>& cells)
+{
+    std::vector<std::string> names;
+    // Each name is followed by two empty cells, so names are separated by three separators in a
+    // row; this also keeps names that contain the separator (e.g. a space) whole.
+    const std::string head = "Time";
+    std::size_t b = 0;
+    while (b < line.size() && line[b] == ' ')
+        ++b;
+    std::string_view rest = line.substr(b + head.size());
+    if (rest.substr(0, sep.size()) == sep)
+        rest.remove_prefix(sep.size());
+    const std::string triple = std::string(sep) + std::string(sep) + std::string(sep);
+    std::size_t start = 0;
+    for (;;) {
+        const auto p = rest.find(triple, start);
+        if (p == std::string_view::npos) {
+            std::string_view last = rest.substr(start);
+            while (last.size() >= sep.size() && last.substr(last.size() - sep.size()) == sep)
+                last.remove_suffix(sep.size());
+            if (!last.empty() || !names.empty() || start < rest.size())
+                names.emplace_back(trim(last));
+            break;
+        }
+        names.emplace_back(trim(rest.substr(start, p - start)));
+        start = p + triple.size();
+    }
+    if (names.size() == n)
+        return names;
+    // Fall back to positions: name k in cell 1 + 3k.
+    splitOn(line, sep, cells);
+    names.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t c = 1 + 3 * k;
+        names.emplace_back(c < cells.size() ? trim(cells[c]) : std::string_view {});
+    }
+    return names;
+}
+
+class MokkaFormat final : public TrialFormat
+{
+public:
+    std::string id() const override { return "mokka"; }
+    std::string displayName() const override { return "Mokka ASCII / text"; }
+    std::vector<std::string> extensions() const override { return { "txt", "csv" }; }
+    bool canWrite() const override { return true; }
+
+    int sniff(std::span<const std::byte> head) const override
+    {
+        LineReader lr(head);
+        std::vector<std::string_view> lines;
+        while (auto l = lr.next()) {
+            lines.push_back(*l);
+            if (lines.size() > 400)
+                break;
+        }
+        // The last line of a 4 KiB head may be cut; it still counts for the layout checks.
+        std::vector<std::string_view> cells;
+        if (findPointBlock(lines, 0, cells))
+            return 85;
+        for (const auto& l : lines) {
+            if (isBlank(l))
+                continue;
+            if (startsWithNoCase(trim(l), "Frame number"))
+                return 75;
+            break;
+        }
+        return 0;
+    }
+
+    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
+                             const ReadOptions& options) const override
+    {
+        try {
+            return parse(bytes, options);
+        } catch (const ParseError& e) {
+            return toError(e, name);
+        } catch (const std::bad_alloc&) {
+            return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this text file");
+        }
+    }
+
+    Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const override;
+
+private:
+    ReadOutcome parse(std::span<const std::byte> bytes, const ReadOptions& options) const;
+};
+
+ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options) const
+{
+    ReadOutcome outcome;
+    Trial& trial = outcome.trial;
+    auto& warnings = outcome.warnings;
+    Progress progress(options, bytes.size());
+
+    std::vector<std::string_view> lines;
+    std::vector<std::size_t> ends; // byte position after each line, for progress
+    {
+        LineReader lr(bytes);
+        while (auto l = lr.next()) {
+            lines.push_back(*l);
+            ends.push_back(lr.position());
+        }
+    }
+    if (lines.empty() || std::all_of(lines.begin(), lines.end(), [](std::string_view l) { return isBlank(l); }))
+        fail(ErrorCode::Truncated, 0, "the file is empty");
+    auto lineNo = [](std::size_t index) { return static_cast<std::int64_t>(index + 1); };
+
+    std::vector<std::string_view> cells;
+    const auto block = findPointBlock(lines, 0, cells);
+    if (!block) {
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (startsWithTimeWord(lines[i]))
+                fail(ErrorCode::Malformed, lineNo(i),
+                     "the Time line is not followed by an axes line (separator, X, Y, Z, ...) within two lines");
+        fail(ErrorCode::Malformed, 0,
+             "no point block found: a Mokka text file has a line starting with Time and the marker names, "
+             "a units line and an X, Y, Z axes line");
+    }
+    const std::string sep = block->sep;
+
+    // Header and events: everything before the Time line.
+    std::optional<double> hdrFrames, hdrFirst, hdrRate, hdrAnalogRate;
+    struct EventLine
+    {
+        std::string name;
+        std::vector<double> times;
+    };
+    std::vector<EventLine> eventLines;
+    for (std::size_t i = 0; i < block->timeLine; ++i) {
+        if (isBlank(lines[i]))
+            continue;
+        // Header keys contain spaces, so match them on the line, not on the first cell.
+        std::optional<double>* slot = nullptr;
+        std::string_view key;
+        const std::string_view lt = trim(lines[i]);
+        for (auto [k, dst] : { std::pair { "Frame number", &hdrFrames }, std::pair { "First frame", &hdrFirst },
+                               std::pair { "Point frequency", &hdrRate }, std::pair { "Analog frequency", &hdrAnalogRate } }) {
+            const std::string_view ks(k);
+            if (startsWithNoCase(lt, ks) && lt.substr(ks.size(), sep.size()) == sep) {
+                slot = dst;
+                key = ks;
+                break;
+            }
+        }
+        if (slot) {
+            splitOn(lt.substr(key.size() + sep.size()), sep, cells);
+            const auto value = parseNumber(cells[0]);
+            if (!value)
+                warnings.push_back("line " + std::to_string(lineNo(i)) + ": '" + std::string(key) + "' has no number; ignored");
+            else
+                *slot = value;
+            continue;
+        }
+        splitOn(lines[i], sep, cells);
+        // An event line: a name (which may itself contain the separator), then times.
+        std::size_t firstNum = cells.size();
+        for (std::size_t c = 1; c < cells.size(); ++c) {
+            if (parseNumber(cells[c])) {
+                firstNum = c;
+                break;
+            }
+        }
+        bool timesOk = firstNum < cells.size();
+        std::vector<double> times;
+        for (std::size_t c = firstNum; timesOk && c < cells.size(); ++c) {
+            if (trim(cells[c]).empty())
+                continue;
+            const auto t = parseNumber(cells[c]);
+            if (!t || !std::isfinite(*t))
+                timesOk = false;
+            else
+                times.push_back(*t);
+        }
+        if (!timesOk || times.empty()) {
+            warnings.push_back("line " + std::to_string(lineNo(i)) + " before the point block is neither a header "
+                               "line nor an event line; skipped");
+            continue;
+        }
+        std::string nm;
+        for (std::size_t c = 0; c < firstNum; ++c) {
+            if (c)
+                nm += sep;
+            nm += std::string(cells[c]);
+        }
+        eventLines.push_back({ std::string(trim(nm)), std::move(times) });
+    }
+
+    // Point names and units.
+    const std::size_t n = block->triplets;
+    const std::size_t budget = sampleBudget(bytes.size());
+    if (n > budget)
+        fail(ErrorCode::Malformed, lineNo(block->axesLine), "too many points for the size of the file");
+    const auto names = pointNames(lines[block->timeLine], sep, n, cells);
+    for (std::size_t k = 0; k < n; ++k) {
+        Marker m;
+        m.label = names[k].empty() ? "Unlabel#" + std::to_string(k + 1) : names[k];
+        trial.markers.push_back(std::move(m));
+    }
+    if (block->unitsLine != std::string_view::npos) {
+        splitOn(lines[block->unitsLine], sep, cells);
+        if (cells.size() > 1 && !trim(cells[1]).empty())
+            trial.units = std::string(trim(cells[1]));
+    }
+
+    // Point rows, until an empty line.
+    std::size_t rows = 0, zeroMissing = 0, emptyMissing = 0;
+    double firstTime = 0.0, lastTime = 0.0;
+    std::size_t i = block->axesLine + 1;
+    for (; i < lines.size() && !isBlank(lines[i]); ++i) {
+        progress.update(ends[i], lineNo(i));
+        splitOn(lines[i], sep, cells);
+        const auto time = parseNumber(cells[0]);
+        if (!time)
+            fail(ErrorCode::Malformed, lineNo(i), "expected a time in the first cell, found '"
+                                                      + std::string(trim(cells[0]).substr(0, 40)) + "'");
+        if (n > budget / (rows + 1))
+            fail(ErrorCode::Malformed, lineNo(i), "more frames and points than the size of the file can hold");
+        std::size_t used = cells.size();
+        while (used > 1 && trim(cells[used - 1]).empty())
+            --used;
+        if (used > 1 + 3 * n)
+            fail(ErrorCode::Malformed, lineNo(i), "this row has " + std::to_string(used) + " cells; the point block has "
+                                                      + std::to_string(n) + " points (" + std::to_string(1 + 3 * n) + " cells)");
+        for (std::size_t k = 0; k < n; ++k) {
+            Trajectory& t = trial.markers[k].traj;
+            double v[3] = { 0, 0, 0 };
+            bool ok = true, empty = false;
+            for (std::size_t a = 0; a < 3; ++a) {
+                const std::size_t c = 1 + 3 * k + a;
+                if (c >= cells.size() || isMissingCell(cells[c])) {
+                    ok = false;
+                    empty = true;
+                    continue;
+                }
+                const auto num = parseNumber(cells[c]);
+                if (!num)
+                    fail(ErrorCode::Malformed, lineNo(i), "cell " + std::to_string(c + 1) + " ('"
+                                                              + std::string(trim(cells[c]).substr(0, 40)) + "') is not a number");
+                v[a] = *num;
+            }
+            if (ok && v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0) {
+                ok = false; // Mokka writes a missing sample as 0,0,0
+                ++zeroMissing;
+            } else if (!ok && empty) {
+                ++emptyMissing;
+            }
+            if (ok && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+                ok = false;
+            t.x.push_back(ok ? v[0] : 0.0);
+            t.y.push_back(ok ? v[1] : 0.0);
+            t.z.push_back(ok ? v[2] : 0.0);
+            t.valid.push_back(ok ? 1 : 0);
+        }
+        if (rows == 0)
+            firstTime = *time;
+        lastTime = *time;
+        ++rows;
+    }
+    trial.setFrameCountHint(rows);
+
+    // Frame rate and first frame: the header when present, else the time column.
+    const double timeRate = rateFromTimes(firstTime, lastTime, rows);
+    if (hdrRate && std::isfinite(*hdrRate) && *hdrRate > 0) {
+        trial.frameRate = *hdrRate;
+        if (timeRate > 0 && std::fabs(timeRate - *hdrRate) > 0.01 * *hdrRate)
+            warnings.push_back("header Point frequency " + formatRate(*hdrRate) + " Hz disagrees with the Time column ("
+                               + formatRate(timeRate) + " Hz); using the header");
+    } else if (timeRate > 0) {
+        trial.frameRate = timeRate;
+    } else {
+        trial.frameRate = kDefaultRate;
+        warnings.push_back("no Point frequency header and too few frames to tell the rate; assuming "
+                           + formatRate(kDefaultRate) + " Hz");
+    }
+    if (hdrFirst && std::isfinite(*hdrFirst) && std::fabs(*hdrFirst) < 1e15) {
+        trial.firstFrame = static_cast<std::int64_t>(std::llround(*hdrFirst));
+    } else if (rows > 0 && std::isfinite(firstTime) && std::fabs(firstTime * trial.frameRate) < 1e15) {
+        trial.firstFrame = static_cast<std::int64_t>(std::llround(firstTime * trial.frameRate)) + 1;
+    }
+    if (hdrFrames && *hdrFrames != static_cast<double>(rows))
+        warnings.push_back("header Frame number says " + formatRate(*hdrFrames) + " frames but the point block has "
+                           + std::to_string(rows) + " rows; using the rows");
+    if (rows == 0)
+        warnings.push_back("the point block has no data rows");
+
+    // Events.
+    for (const auto& el : eventLines) {
+        const Event proto = parseEventName(el.name);
+        for (double t : el.times) {
+            Event e = proto;
+            e.time = t;
+            trial.events.push_back(std::move(e));
+        }
+    }
+    std::stable_sort(trial.events.begin(), trial.events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
+
+    // Further sections: force-plate point blocks (skipped) and the analog block (read).
+    bool analogRead = false;
+    while (i < lines.size()) {
+        while (i < lines.size() && !startsWithTimeWord(lines[i])) {
+            if (!isBlank(lines[i])) {
+                warnings.push_back("line " + std::to_string(lineNo(i)) + " is outside any block; skipped");
+                while (i < lines.size() && !isBlank(lines[i]))
+                    ++i;
+            }
+            ++i;
+        }
+        if (i >= lines.size())
+            break;
+        const std::size_t start = i;
+        const auto other = pointBlockAt(lines, start, cells);
+        if (other) {
+            warnings.push_back("a second point block (force-plate quantities) at line " + std::to_string(lineNo(start))
+                               + " was skipped");
+            i = other->axesLine + 1;
+            while (i < lines.size() && !isBlank(lines[i]))
+                ++i;
+            continue;
+        }
+        if (analogRead) {
+            warnings.push_back("a second analog block at line " + std::to_string(lineNo(start)) + " was skipped");
+            while (i < lines.size() && !isBlank(lines[i]))
+                ++i;
+            continue;
+        }
+        // Analog block: Time S label..., s S unit..., rows.
+        AnalogData& an = trial.analog;
+        splitOn(lines[start], sep, cells);
+        std::size_t channels = cells.size();
+        while (channels > 1 && trim(cells[channels - 1]).empty())
+            --channels;
+        channels -= 1;
+        for (std::size_t c = 0; c < channels; ++c)
+            an.labels.emplace_back(trim(cells[1 + c]));
+        i = start + 1;
+        if (i < lines.size() && !isBlank(lines[i])) {
+            splitOn(lines[i], sep, cells);
+            if (!parseNumber(cells[0])) {
+                for (std::size_t c = 0; c < channels; ++c)
+                    an.units.emplace_back(1 + c < cells.size() ? trim(cells[1 + c]) : std::string_view {});
+                ++i;
+            }
+        }
+        an.units.resize(channels);
+        an.channels.assign(channels, {});
+        std::size_t samples = 0;
+        double aFirst = 0, aLast = 0;
+        for (; i < lines.size() && !isBlank(lines[i]); ++i) {
+            progress.update(ends[i], lineNo(i));
+            splitOn(lines[i], sep, cells);
+            const auto t = parseNumber(cells[0]);
+            if (!t)
+                fail(ErrorCode::Malformed, lineNo(i), "expected a time in the first cell of the analog row, found '"
+                                                          + std::string(trim(cells[0]).substr(0, 40)) + "'");
+            if (channels > budget / (samples + 1))
+                fail(ErrorCode::Malformed, lineNo(i), "more analog samples than the size of the file can hold");
+            for (std::size_t c = 0; c < channels; ++c) {
+                float v = std::numeric_limits<float>::quiet_NaN();
+                if (1 + c < cells.size() && !isMissingCell(cells[1 + c])) {
+                    const auto num = parseNumber(cells[1 + c]);
+                    if (!num)
+                        fail(ErrorCode::Malformed, lineNo(i), "analog cell " + std::to_string(c + 2) + " ('"
+                                                                  + std::string(trim(cells[1 + c]).substr(0, 40))
+                                                                  + "') is not a number");
+                    v = static_cast<float>(*num);
+                }
+                an.channels[c].push_back(v);
+            }
+            if (samples == 0)
+                aFirst = *t;
+            aLast = *t;
+            ++samples;
+        }
+        double arate = 0;
+        if (hdrAnalogRate && std::isfinite(*hdrAnalogRate) && *hdrAnalogRate > 0)
+            arate = *hdrAnalogRate;
+        else
+            arate = rateFromTimes(aFirst, aLast, samples);
+        if (arate <= 0 && rows > 0 && samples > 0)
+            arate = trial.frameRate * std::round(static_cast<double>(samples) / static_cast<double>(rows));
+        an.rate = arate;
+        an.samplesPerFrame = trial.frameRate > 0 && arate > 0 ? static_cast<int>(std::lround(arate / trial.frameRate)) : 0;
+        analogRead = true;
+    }
+
+    trial.source.format = "mokka";
+    std::string sepName = sep == "\t" ? "tab" : sep == " " ? "space" : "'" + sep + "'";
+    trial.source.detail = sepName + "-separated";
+    if (zeroMissing)
+        trial.source.detail += ", missing as 0,0,0";
+    if (emptyMissing)
+        trial.source.detail += ", missing as empty cells";
+    return outcome;
+}
+
+Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const
+{
+    const std::string& S = options.separator;
+    if (S.empty())
+        return makeError(ErrorCode::InvalidArgument, "the separator is empty");
+    for (char c : S)
+        if (c == '\n' || c == '\r' || isAlnum(c) || c == '.' || c == '-' || c == '+')
+            return makeError(ErrorCode::InvalidArgument, "the separator '" + S
+                                                             + "' cannot be used: it must not contain letters, digits, "
+                                                               "'.', '+', '-' or line ends");
+    const int prec = options.precision;
+    const std::size_t frames = trial.frameCount();
+    const std::size_t nm = trial.markers.size();
+    const double rate = trial.frameRate;
+    if (!(rate > 0) || !std::isfinite(rate))
+        return makeError(ErrorCode::InvalidArgument, "the trial has no frame rate; Mokka text needs a Point frequency");
+    const AnalogData& an = trial.analog;
+    const double analogRate = an.rate > 0 ? an.rate : rate;
+
+    std::string s;
+    s.reserve(4096 + frames * (16 + nm * 30));
+    auto num = [&](double v) { appendGeneral(s, v, prec); };
+
+    // 1. Header.
+    s += "Frame number" + S;
+    appendInteger(s, static_cast<std::int64_t>(frames));
+    s += "\nFirst frame" + S;
+    appendInteger(s, trial.firstFrame);
+    s += "\nPoint frequency" + S;
+    num(rate);
+    s += "\nAnalog frequency" + S;
+    num(analogRate);
+    s += "\n\n";
+
+    // 2. Events: one line per distinct name, times ascending, lines by first time.
+    if (!trial.events.empty()) {
+        bool manySubjects = false;
+        for (const auto& e : trial.events)
+            if (e.subject != trial.events.front().subject)
+                manySubjects = true;
+        std::vector<std::pair<std::string, std::vector<double>>> groups;
+        std::map<std::string, std::size_t> index;
+        for (const auto& e : trial.events) {
+            std::string nmEv = e.context.empty() ? e.label : e.context + "_" + e.label;
+            if (manySubjects && !e.subject.empty())
+                nmEv = e.subject + "_" + nmEv;
+            auto [it, inserted] = index.emplace(nmEv, groups.size());
+            if (inserted)
+                groups.push_back({ nmEv, {} });
+            groups[it->second].second.push_back(e.time);
+        }
+        for (auto& g : groups)
+            std::sort(g.second.begin(), g.second.end());
+        std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.second.front() < b.second.front(); });
+        for (const auto& g : groups) {
+            s += g.first;
+            for (double t : g.second) {
+                s += S;
+                num(t);
+            }
+            s += '\n';
+        }
+        s += '\n';
+    }
+
+    // 3. Points.
+    s += "Time";
+    for (const auto& m : trial.markers)
+        s += S + m.label + S + S;
+    s += "\ns";
+    for (std::size_t m = 0; m < nm; ++m)
+        for (int a = 0; a < 3; ++a)
+            s += S + trial.units;
+    s += '\n';
+    for (std::size_t m = 0; m < nm; ++m)
+        s += S + "X" + S + "Y" + S + "Z";
+    s += '\n';
+    for (std::size_t i = 0; i < frames; ++i) {
+        num(static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / rate);
+        for (std::size_t m = 0; m < nm; ++m) {
+            const Trajectory& t = trial.markers[m].traj;
+            const bool ok = i < t.frameCount() && t.valid[i] && std::isfinite(t.x[i]) && std::isfinite(t.y[i])
+                && std::isfinite(t.z[i]);
+            if (ok) {
+                s += S;
+                num(t.x[i]);
+                s += S;
+                num(t.y[i]);
+                s += S;
+                num(t.z[i]);
+            } else if (options.missing == MissingStyle::Zero) {
+                s += S + "0" + S + "0" + S + "0";
+            } else {
+                s += S + S + S;
+            }
+        }
+        s += '\n';
+        if (options.progress && (i & 0xFFFF) == 0xFFFF && !options.progress(static_cast<double>(i) / static_cast<double>(frames)))
+            return makeError(ErrorCode::Cancelled, "writing was cancelled");
+    }
+    s += '\n';
+
+    // 4. Analog channels.
+    if (an.channelCount() > 0 && !an.channels.empty()) {
+        std::size_t samples = an.channels.front().size();
+        for (const auto& c : an.channels)
+            samples = std::min(samples, c.size());
+        s += "Time";
+        for (const auto& l : an.labels)
+            s += S + l;
+        s += "\ns";
+        for (std::size_t c = 0; c < an.channelCount(); ++c)
+            s += S + (c < an.units.size() ? an.units[c] : std::string());
+        s += '\n';
+        const double spf = an.samplesPerFrame > 0 ? an.samplesPerFrame : 1;
+        for (std::size_t k = 0; k < samples; ++k) {
+            num((static_cast<double>(k) + static_cast<double>(trial.firstFrame - 1) * spf) / analogRate);
+            for (std::size_t c = 0; c < an.channels.size() && c < an.channelCount(); ++c) {
+                s += S;
+                const float v = an.channels[c][k];
+                if (std::isfinite(v))
+                    num(static_cast<double>(v));
+            }
+            s += '\n';
+        }
+        s += '\n';
+    }
+    appendBytes(out, s);
+    return Ok {};
+}
+
+} // namespace
+
+std::unique_ptr<TrialFormat> makeMokkaFormat()
+{
+    return std::make_unique<MokkaFormat>();
+}
+
+} // namespace trajfill

@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/text/text_common.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace trajfill::text {
+
+void fail(ErrorCode code, std::int64_t line, std::string message)
+{
+    throw ParseError { code, std::move(message), line };
+}
+
+Error toError(const ParseError& e, const std::string& name)
+{
+    Error err;
+    err.code = e.code;
+    err.message = name + ": " + e.message;
+    if (e.line > 0)
+        err.line = e.line;
+    return err;
+}
+
+LineReader::LineReader(std::span<const std::byte> bytes)
+    : m_text(reinterpret_cast<const char*>(bytes.data()), bytes.size())
+{
+    if (m_text.size() >= 3 && m_text.substr(0, 3) == "\xEF\xBB\xBF")
+        m_pos = 3;
+}
+
+std::optional<std::string_view> LineReader::next()
+{
+    if (m_pos >= m_text.size())
+        return std::nullopt;
+    const char* begin = m_text.data() + m_pos;
+    const std::size_t left = m_text.size() - m_pos;
+    // One pass to the first CR or LF: LF, CRLF and lone CR (classic Mac) all end a line.
+    std::size_t len = 0;
+    while (len < left && begin[len] != '\n' && begin[len] != '\r')
+        ++len;
+    std::size_t advance = len;
+    if (len < left) {
+        advance = len + 1;
+        if (begin[len] == '\r' && len + 1 < left && begin[len + 1] == '\n')
+            advance = len + 2;
+    }
+    const std::string_view line(begin, len);
+    m_pos += advance;
+    ++m_line;
+    return line;
+}
+
+std::optional<std::string_view> LineReader::peek()
+{
+    const std::size_t pos = m_pos;
+    const std::int64_t line = m_line;
+    auto l = next();
+    m_pos = pos;
+    m_line = line;
+    return l;
+}
+
+void Progress::update(std::size_t position, std::int64_t line)
+{
+    if (!m_options.progress || position < m_next)
+        return;
+    m_next = position + (1u << 20); // about once per MiB
+    const double f = m_total ? static_cast<double>(position) / static_cast<double>(m_total) : 1.0;
+    if (!m_options.progress(std::min(1.0, f)))
+        fail(ErrorCode::Cancelled, line, "reading was cancelled");
+}
+
+std::string_view trim(std::string_view s)
+{
+    std::size_t b = 0, e = s.size();
+    while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r' || s[b] == '\n'))
+        ++b;
+    while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r' || s[e - 1] == '\n'))
+        --e;
+    return s.substr(b, e - b);
+}
+
+static char lower(char c)
+{
+    return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+bool startsWithNoCase(std::string_view s, std::string_view prefix)
+{
+    if (s.size() < prefix.size())
+        return false;
+    for (std::size_t i = 0; i < prefix.size(); ++i)
+        if (lower(s[i]) != lower(prefix[i]))
+            return false;
+    return true;
+}
+
+bool equalsNoCase(std::string_view a, std::string_view b)
+{
+    return a.size() == b.size() && startsWithNoCase(a, b);
+}
+
+bool isBlank(std::string_view s)
+{
+    return trim(s).empty();
+}
+
+void splitOn(std::string_view line, std::string_view sep, std::vector<std::string_view>& out)
+{
+    out.clear();
+    if (sep.empty()) {
+        out.push_back(line);
+        return;
+    }
+    if (sep.size() == 1) {
+        const char c = sep[0];
+        std::size_t start = 0;
+        for (;;) {
+            const void* hit = std::memchr(line.data() + start, c, line.size() - start);
+            if (!hit) {
+                out.push_back(line.substr(start));
+                return;
+            }
+            const std::size_t p = static_cast<std::size_t>(static_cast<const char*>(hit) - line.data());
+            out.push_back(line.substr(start, p - start));
+            start = p + 1;
+        }
+    }
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t p = line.find(sep, start);
+        if (p == std::string_view::npos) {
+            out.push_back(line.substr(start));
+            return;
+        }
+        out.push_back(line.substr(start, p - start));
+        start = p + sep.size();
+    }
+}
+
+void splitWhitespace(std::string_view line, std::vector<std::string_view>& out)
+{
+    out.clear();
+    std::size_t i = 0;
+    const std::size_t n = line.size();
+    while (i < n) {
+        while (i < n && (line[i] == ' ' || line[i] == '\t'))
+            ++i;
+        if (i >= n)
+            break;
+        const std::size_t b = i;
+        while (i < n && line[i] != ' ' && line[i] != '\t')
+            ++i;
+        out.push_back(line.substr(b, i - b));
+    }
+}
+
+std::optional<double> parseNumber(std::string_view s)
+{
+    s = trim(s);
+    if (s.empty())
+        return std::nullopt;
+    if (s[0] == '+') {
+        s.remove_prefix(1);
+        if (s.empty() || s[0] == '-' || s[0] == '+')
+            return std::nullopt;
+    }
+    double v = 0.0;
+    const char* end = s.data() + s.size();
+    const auto r = std::from_chars(s.data(), end, v, std::chars_format::general);
+    if (r.ec == std::errc::result_out_of_range) {
+        // Values beyond double range: treat as not a usable number.
+        return std::nullopt;
+    }
+    if (r.ec != std::errc() || r.ptr != end)
+        return std::nullopt;
+    return v;
+}
+
+std::optional<std::int64_t> parseInteger(std::string_view s)
+{
+    const auto v = parseNumber(s);
+    if (!v || !std::isfinite(*v) || std::floor(*v) != *v || std::fabs(*v) > 9007199254740992.0)
+        return std::nullopt;
+    return static_cast<std::int64_t>(*v);
+}
+
+bool isMissingCell(std::string_view s)
+{
+    s = trim(s);
+    if (s.empty())
+        return true;
+    if (s[0] == '-' || s[0] == '+')
+        s.remove_prefix(1);
+    return equalsNoCase(s, "nan");
+}
+
+void appendFixedShortest(std::string& out, double v)
+{
+    char buf[400];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+    if (r.ec == std::errc())
+        out.append(buf, r.ptr);
+    else
+        appendShortest(out, v);
+}
+
+void appendShortest(std::string& out, double v)
+{
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, r.ptr);
+}
+
+void appendGeneral(std::string& out, double v, int precision)
+{
+    if (precision < 1)
+        precision = 1;
+    if (precision > 17)
+        precision = 17;
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision);
+    out.append(buf, r.ptr);
+}
+
+void appendInteger(std::string& out, std::int64_t v)
+{
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.append(buf, r.ptr);
+}
+
+void appendBytes(std::vector<std::byte>& out, std::string_view s)
+{
+    const auto* p = reinterpret_cast<const std::byte*>(s.data());
+    out.insert(out.end(), p, p + s.size());
+}
+
+std::size_t sampleBudget(std::size_t fileBytes)
+{
+    constexpr std::size_t kFloor = std::size_t { 1 } << 20;
+    constexpr std::size_t kPerByte = 8;
+    if (fileBytes > (std::numeric_limits<std::size_t>::max() - kFloor) / kPerByte)
+        return std::numeric_limits<std::size_t>::max();
+    return kFloor + kPerByte * fileBytes;
+}
+
+void growMissing(std::vector<Marker>& markers, std::size_t frames)
+{
+    for (auto& m : markers)
+        m.traj.resize(frames);
+}
+
+double rateFromTimes(double firstTime, double lastTime, std::size_t frames)
+{
+    if (frames < 2 || !std::isfinite(firstTime) || !std::isfinite(lastTime) || !(lastTime > firstTime))
+        return 0.0;
+    const double rate = static_cast<double>(frames - 1) / (lastTime - firstTime);
+    if (!std::isfinite(rate) || rate <= 0 || rate > 1e7)
+        return 0.0;
+    const double whole = std::round(rate);
+    if (whole > 0 && std::fabs(rate - whole) <= 1e-3 * whole)
+        return whole;
+    return std::round(rate * 1000.0) / 1000.0;
+}
+
+std::string formatRate(double rate)
+{
+    std::string s;
+    appendGeneral(s, rate, 10);
+    return s;
+}
+
+std::string baseName(const std::string& path)
+{
+    const auto slash = path.find_last_of("/\\");
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+} // namespace trajfill::text

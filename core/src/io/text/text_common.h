@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Helpers shared by the text readers and writers (TRC, Mokka text, Nexus CSV, numeric CSV):
+// line iteration over a byte span, field splitting, locale-free number parsing and printing,
+// errors that name the file and the line, and bounds on what a reader may allocate.
+#pragma once
+
+#include <trajfill/io/formats.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace trajfill::text {
+
+/// Thrown inside a reader, caught by its read() and turned into an Error.
+struct ParseError
+{
+    ErrorCode code = ErrorCode::Malformed;
+    std::string message; ///< without the file name
+    std::int64_t line = 0; ///< 1-based; 0 = not tied to a line
+};
+
+[[noreturn]] void fail(ErrorCode code, std::int64_t line, std::string message);
+
+/// Turn a ParseError into an Error naming the file.
+Error toError(const ParseError& e, const std::string& name);
+
+/// Iterates the lines of a text held in memory. Accepts LF, CRLF and lone CR line ends and
+/// skips a UTF-8 byte order mark. Lines are views without their line end.
+class LineReader
+{
+public:
+    explicit LineReader(std::span<const std::byte> bytes);
+
+    /// The next line, or nullopt at the end of the text.
+    std::optional<std::string_view> next();
+    /// Look at the next line without consuming it.
+    std::optional<std::string_view> peek();
+    /// 1-based number of the line last returned by next() (0 before the first).
+    std::int64_t lineNumber() const { return m_line; }
+    std::size_t position() const { return m_pos; }
+    std::size_t size() const { return m_text.size(); }
+    bool atEnd() const { return m_pos >= m_text.size(); }
+
+private:
+    std::string_view m_text;
+    std::size_t m_pos = 0;
+    std::int64_t m_line = 0;
+};
+
+/// Calls ReadOptions::progress now and then; fails with Cancelled when it returns false.
+class Progress
+{
+public:
+    Progress(const ReadOptions& options, std::size_t total) : m_options(options), m_total(total) { }
+    void update(std::size_t position, std::int64_t line);
+
+private:
+    const ReadOptions& m_options;
+    std::size_t m_total;
+    std::size_t m_next = 0;
+};
+
+std::string_view trim(std::string_view s);
+bool startsWithNoCase(std::string_view s, std::string_view prefix);
+bool equalsNoCase(std::string_view a, std::string_view b);
+bool isBlank(std::string_view s);
+
+/// Split on a separator string (kept empty fields). A separator of one space splits on single spaces.
+void splitOn(std::string_view line, std::string_view sep, std::vector<std::string_view>& out);
+/// Split on runs of spaces and tabs (no empty fields).
+void splitWhitespace(std::string_view line, std::vector<std::string_view>& out);
+
+/// Parse a decimal number in C locale (leading '+', exponents, "nan"/"inf" accepted); surrounding
+/// spaces are ignored. nullopt when the text is not a number.
+std::optional<double> parseNumber(std::string_view s);
+/// A number that is an integer, within +-2^53.
+std::optional<std::int64_t> parseInteger(std::string_view s);
+/// True for "", "nan" (any case, optionally signed).
+bool isMissingCell(std::string_view s);
+
+/// Shortest text that reads back to exactly this double, in fixed notation (no exponent).
+void appendFixedShortest(std::string& out, double v);
+/// Shortest text that reads back to exactly this double (may use an exponent).
+void appendShortest(std::string& out, double v);
+/// C++ default stream format (printf %.<precision>g), C locale.
+void appendGeneral(std::string& out, double v, int precision);
+void appendInteger(std::string& out, std::int64_t v);
+
+/// Append a string's bytes to the output buffer.
+void appendBytes(std::vector<std::byte>& out, std::string_view s);
+
+/// The most samples (markers x frames) a reader will hold for a file of this many bytes.
+/// Every stored sample costs at least a separator in any of our text formats, so a file
+/// asking for many more than its size is damaged or hostile.
+std::size_t sampleBudget(std::size_t fileBytes);
+
+/// Resize every trajectory to this many frames (new samples missing).
+void growMissing(std::vector<Marker>& markers, std::size_t frames);
+
+/// Frame rate assumed when a file does not tell (documented in docs/text-formats.md).
+constexpr double kDefaultRate = 100.0;
+
+/// Frame rate from the first and last time of n equally spaced frames; 0 when it cannot tell.
+/// Rounded to a whole number of Hz when within 0.1 % of one (times are often printed to few digits).
+double rateFromTimes(double firstTime, double lastTime, std::size_t frames);
+/// A rate for a message: "100", "59.94".
+std::string formatRate(double rate);
+
+/// Name of the file without its folder.
+std::string baseName(const std::string& path);
+
+} // namespace trajfill::text

@@ -1,0 +1,396 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// TRC (OpenSim / Motion Analysis / Mokka export), "PathFileType 4 (X/Y/Z)".
+// Layout (docs/text-formats.md): 3 header lines (PathFileType; the 8 header keys; their values),
+// the Frame#/Time/marker-names line, the X1 Y1 Z1 ... line, an optional empty line, then one row
+// per frame: frame number, time, x y z per marker. Missing samples are empty fields.
+#include "io/formats_private.h"
+#include "io/text/text_common.h"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <new>
+
+namespace trajfill {
+
+namespace {
+
+using namespace text;
+
+class TrcFormat final : public TrialFormat
+{
+public:
+    std::string id() const override { return "trc"; }
+    std::string displayName() const override { return "TRC (OpenSim / Motion Analysis)"; }
+    std::vector<std::string> extensions() const override { return { "trc" }; }
+    bool canWrite() const override { return true; }
+
+    int sniff(std::span<const std::byte> head) const override
+    {
+        LineReader lr(head);
+        const auto first = lr.next();
+        if (!first)
+            return 0;
+        const std::string_view t = trim(*first);
+        if (startsWithNoCase(t, "PathFileType"))
+            return 100;
+        return 0;
+    }
+
+    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
+                             const ReadOptions& options) const override
+    {
+        try {
+            return parse(bytes, options);
+        } catch (const ParseError& e) {
+            return toError(e, name);
+        } catch (const std::bad_alloc&) {
+            return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this TRC file");
+        }
+    }
+
+    Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const override;
+
+private:
+    ReadOutcome parse(std::span<const std::byte> bytes, const ReadOptions& options) const;
+};
+
+ReadOutcome TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options) const
+{
+    ReadOutcome outcome;
+    Trial& trial = outcome.trial;
+    auto& warnings = outcome.warnings;
+    LineReader lr(bytes);
+    Progress progress(options, bytes.size());
+
+    const auto line1 = lr.next();
+    if (!line1 || (isBlank(*line1) && lr.atEnd()))
+        fail(ErrorCode::Truncated, 0, "the file is empty; a TRC file starts with a PathFileType line");
+    if (!startsWithNoCase(trim(*line1), "PathFileType"))
+        fail(ErrorCode::Malformed, 1, "not a TRC file: the first line does not start with PathFileType");
+
+    const char* layout = "a TRC header has 5 lines: PathFileType, the header keys (DataRate CameraRate "
+                         "NumFrames ...), their values, Frame#/Time/marker names, X1 Y1 Z1 ...";
+    const auto keysLine = lr.next();
+    if (!keysLine)
+        fail(ErrorCode::Truncated, 1, std::string("the file ends after line 1; ") + layout);
+    const auto valuesLine = lr.next();
+    if (!valuesLine)
+        fail(ErrorCode::Truncated, 2, std::string("the file ends after line 2; ") + layout);
+
+    std::vector<std::string_view> keys, values, fields;
+    splitWhitespace(*keysLine, keys);
+    splitWhitespace(*valuesLine, values);
+    if (keys.empty() || !startsWithNoCase(keys.front(), "DataRate"))
+        warnings.push_back("TRC line 2 should list the header keys starting with DataRate; it does not");
+    if (keys.size() != values.size())
+        warnings.push_back("TRC header: line 2 has " + std::to_string(keys.size()) + " keys but line 3 has "
+                           + std::to_string(values.size()) + " values; using those that pair up");
+    std::map<std::string, std::string_view> header;
+    for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i)
+        header[std::string(keys[i])] = values[i];
+    auto headerNumber = [&](const char* key) -> std::optional<double> {
+        const auto it = header.find(key);
+        if (it == header.end())
+            return std::nullopt;
+        return parseNumber(it->second);
+    };
+
+    const auto namesLine = lr.next();
+    if (!namesLine)
+        fail(ErrorCode::Truncated, 3, std::string("the file ends after line 3; ") + layout);
+    if (!startsWithNoCase(trim(*namesLine), "Frame"))
+        fail(ErrorCode::Malformed, 4, "expected the Frame# / Time / marker names line");
+    const bool tabs = namesLine->find('\t') != std::string_view::npos;
+    const std::int64_t namesLineNo = lr.lineNumber();
+
+    // Marker names: normally at fields 2, 5, 8, ... (each name followed by two empty fields).
+    // Some writers put them one per field; then take the non-empty fields in order.
+    std::vector<std::string> names;
+    if (tabs) {
+        splitOn(*namesLine, "\t", fields);
+        bool aligned = true;
+        std::size_t lastNamed = 0;
+        for (std::size_t i = 2; i < fields.size(); ++i) {
+            if (trim(fields[i]).empty())
+                continue;
+            if ((i - 2) % 3 != 0)
+                aligned = false;
+            lastNamed = i;
+        }
+        if (aligned) {
+            if (lastNamed >= 2)
+                for (std::size_t i = 2; i <= lastNamed; i += 3)
+                    names.emplace_back(trim(fields[i]));
+        } else {
+            for (std::size_t i = 2; i < fields.size(); ++i)
+                if (!trim(fields[i]).empty())
+                    names.emplace_back(trim(fields[i]));
+        }
+    } else {
+        splitWhitespace(*namesLine, fields);
+        for (std::size_t i = 2; i < fields.size(); ++i)
+            names.emplace_back(fields[i]);
+    }
+    const std::size_t budget = sampleBudget(bytes.size());
+    if (names.size() > budget)
+        fail(ErrorCode::Malformed, namesLineNo, "too many marker names for the size of the file");
+
+    // The X1 Y1 Z1 line, then optional empty lines.
+    if (auto axes = lr.peek(); axes && !isBlank(*axes)) {
+        const auto t = trim(*axes);
+        if (!t.empty() && (t[0] == 'X' || t[0] == 'x'))
+            lr.next();
+        else
+            warnings.push_back("TRC line " + std::to_string(namesLineNo + 1) + " is not the X1 Y1 Z1 line; reading it as data");
+    } else if (!axes) {
+        fail(ErrorCode::Truncated, namesLineNo, std::string("the file ends after the marker names; ") + layout);
+    }
+
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        Marker m;
+        m.label = names[i].empty() ? "Unlabel#" + std::to_string(i + 1) : names[i];
+        trial.markers.push_back(std::move(m));
+    }
+    const std::size_t namedCount = names.size();
+
+    std::size_t rows = 0;
+    std::int64_t firstFrameNo = 0, lastFrameNo = 0;
+    double firstTime = 0.0, lastTime = 0.0;
+    bool frameJumpWarned = false;
+    bool blankInside = false;
+    std::size_t missing = 0;
+    std::int64_t lastDataLine = 0;
+    while (auto row = lr.next()) {
+        const std::int64_t ln = lr.lineNumber();
+        progress.update(lr.position(), ln);
+        if (isBlank(*row)) {
+            if (rows > 0)
+                blankInside = true;
+            continue;
+        }
+        if (blankInside) {
+            warnings.push_back("TRC: empty line inside the data before line " + std::to_string(ln) + "; skipped");
+            blankInside = false;
+        }
+        if (tabs)
+            splitOn(*row, "\t", fields);
+        else
+            splitWhitespace(*row, fields);
+        if (fields.size() < 2)
+            fail(ErrorCode::Malformed, ln, "a data row needs Frame#, Time and coordinates; this one has "
+                                               + std::to_string(fields.size()) + " field");
+        const auto frameNo = parseInteger(fields[0]);
+        if (!frameNo)
+            fail(ErrorCode::Malformed, ln, "the frame number '" + std::string(trim(fields[0]).substr(0, 40))
+                                               + "' is not a whole number");
+        const auto time = parseNumber(fields[1]);
+        if (!time)
+            fail(ErrorCode::Malformed, ln, "the time '" + std::string(trim(fields[1]).substr(0, 40)) + "' is not a number");
+        std::size_t coords = fields.size() - 2;
+        while (coords > 0 && trim(fields[2 + coords - 1]).empty())
+            --coords;
+        const std::size_t triplets = (coords + 2) / 3;
+        if (triplets > trial.markers.size()) {
+            if (triplets > budget / (rows + 1))
+                fail(ErrorCode::Malformed, ln, "this row holds " + std::to_string(triplets)
+                                                   + " coordinate triplets, too many for the size of the file");
+            for (std::size_t m = trial.markers.size(); m < triplets; ++m) {
+                Marker mk;
+                mk.label = "Unlabel#" + std::to_string(m + 1);
+                mk.traj.resize(rows);
+                trial.markers.push_back(std::move(mk));
+            }
+        }
+        if (trial.markers.size() > budget / (rows + 1))
+            fail(ErrorCode::Malformed, ln, "more frames and markers than the size of the file can hold");
+        for (std::size_t m = 0; m < trial.markers.size(); ++m) {
+            Trajectory& t = trial.markers[m].traj;
+            double v[3] = { 0.0, 0.0, 0.0 };
+            bool ok = m < triplets;
+            for (std::size_t k = 0; ok && k < 3; ++k) {
+                const std::size_t fi = 2 + 3 * m + k;
+                if (fi >= fields.size() || isMissingCell(fields[fi])) {
+                    ok = false;
+                    break;
+                }
+                const auto n = parseNumber(fields[fi]);
+                if (!n)
+                    fail(ErrorCode::Malformed, ln, "field " + std::to_string(fi + 1) + " ('"
+                                                       + std::string(trim(fields[fi]).substr(0, 40))
+                                                       + "') is not a number");
+                v[k] = *n;
+            }
+            if (ok && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+                ok = false;
+            t.x.push_back(ok ? v[0] : 0.0);
+            t.y.push_back(ok ? v[1] : 0.0);
+            t.z.push_back(ok ? v[2] : 0.0);
+            t.valid.push_back(ok ? 1 : 0);
+            if (!ok)
+                ++missing;
+        }
+        if (rows == 0) {
+            firstFrameNo = *frameNo;
+            firstTime = *time;
+        } else if (*frameNo != lastFrameNo + 1 && !frameJumpWarned) {
+            warnings.push_back("TRC: frame numbers are not consecutive at line " + std::to_string(ln) + " ("
+                               + std::to_string(lastFrameNo) + " then " + std::to_string(*frameNo)
+                               + "); rows are read in file order");
+            frameJumpWarned = true;
+        }
+        lastFrameNo = *frameNo;
+        lastTime = *time;
+        lastDataLine = ln;
+        ++rows;
+    }
+    (void)lastDataLine;
+    (void)missing;
+
+    if (trial.markers.size() > namedCount)
+        warnings.push_back("TRC: rows hold up to " + std::to_string(trial.markers.size())
+                           + " coordinate triplets but line 4 names " + std::to_string(namedCount)
+                           + " markers; the extra ones are named Unlabel#" + std::to_string(namedCount + 1)
+                           + " to Unlabel#" + std::to_string(trial.markers.size()));
+    if (const auto nm = headerNumber("NumMarkers"); nm && *nm != static_cast<double>(namedCount))
+        warnings.push_back("TRC header says NumMarkers=" + std::string(header["NumMarkers"]) + " but line 4 names "
+                           + std::to_string(namedCount) + " markers; using the names and the data");
+    if (const auto nf = headerNumber("NumFrames"); nf && *nf != static_cast<double>(rows))
+        warnings.push_back("TRC header says NumFrames=" + std::string(header["NumFrames"]) + " but the file holds "
+                           + std::to_string(rows) + " data rows; using the rows");
+
+    // Frame rate: DataRate, else CameraRate, else from the time column.
+    double rate = 0.0;
+    for (const char* key : { "DataRate", "CameraRate" }) {
+        if (const auto r = headerNumber(key); r && std::isfinite(*r) && *r > 0) {
+            rate = *r;
+            break;
+        }
+    }
+    if (rate <= 0) {
+        rate = rateFromTimes(firstTime, lastTime, rows);
+        if (rate > 0)
+            warnings.push_back("TRC header has no usable DataRate; frame rate " + formatRate(rate) + " Hz taken from the Time column");
+        else {
+            rate = kDefaultRate;
+            warnings.push_back("TRC header has no usable DataRate and the Time column cannot tell; assuming "
+                               + formatRate(rate) + " Hz");
+        }
+    }
+    trial.frameRate = rate;
+    if (rows > 0)
+        trial.firstFrame = firstFrameNo;
+    else if (const auto s = headerNumber("OrigDataStartFrame"); s && std::isfinite(*s) && std::fabs(*s) < 1e15)
+        trial.firstFrame = static_cast<std::int64_t>(*s);
+    if (const auto it = header.find("Units"); it != header.end() && !trim(it->second).empty())
+        trial.units = std::string(trim(it->second));
+    if (rows == 0)
+        warnings.push_back("TRC file has a header but no data rows");
+    trial.setFrameCountHint(rows);
+    trial.source.format = "trc";
+    trial.source.detail = std::string(tabs ? "tab" : "space") + "-separated, " + std::to_string(namedCount) + " named markers";
+    return outcome;
+}
+
+/// A label as a TRC field: no tabs or line ends inside, never empty.
+std::string trcLabel(const std::string& label, std::size_t index)
+{
+    std::string s;
+    for (char c : label)
+        s.push_back(c == '\t' || c == '\r' || c == '\n' ? ' ' : c);
+    if (trim(s).empty())
+        s = "Marker" + std::to_string(index + 1);
+    return s;
+}
+
+/// A coordinate that reads back exactly, in fixed notation for every TRC reader. Samples that came
+/// from a C3D file are floats: their shortest float text reads back to the same float (and keeps
+/// the file small); any other value gets the shortest text that reads back to the same double.
+void appendCoordinate(std::string& out, double v, bool floatOrigin)
+{
+    const float f = static_cast<float>(v);
+    if (floatOrigin && static_cast<double>(f) == v) {
+        char buf[128];
+        const auto r = std::to_chars(buf, buf + sizeof buf, f, std::chars_format::fixed);
+        if (r.ec == std::errc()) {
+            out.append(buf, r.ptr);
+            return;
+        }
+    }
+    appendFixedShortest(out, v);
+}
+
+Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const
+{
+    if (!(trial.frameRate > 0) || !std::isfinite(trial.frameRate))
+        return makeError(ErrorCode::InvalidArgument, "TRC needs a frame rate (DataRate); this trial has none");
+    const std::size_t frames = trial.frameCount();
+    const std::size_t nm = trial.markers.size();
+    std::string s;
+    s.reserve(4096 + frames * (24 + nm * 36));
+
+    std::string fileName = baseName(trial.source.path);
+    if (const auto dot = fileName.find_last_of('.'); dot != std::string::npos)
+        fileName = fileName.substr(0, dot);
+    if (fileName.empty())
+        fileName = "trajfill";
+    fileName = trcLabel(fileName, 0) + ".trc";
+
+    std::string rate;
+    appendFixedShortest(rate, trial.frameRate);
+    std::string units = trcLabel(trial.units.empty() ? "mm" : trial.units, 0);
+    for (char& c : units)
+        if (c == ' ')
+            c = '_';
+
+    s += "PathFileType\t4\t(X/Y/Z)\t" + fileName + "\n";
+    s += "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n";
+    s += rate + "\t" + rate + "\t" + std::to_string(frames) + "\t" + std::to_string(nm) + "\t" + units + "\t" + rate
+        + "\t" + std::to_string(trial.firstFrame) + "\t" + std::to_string(frames) + "\n";
+    s += "Frame#\tTime\t";
+    for (std::size_t m = 0; m < nm; ++m)
+        s += trcLabel(trial.markers[m].label, m) + "\t\t\t";
+    s += "\n\t\t";
+    for (std::size_t m = 0; m < nm; ++m) {
+        const std::string k = std::to_string(m + 1);
+        s += "X" + k + "\tY" + k + "\tZ" + k + "\t";
+    }
+    s += "\n\n";
+
+    const bool floatOrigin = trial.c3d.has_value();
+    for (std::size_t i = 0; i < frames; ++i) {
+        appendInteger(s, trial.firstFrame + static_cast<std::int64_t>(i));
+        s += '\t';
+        appendFixedShortest(s, static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
+        s += '\t';
+        for (std::size_t m = 0; m < nm; ++m) {
+            const Trajectory& t = trial.markers[m].traj;
+            const bool ok = i < t.frameCount() && t.valid[i] && std::isfinite(t.x[i]) && std::isfinite(t.y[i])
+                && std::isfinite(t.z[i]);
+            if (ok) {
+                appendCoordinate(s, t.x[i], floatOrigin);
+                s += '\t';
+                appendCoordinate(s, t.y[i], floatOrigin);
+                s += '\t';
+                appendCoordinate(s, t.z[i], floatOrigin);
+                s += '\t';
+            } else {
+                s += "\t\t\t";
+            }
+        }
+        s += '\n';
+        if (options.progress && (i & 0xFFFF) == 0xFFFF && !options.progress(static_cast<double>(i) / static_cast<double>(frames)))
+            return makeError(ErrorCode::Cancelled, "writing was cancelled");
+    }
+    appendBytes(out, s);
+    return Ok {};
+}
+
+} // namespace
+
+std::unique_ptr<TrialFormat> makeTrcFormat()
+{
+    return std::make_unique<TrcFormat>();
+}
+
+} // namespace trajfill

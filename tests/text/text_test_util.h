@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Helpers for the text-format tests: read fixtures, call one reader, count missing samples.
+#pragma once
+
+#include <trajfill/io/formats.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <functional>
+
+#include <trial_builders.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace trajfill::test {
+
+inline std::string textFixture(const std::string& name)
+{
+    return std::string(TRAJFILL_TEST_DATA_DIR) + "/text/" + name;
+}
+
+inline std::string sharedData(const std::string& rel)
+{
+    return std::string(TRAJFILL_SHARED_DATA_DIR) + "/" + rel;
+}
+
+inline bool haveShared()
+{
+    return std::filesystem::is_directory(TRAJFILL_SHARED_DATA_DIR);
+}
+
+inline std::vector<std::byte> fileBytes(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::vector<char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<std::byte> out(data.size());
+    std::transform(data.begin(), data.end(), out.begin(), [](char c) { return static_cast<std::byte>(c); });
+    return out;
+}
+
+inline std::span<const std::byte> asBytes(const std::string& s)
+{
+    return { reinterpret_cast<const std::byte*>(s.data()), s.size() };
+}
+
+inline const TrialFormat& format(const std::string& id)
+{
+    const TrialFormat* f = builtinFormats().find(id);
+    if (!f)
+        throw std::runtime_error("no format " + id);
+    return *f;
+}
+
+/// Parse text with one reader.
+inline Result<ReadOutcome> readAs(const std::string& id, const std::string& text, const std::string& name = "test-input")
+{
+    return format(id).read(asBytes(text), name, {});
+}
+
+inline std::string writeAs(const std::string& id, const Trial& t, const WriteOptions& o = {})
+{
+    std::vector<std::byte> out;
+    auto st = format(id).write(t, out, o);
+    EXPECT_TRUE(st.ok()) << (st.ok() ? "" : st.error().describe());
+    return std::string(reinterpret_cast<const char*>(out.data()), out.size());
+}
+
+inline std::size_t missingSamples(const Trial& t, std::size_t markers = static_cast<std::size_t>(-1))
+{
+    std::size_t n = 0;
+    for (std::size_t m = 0; m < t.markers.size() && m < markers; ++m)
+        n += t.markers[m].traj.frameCount() - t.markers[m].traj.validCount();
+    return n;
+}
+
+inline bool hasWarningWith(const ReadOutcome& o, const std::string& needle)
+{
+    return std::any_of(o.warnings.begin(), o.warnings.end(), [&](const std::string& w) { return w.find(needle) != std::string::npos; });
+}
+
+} // namespace trajfill::test

@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// TRC reader and writer. Expected facts of real files come from tests/data/text/PROVENANCE.md
+// (copied from the BTKData PROVENANCE table) and from an independent C3D reader's view of the C3D twin.
+#include "text_test_util.h"
+
+#include <trajfill/gaps/gaps.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace trajfill;
+using namespace trajfill::test;
+
+namespace {
+
+Result<ReadOutcome> readFixture(const std::string& name)
+{
+    return readTrialFile(textFixture(name));
+}
+
+} // namespace
+
+TEST(TrcReader, Res16bitsMatchesProvenance)
+{
+    // PROVENANCE: 44 labels (hdr NumMarkers=44), 100 rows, 100 Hz, 2 markers with gaps, 5 missing samples, CRLF.
+    auto r = readFixture("Res16bits.trc");
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const Trial& t = r->trial;
+    EXPECT_EQ(r->trial.source.format, "trc");
+    EXPECT_EQ(t.markers.size(), 44u);
+    EXPECT_EQ(t.frameCount(), 100u);
+    EXPECT_DOUBLE_EQ(t.frameRate, 100.0);
+    EXPECT_EQ(t.firstFrame, 1);
+    EXPECT_EQ(t.units, "mm");
+    EXPECT_EQ(missingSamples(t), 5u);
+    std::size_t withGaps = 0;
+    for (const auto& s : summarizeGaps(t))
+        withGaps += s.missing > 0;
+    EXPECT_EQ(withGaps, 2u);
+    EXPECT_EQ(t.markers.front().label, "R.TETE");
+    EXPECT_EQ(t.markers.back().label, "L.HAL");
+    // The C3D twin's first frame as an independent reader sees it (facts-ezc3d.json, 4 decimals).
+    EXPECT_NEAR(t.markers[0].traj.x[0], 221.4938, 1e-4);
+    EXPECT_NEAR(t.markers[0].traj.y[0], -284.7055, 1e-4);
+    EXPECT_NEAR(t.markers[2].traj.z[0], 1435.6659, 1e-4);
+    EXPECT_TRUE(r->warnings.empty()) << r->warnings.front();
+}
+
+TEST(TrcReader, GaitHeaderNumMarkersDisagreesAndGapsAreEmptyFields)
+{
+    // PROVENANCE: 33 labels (hdr NumMarkers=66), 487 rows, 100 Hz, 33 markers with gaps, 7306 missing samples.
+    auto r = readFixture("Gait.trc");
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const Trial& t = r->trial;
+    EXPECT_EQ(t.frameCount(), 487u);
+    EXPECT_DOUBLE_EQ(t.frameRate, 100.0);
+    ASSERT_GE(t.markers.size(), 33u);
+    EXPECT_EQ(t.markers[0].label, "R.Shoulder");
+    EXPECT_EQ(t.markers[32].label, "PX");
+    EXPECT_EQ(missingSamples(t, 33), 7306u);
+    for (std::size_t m = 0; m < 33; ++m)
+        EXPECT_LT(t.markers[m].traj.validCount(), 487u) << t.markers[m].label;
+    EXPECT_TRUE(hasWarningWith(*r, "NumMarkers=66")) << "the disagreement must be reported";
+    // Rows carry more triplets than the 33 names: BTK-style extra markers.
+    if (t.markers.size() > 33) {
+        EXPECT_EQ(t.markers[33].label, "Unlabel#34");
+        EXPECT_TRUE(hasWarningWith(*r, "Unlabel#34"));
+    }
+}
+
+TEST(TrcReader, BrokenFilesGiveErrorsNamingTheFile)
+{
+    auto e = readFixture("Empty.trc");
+    ASSERT_FALSE(e.ok());
+    EXPECT_NE(e.error().message.find("Empty.trc"), std::string::npos) << e.error().message;
+    // The TRC reader itself (not only file detection) rejects an empty input.
+    auto e2 = readAs("trc", "", "Empty.trc");
+    ASSERT_FALSE(e2.ok());
+    EXPECT_EQ(e2.error().code, ErrorCode::Truncated);
+
+    auto t = readFixture("Truncated.trc");
+    ASSERT_FALSE(t.ok());
+    EXPECT_EQ(t.error().code, ErrorCode::Truncated);
+    EXPECT_NE(t.error().message.find("Truncated.trc"), std::string::npos) << t.error().message;
+    ASSERT_TRUE(t.error().line.has_value());
+    EXPECT_EQ(*t.error().line, 2);
+}
+
+TEST(TrcReader, SpaceSeparatedCrlfWithNaNAndMetres)
+{
+    auto r = readFixture("trc_space_crlf.trc");
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const Trial& t = r->trial;
+    ASSERT_EQ(t.markers.size(), 2u);
+    EXPECT_EQ(t.markers[0].label, "A");
+    EXPECT_EQ(t.markers[1].label, "B");
+    EXPECT_EQ(t.frameCount(), 4u);
+    EXPECT_DOUBLE_EQ(t.frameRate, 50.0);
+    EXPECT_EQ(t.units, "m");
+    EXPECT_FALSE(t.markers[1].traj.isValid(1));
+    EXPECT_TRUE(t.markers[1].traj.isValid(2));
+    EXPECT_DOUBLE_EQ(t.markers[0].traj.y[3], 0.23);
+    EXPECT_DOUBLE_EQ(t.markers[1].traj.z[3], 3.3);
+}
+
+TEST(TrcReader, HeaderDisagreementsFrameOffsetNegativeTimeAndExtraTriplets)
+{
+    auto r = readFixture("trc_header_disagree.trc");
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const Trial& t = r->trial;
+    // Two named markers plus one unnamed triplet in the second row.
+    ASSERT_EQ(t.markers.size(), 3u);
+    EXPECT_EQ(t.markers[0].label, "LASI");
+    EXPECT_EQ(t.markers[1].label, "RASI");
+    EXPECT_EQ(t.markers[2].label, "Unlabel#3");
+    EXPECT_EQ(t.frameCount(), 4u);
+    EXPECT_EQ(t.firstFrame, 10);
+    EXPECT_DOUBLE_EQ(t.frameRate, 120.0);
+    // LASI: missing (empty fields) in frames 11 and 12.
+    EXPECT_TRUE(t.markers[0].traj.isValid(0));
+    EXPECT_FALSE(t.markers[0].traj.isValid(1));
+    EXPECT_FALSE(t.markers[0].traj.isValid(2));
+    EXPECT_TRUE(t.markers[0].traj.isValid(3));
+    EXPECT_DOUBLE_EQ(t.markers[0].traj.x[3], 1.8);
+    // The trailing " " field after the last Z does not break the row.
+    EXPECT_DOUBLE_EQ(t.markers[1].traj.z[3], 33.0);
+    // Unlabel#3 appears only in the second row.
+    EXPECT_EQ(t.markers[2].traj.validCount(), 1u);
+    EXPECT_DOUBLE_EQ(t.markers[2].traj.y[1], 8.0);
+    EXPECT_TRUE(hasWarningWith(*r, "NumMarkers=5"));
+    EXPECT_TRUE(hasWarningWith(*r, "NumFrames=9"));
+}
+
+TEST(TrcReader, BadNumberNamesLineAndField)
+{
+    const std::string text = "PathFileType\t4\t(X/Y/Z)\tx.trc\n"
+                             "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n"
+                             "100\t100\t2\t1\tmm\t100\t1\t2\n"
+                             "Frame#\tTime\tM\t\t\n"
+                             "\t\tX1\tY1\tZ1\n"
+                             "\n"
+                             "1\t0\t1\t2\t3\n"
+                             "2\t0.01\t1\tabc\t3\n";
+    auto r = readAs("trc", text, "bad.trc");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::Malformed);
+    ASSERT_TRUE(r.error().line.has_value());
+    EXPECT_EQ(*r.error().line, 8);
+    EXPECT_NE(r.error().message.find("bad.trc"), std::string::npos);
+    EXPECT_NE(r.error().message.find("abc"), std::string::npos);
+}
+
+TEST(TrcReader, HugeRowDoesNotAllocateBeyondTheFileSize)
+{
+    // Many frames, then one row with a huge number of (empty) triplets: the reader must refuse,
+    // not allocate markers x frames samples.
+    std::string text = "PathFileType\t4\n"
+                       "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+                       "100\t100\t1000000000000\t1\tmm\n"
+                       "Frame#\tTime\tM\n"
+                       "\t\tX1\tY1\tZ1\n";
+    for (int i = 1; i <= 20000; ++i)
+        text += std::to_string(i) + "\t0\n";
+    text += "20001\t0\t" + std::string(600000, '\t') + "1\n";
+    auto r = readAs("trc", text, "huge.trc");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::Malformed);
+    EXPECT_TRUE(r.error().line.has_value());
+}
+
+TEST(TrcReader, ProgressIsReportedAndCanCancel)
+{
+    Trial big = makeHelix(40000, 10);
+    const std::string text = writeAs("trc", big);
+    ASSERT_GT(text.size(), 2u << 20);
+    int calls = 0;
+    ReadOptions ro;
+    ro.progress = [&](double f) {
+        EXPECT_GE(f, 0.0);
+        EXPECT_LE(f, 1.0);
+        ++calls;
+        return true;
+    };
+    auto r = format("trc").read(asBytes(text), "big.trc", ro);
+    ASSERT_TRUE(r.ok());
+    EXPECT_GE(calls, 2);
+    ro.progress = [](double) { return false; };
+    auto c = format("trc").read(asBytes(text), "big.trc", ro);
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.error().code, ErrorCode::Cancelled);
+}
+
+TEST(TrcWriter, WritesOpenSimHeaderAndEmptyFieldsForMissing)
+{
+    Trial t = makeHelix(3, 2, 60.0);
+    t.firstFrame = 5;
+    t.units = "mm";
+    punch(t, 1, 1, 2);
+    const std::string s = writeAs("trc", t);
+    // Line by line, as OpenSim's TRC reader expects.
+    std::vector<std::string> lines;
+    std::size_t b = 0;
+    for (std::size_t e; (e = s.find('\n', b)) != std::string::npos; b = e + 1)
+        lines.push_back(s.substr(b, e - b));
+    ASSERT_GE(lines.size(), 9u);
+    EXPECT_EQ(lines[0].rfind("PathFileType\t4\t(X/Y/Z)\t", 0), 0u) << lines[0];
+    EXPECT_EQ(lines[1], "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames");
+    EXPECT_EQ(lines[2], "60\t60\t3\t2\tmm\t60\t5\t3");
+    EXPECT_EQ(lines[3], "Frame#\tTime\tM1\t\t\tM2\t\t\t");
+    EXPECT_EQ(lines[4], "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\t");
+    EXPECT_EQ(lines[5], "");
+    EXPECT_EQ(lines[6].rfind("5\t", 0), 0u);
+    // Frame 6, marker 2 missing: three empty fields at the end of the row.
+    EXPECT_EQ(lines[7].rfind("6\t", 0), 0u);
+    EXPECT_EQ(lines[7].substr(lines[7].size() - 4), "\t\t\t\t");
+    EXPECT_EQ(lines.size(), 9u);
+}
