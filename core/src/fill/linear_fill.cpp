@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The founding paper's linear interpolation: the straight line between the two frames
 // bounding the gap, per coordinate.
+#include "fill/fill_util.h"
 #include "fill/methods.h"
 
 namespace trajfill {
@@ -19,13 +20,15 @@ public:
 
     Result<FillOutcome> fill(const FillRequest& req) const override
     {
+        if (auto st = fillutil::checkRequest(req); !st)
+            return st.error();
         const Trajectory& t = req.trial->markers.at(req.marker).traj;
         const std::int64_t a = req.gap.begin - 1;
         const std::int64_t b = req.gap.end;
         if (a < 0 || !t.isValid(a))
-            return makeError(ErrorCode::NotEnoughContext, "needs a valid frame before the gap; the gap starts the trial");
+            return fillutil::notEnoughContext(1, 0, "before");
         if (b >= static_cast<std::int64_t>(t.frameCount()) || !t.isValid(b))
-            return makeError(ErrorCode::NotEnoughContext, "needs a valid frame after the gap; the gap ends the trial");
+            return fillutil::notEnoughContext(1, 0, "after");
         const auto n = static_cast<std::size_t>(req.gap.size());
         std::vector<double> x(n), y(n), z(n);
         const double h = static_cast<double>(b - a);

@@ -9,5 +9,16 @@
 namespace trajfill {
 
 std::unique_ptr<FillMethod> makeLinearFill();
+std::unique_ptr<FillMethod> makeLagrange2Fill();
+std::unique_ptr<FillMethod> makeLagrange5Fill();
+std::unique_ptr<FillMethod> makeLagrangeFill();
+std::unique_ptr<FillMethod> makePolynomialFill();
+std::unique_ptr<FillMethod> makeCubicSplineFill();
+std::unique_ptr<FillMethod> makePchipFill();
+std::unique_ptr<FillMethod> makeMakimaFill();
+std::unique_ptr<FillMethod> makePatternFill();
+std::unique_ptr<FillMethod> makeRigidBodyFill();
+std::unique_ptr<FillMethod> makePcaFill();
+std::unique_ptr<FillMethod> makeAutoFill();
 
 } // namespace trajfill

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <trajfill/fill/batch.h>
+#include <trajfill/gaps/gaps.h>
+
+#include "fill/fill_util.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace trajfill {
+
+std::string describeFrames(const Trial& trial, FrameRange range, bool withMs)
+{
+    std::string s = fillutil::framesText(trial, range.begin, range.end);
+    if (withMs && trial.frameRate > 0) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, " (%.0f ms)", 1000.0 * static_cast<double>(range.size()) / trial.frameRate);
+        s += buf;
+    }
+    return s;
+}
+
+std::string toString(GapFillStatus status)
+{
+    switch (status) {
+    case GapFillStatus::Filled: return "filled";
+    case GapFillStatus::Held: return "held";
+    case GapFillStatus::Refused: return "refused";
+    case GapFillStatus::TooLong: return "too long";
+    case GapFillStatus::AtEdge: return "at trial edge";
+    case GapFillStatus::NeverSeen: return "never seen";
+    }
+    return "unknown";
+}
+
+namespace {
+
+std::string framesWithMs(const Trial& trial, std::int64_t frames)
+{
+    std::string s = std::to_string(frames) + " frame" + (frames == 1 ? "" : "s");
+    if (trial.frameRate > 0) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, " (%.0f ms)", 1000.0 * static_cast<double>(frames) / trial.frameRate);
+        s += buf;
+    }
+    return s;
+}
+
+FillRecord recordFor(const Trial& trial, std::size_t marker, FrameRange range, const std::string& method,
+                     const ParamValues& params, const std::string& note)
+{
+    FillRecord r;
+    r.marker = trial.markers[marker].label;
+    r.range = range;
+    r.method = method;
+    r.params = params.all();
+    r.note = note;
+    return r;
+}
+
+} // namespace
+
+Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions& options)
+{
+    const FillRegistry& reg = options.registry ? *options.registry : builtinFillMethods();
+    const FillMethod* method = reg.find(options.method);
+    if (!method)
+        return makeError(ErrorCode::InvalidArgument, "unknown fill method '" + options.method + "'");
+    if (options.maxGapFrames < 0)
+        return makeError(ErrorCode::InvalidArgument, "the maximum gap length cannot be negative");
+    std::vector<std::size_t> markers = options.markers;
+    if (markers.empty())
+        for (std::size_t m = 0; m < trial.markers.size(); ++m)
+            markers.push_back(m);
+    for (const std::size_t m : markers)
+        if (m >= trial.markers.size())
+            return makeError(ErrorCode::InvalidArgument, "marker index " + std::to_string(m) + " is out of range");
+
+    std::vector<Gap> gaps;
+    for (const std::size_t m : markers) {
+        auto g = findGaps(trial.markers[m].traj, m);
+        gaps.insert(gaps.end(), g.begin(), g.end());
+    }
+
+    BatchFillResult out;
+    for (std::size_t gi = 0; gi < gaps.size(); ++gi) {
+        if (options.progress && !options.progress(static_cast<double>(gi) / static_cast<double>(gaps.size())))
+            return makeError(ErrorCode::Cancelled, "filling was cancelled");
+        const Gap& g = gaps[gi];
+        const Trajectory& t = trial.markers[g.marker].traj;
+        GapFillResult r;
+        r.marker = g.marker;
+        r.markerLabel = trial.markers[g.marker].label;
+        r.range = g.range;
+        if (g.atStart && g.atEnd) {
+            r.status = GapFillStatus::NeverSeen;
+            r.message = "the marker is never seen";
+            ++out.neverSeen;
+        } else if (options.maxGapFrames > 0 && g.length() > options.maxGapFrames) {
+            r.status = GapFillStatus::TooLong;
+            r.message = "gap of " + framesWithMs(trial, g.length()) + " is longer than the maximum "
+                + framesWithMs(trial, options.maxGapFrames);
+            ++out.tooLong;
+        } else if (!g.interior() && !options.holdEnds) {
+            r.status = GapFillStatus::AtEdge;
+            r.message = std::string("the gap ") + (g.atStart ? "starts" : "ends")
+                + " the trial; left missing (hold the nearest value with the hold option)";
+            ++out.atEdge;
+        } else if (!g.interior()) {
+            const std::int64_t src = g.atStart ? g.range.end : g.range.begin - 1;
+            const auto n = static_cast<std::size_t>(g.length());
+            const auto si = static_cast<std::size_t>(src);
+            TrajectoryPatch p = TrajectoryPatch::filled(g.marker, g.range, std::vector<double>(n, t.x[si]),
+                                                        std::vector<double>(n, t.y[si]), std::vector<double>(n, t.z[si]));
+            r.status = GapFillStatus::Held;
+            r.method = "hold";
+            r.message = "held at the value of " + describeFrames(trial, { src, src + 1 });
+            p.records.push_back(recordFor(trial, g.marker, g.range, "hold", {}, r.message));
+            r.patchIndex = static_cast<int>(out.patches.size());
+            out.patches.push_back(std::move(p));
+            ++out.held;
+        } else {
+            FillRequest req { &trial, g.marker, g.range, options.params };
+            auto res = method->fill(req);
+            if (!res) {
+                r.status = GapFillStatus::Refused;
+                r.method = options.method;
+                r.message = res.error().message;
+                ++out.refused;
+            } else {
+                FillOutcome& o = res.value();
+                r.status = GapFillStatus::Filled;
+                r.method = o.chosenMethod.empty() ? options.method : o.chosenMethod;
+                r.message = o.note;
+                ParamValues recorded = options.params;
+                if (r.method != options.method)
+                    recorded.set("chosen-by", options.method);
+                o.patch.records.push_back(recordFor(trial, g.marker, g.range, r.method, recorded, o.note));
+                r.patchIndex = static_cast<int>(out.patches.size());
+                out.patches.push_back(std::move(o.patch));
+                ++out.filled;
+            }
+        }
+        out.gaps.push_back(std::move(r));
+    }
+    if (options.progress)
+        options.progress(1.0);
+    return out;
+}
+
+void applyPatches(Trial& trial, std::vector<TrajectoryPatch>& patches)
+{
+    for (auto& p : patches)
+        p.swapWith(trial);
+}
+
+} // namespace trajfill

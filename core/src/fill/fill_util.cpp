@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "fill/fill_util.h"
+
+#include <cmath>
+
+namespace trajfill::fillutil {
+
+Status checkRequest(const FillRequest& req)
+{
+    if (!req.trial)
+        return makeError(ErrorCode::InvalidArgument, "no trial given");
+    if (req.marker >= req.trial->markers.size())
+        return makeError(ErrorCode::InvalidArgument, "marker index " + std::to_string(req.marker) + " is out of range");
+    const auto n = static_cast<std::int64_t>(req.trial->markers[req.marker].traj.frameCount());
+    if (req.gap.empty() || req.gap.begin < 0 || req.gap.end > n)
+        return makeError(ErrorCode::InvalidArgument,
+                         "the frames to fill are not inside the trial (" + std::to_string(n) + " frames)");
+    return Ok {};
+}
+
+std::vector<std::int64_t> validBefore(const Trajectory& t, std::int64_t edge, int count, int stride,
+                                      std::int64_t maxReach)
+{
+    std::vector<std::int64_t> out;
+    std::int64_t limit = edge; // next node must be < limit
+    for (int k = 0; k < count; ++k) {
+        std::int64_t f = std::min(edge - 1 - static_cast<std::int64_t>(k) * stride, limit - 1);
+        while (f >= 0 && !t.isValid(f))
+            --f;
+        if (f < 0 || (maxReach > 0 && edge - f > maxReach))
+            break;
+        out.push_back(f);
+        limit = f;
+    }
+    return out;
+}
+
+std::vector<std::int64_t> validAfter(const Trajectory& t, std::int64_t edge, int count, int stride,
+                                     std::int64_t maxReach)
+{
+    std::vector<std::int64_t> out;
+    const auto n = static_cast<std::int64_t>(t.frameCount());
+    std::int64_t limit = edge - 1; // next node must be > limit
+    for (int k = 0; k < count; ++k) {
+        std::int64_t f = std::max(edge + static_cast<std::int64_t>(k) * stride, limit + 1);
+        while (f < n && !t.isValid(f))
+            ++f;
+        if (f >= n || (maxReach > 0 && f - edge + 1 > maxReach))
+            break;
+        out.push_back(f);
+        limit = f;
+    }
+    return out;
+}
+
+Error notEnoughContext(int need, std::size_t have, const char* side)
+{
+    return makeError(ErrorCode::NotEnoughContext,
+                     "needs " + std::to_string(need) + " valid frame" + (need == 1 ? "" : "s") + " " + side
+                         + " the gap; there " + (have == 1 ? "is " : "are ") + std::to_string(have));
+}
+
+std::string framesText(const Trial& trial, std::int64_t begin, std::int64_t end)
+{
+    if (end - begin <= 1)
+        return "frame " + std::to_string(trial.toFileFrame(begin));
+    return "frames " + std::to_string(trial.toFileFrame(begin)) + "-" + std::to_string(trial.toFileFrame(end - 1));
+}
+
+std::string firstMissingRun(const Trial& trial, const Trajectory& t, std::int64_t begin, std::int64_t end)
+{
+    for (std::int64_t f = begin; f < end; ++f) {
+        if (t.isValid(f))
+            continue;
+        std::int64_t e = f;
+        while (e < end && !t.isValid(e))
+            ++e;
+        return framesText(trial, f, e);
+    }
+    return {};
+}
+
+bool validThroughout(const Trajectory& t, std::int64_t begin, std::int64_t end)
+{
+    if (begin < 0 || end > static_cast<std::int64_t>(t.frameCount()))
+        return false;
+    for (std::int64_t f = begin; f < end; ++f)
+        if (!t.isValid(f))
+            return false;
+    return true;
+}
+
+FillOutcome makeOutcome(const FillRequest& req, std::vector<double> x, std::vector<double> y,
+                        std::vector<double> z, std::vector<std::int64_t> context, std::string method)
+{
+    FillOutcome out;
+    out.patch = TrajectoryPatch::filled(req.marker, req.gap, std::move(x), std::move(y), std::move(z));
+    out.contextFrames = std::move(context);
+    out.chosenMethod = std::move(method);
+    return out;
+}
+
+Result<std::size_t> markerByLabel(const Trial& trial, const std::string& label)
+{
+    const int m = trial.findMarker(label);
+    if (m < 0)
+        return makeError(ErrorCode::InvalidArgument, "there is no marker named '" + label + "'");
+    return static_cast<std::size_t>(m);
+}
+
+DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std::vector<std::int64_t>& frames)
+{
+    DistanceStats s;
+    double sum = 0.0, sum2 = 0.0;
+    for (const std::int64_t f : frames) {
+        if (!a.isValid(f) || !b.isValid(f))
+            continue;
+        const auto i = static_cast<std::size_t>(f);
+        const double d = std::hypot(a.x[i] - b.x[i], a.y[i] - b.y[i], a.z[i] - b.z[i]);
+        sum += d;
+        sum2 += d * d;
+        ++s.count;
+    }
+    if (s.count) {
+        const double n = static_cast<double>(s.count);
+        s.mean = sum / n;
+        s.sd = std::sqrt(std::max(0.0, sum2 / n - s.mean * s.mean));
+    }
+    return s;
+}
+
+std::vector<std::int64_t> contextWindow(const Trajectory& target, FrameRange gap, std::int64_t reach)
+{
+    std::vector<std::int64_t> out;
+    const auto n = static_cast<std::int64_t>(target.frameCount());
+    for (std::int64_t f = std::max<std::int64_t>(0, gap.begin - reach); f < gap.begin; ++f)
+        if (target.isValid(f))
+            out.push_back(f);
+    for (std::int64_t f = gap.end; f < std::min(n, gap.end + reach); ++f)
+        if (target.isValid(f))
+            out.push_back(f);
+    return out;
+}
+
+bool allFinite(const std::vector<double>& v)
+{
+    for (const double d : v)
+        if (!std::isfinite(d))
+            return false;
+    return true;
+}
+
+} // namespace trajfill::fillutil

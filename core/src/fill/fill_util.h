@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Helpers shared by the built-in fill methods (private to core): node/context selection,
+// user-facing refusal messages, and the outcome builder.
+#pragma once
+
+#include <trajfill/fill/fill_method.h>
+#include <trajfill/util/result.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace trajfill::fillutil {
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 at(const Trajectory& t, std::int64_t f)
+{
+    const auto i = static_cast<std::size_t>(f);
+    return { t.x[i], t.y[i], t.z[i] };
+}
+
+/// The gap must be inside the trial and every frame of it missing or not; checks the
+/// request is well formed (marker index, range inside the trial, non-empty).
+Status checkRequest(const FillRequest& req);
+
+/// Up to `count` valid frames of `t` before frame `edge` (exclusive), nearest first.
+/// Node k is taken at edge - 1 - k*stride, or, if that frame is missing (or not beyond the
+/// previous node), the next valid frame further out. Never looks past `maxReach` frames
+/// from the edge (0 = no limit).
+std::vector<std::int64_t> validBefore(const Trajectory& t, std::int64_t edge, int count, int stride = 1,
+                                      std::int64_t maxReach = 0);
+/// The same after frame `edge` (inclusive start), nearest first.
+std::vector<std::int64_t> validAfter(const Trajectory& t, std::int64_t edge, int count, int stride = 1,
+                                     std::int64_t maxReach = 0);
+
+/// "needs 3 valid frames before the gap; there is 1" (side = "before"/"after").
+Error notEnoughContext(int need, std::size_t have, const char* side);
+
+/// "frames 40-44" / "frame 40" in the file's numbering.
+std::string framesText(const Trial& trial, std::int64_t begin, std::int64_t end);
+
+/// The first run of frames in [begin, end) where `t` is missing, as "frames a-b", or "".
+std::string firstMissingRun(const Trial& trial, const Trajectory& t, std::int64_t begin, std::int64_t end);
+
+/// True when every frame in [begin, end) is valid.
+bool validThroughout(const Trajectory& t, std::int64_t begin, std::int64_t end);
+
+/// Build the outcome from per-frame samples covering exactly req.gap.
+FillOutcome makeOutcome(const FillRequest& req, std::vector<double> x, std::vector<double> y,
+                        std::vector<double> z, std::vector<std::int64_t> context, std::string method);
+
+/// Resolve a marker label given by a user, or an error naming it.
+Result<std::size_t> markerByLabel(const Trial& trial, const std::string& label);
+
+/// Mean and standard deviation of the target-donor distance over the frames in `frames`
+/// where both are valid; count = frames used.
+struct DistanceStats
+{
+    double mean = 0.0;
+    double sd = 0.0;
+    std::size_t count = 0;
+};
+DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std::vector<std::int64_t>& frames);
+
+/// Frames around a gap used to judge donors: up to `reach` frames each side of [gap),
+/// where the target is valid.
+std::vector<std::int64_t> contextWindow(const Trajectory& target, FrameRange gap, std::int64_t reach);
+
+/// Checks that every sample is finite; a method that produced non-finite values refuses.
+bool allFinite(const std::vector<double>& v);
+
+} // namespace trajfill::fillutil

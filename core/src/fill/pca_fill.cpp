@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Multi-marker PCA reconstruction after Gloersen & Federolf 2016 (PredictMissingMarkers,
+// one gapped marker at a time, "R2"), with its defaults (weight scale 200 mm, target weight 0.02,
+// distal threshold 0.5, 99 % cumulative singular values).
+//  1. Markers: the target plus every physical marker seen throughout the gap; markers that have
+//     gaps elsewhere and are distal (mean distance > threshold x mean distance of all) are left out.
+//  2. Per frame, the mean position of those markers is subtracted (a frame moving with the body).
+//  3. Training frames = frames where all of them are valid. N = training data, N0 = N with the
+//     target's columns zeroed; columns z-scored with N's mean/std and weighted exp(-d^2/(2 s^2))
+//     (d = mean distance to the target; the target itself gets the small target weight).
+//  4. Principal axes of N and N0 (eigenvectors of the covariance); k = the smallest count reaching
+//     the cumulative singular-value fraction in either; T = V_N0' V_N.
+//  5. Gap frames: X0 (target zeroed) -> X0 V_N0 T V_N', weights and z-scores undone, mean added back.
+#include "fill/fill_util.h"
+#include "fill/methods.h"
+
+#include <trajfill/fill/donors.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace trajfill {
+namespace {
+
+using namespace fillutil;
+
+double unitScale(const std::string& units)
+{
+    if (units == "m")
+        return 0.001;
+    if (units == "cm")
+        return 0.1;
+    return 1.0;
+}
+
+/// Eigen-decomposition of the (weighted, z-scored) covariance; returns axes sorted by
+/// decreasing singular value and the number needed to reach `fraction` of the singular-value sum.
+Eigen::MatrixXd principalAxes(const Eigen::MatrixXd& m, double fraction, int& needed)
+{
+    const double scale = m.rows() > 1 ? 1.0 / static_cast<double>(m.rows() - 1) : 1.0;
+    const Eigen::MatrixXd cov = scale * (m.transpose() * m);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
+    const Eigen::Index n = cov.cols();
+    Eigen::MatrixXd v(n, n);
+    Eigen::VectorXd sv(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        v.col(i) = es.eigenvectors().col(n - 1 - i);
+        sv(i) = std::sqrt(std::max(0.0, es.eigenvalues()(n - 1 - i)));
+    }
+    const double total = sv.sum();
+    double acc = 0.0;
+    needed = static_cast<int>(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        acc += sv(i);
+        if (total <= 0.0 || acc >= fraction * total) {
+            needed = static_cast<int>(i + 1);
+            break;
+        }
+    }
+    return v;
+}
+
+class PcaFill final : public FillMethod
+{
+public:
+    std::string id() const override { return "pca"; }
+    std::string displayName() const override { return "PCA (Gloersen & Federolf 2016)"; }
+    std::string description() const override
+    {
+        return "Reconstructs the marker from the other markers' movement patterns (weighted principal "
+               "component analysis of the frames where all are seen).";
+    }
+    std::vector<ParamSpec> parameters() const override
+    {
+        return { { "weight-scale", "Weight scale (mm)", ParamSpec::Kind::Double, "200", 1, 10000, {},
+                   "Markers this far from the target get weight exp(-1/2)." },
+                 { "target-weight", "Target weight", ParamSpec::Kind::Double, "0.02", 0.0001, 1, {},
+                   "Weight of the gapped marker's own columns." },
+                 { "distal-threshold", "Distal threshold", ParamSpec::Kind::Double, "0.5", 0, 10, {},
+                   "Gapped markers farther than this times the mean distance are left out." },
+                 { "min-cum-sv", "Cumulative singular values", ParamSpec::Kind::Double, "0.99", 0.5, 1, {},
+                   "Fraction of the singular-value sum the kept components reach." } };
+    }
+    FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 0, 0, 3 }; }
+
+    Result<FillOutcome> fill(const FillRequest& req) const override
+    {
+        if (auto st = checkRequest(req); !st)
+            return st.error();
+        const Trial& trial = *req.trial;
+        const double scaleMm = unitScale(trial.units);
+        const double sigma = req.params.number("weight-scale", 200.0) * scaleMm;
+        const double targetWeight = req.params.number("target-weight", 0.02);
+        const double distal = req.params.number("distal-threshold", 0.5);
+        const double minCum = req.params.number("min-cum-sv", 0.99);
+        if (!(sigma > 0) || !(targetWeight > 0) || !(distal >= 0) || !(minCum > 0 && minCum <= 1))
+            return makeError(ErrorCode::InvalidArgument, "weight-scale and target-weight must be > 0, "
+                                                         "min-cum-sv in (0, 1]");
+        const Trajectory& target = trial.markers[req.marker].traj;
+        const auto frames = static_cast<std::int64_t>(target.frameCount());
+
+        // Candidate donors: physical markers seen throughout the gap.
+        std::vector<std::size_t> donors;
+        for (const std::size_t m : physicalMarkers(trial))
+            if (m != req.marker && validThroughout(trial.markers[m].traj, req.gap.begin, req.gap.end))
+                donors.push_back(m);
+        // Mean distances to the target where both are seen.
+        std::vector<std::int64_t> targetFrames;
+        for (std::int64_t f = 0; f < frames; ++f)
+            if (target.isValid(f) && !req.gap.contains(f))
+                targetFrames.push_back(f);
+        std::vector<double> dist(donors.size());
+        double meanDist = 0.0;
+        for (std::size_t k = 0; k < donors.size(); ++k) {
+            dist[k] = distanceStats(target, trial.markers[donors[k]].traj, targetFrames).mean;
+            meanDist += dist[k];
+        }
+        if (!donors.empty())
+            meanDist /= static_cast<double>(donors.size());
+        {
+            std::vector<std::size_t> kept;
+            std::vector<double> keptDist;
+            for (std::size_t k = 0; k < donors.size(); ++k) {
+                const Trajectory& d = trial.markers[donors[k]].traj;
+                const bool gapped = d.validCount() != d.frameCount();
+                if (gapped && dist[k] > distal * meanDist)
+                    continue;
+                kept.push_back(donors[k]);
+                keptDist.push_back(dist[k]);
+            }
+            donors = std::move(kept);
+            dist = std::move(keptDist);
+        }
+        if (donors.size() < 3)
+            return makeError(ErrorCode::NotEnoughDonors, "needs 3 other markers seen throughout "
+                                                             + framesText(trial, req.gap.begin, req.gap.end)
+                                                             + "; found " + std::to_string(donors.size()));
+
+        // Training frames: target and every donor valid.
+        std::vector<std::int64_t> train;
+        for (const std::int64_t f : targetFrames) {
+            bool all = true;
+            for (const std::size_t m : donors)
+                if (!trial.markers[m].traj.isValid(f)) {
+                    all = false;
+                    break;
+                }
+            if (all)
+                train.push_back(f);
+        }
+        const std::size_t cols = 3 * (donors.size() + 1);
+        const std::size_t minTrain = std::max<std::size_t>(10, donors.size() + 1);
+        if (train.size() < minTrain)
+            return makeError(ErrorCode::NotEnoughContext,
+                             "needs " + std::to_string(minTrain) + " frames where the marker and its "
+                                 + std::to_string(donors.size()) + " donors are all seen; there are "
+                                 + std::to_string(train.size()));
+
+        // Rows: training frames, then gap frames. Column block 0 is the target.
+        const auto nTrain = static_cast<Eigen::Index>(train.size());
+        const auto nGap = static_cast<Eigen::Index>(req.gap.size());
+        Eigen::MatrixXd x(nTrain + nGap, static_cast<Eigen::Index>(cols));
+        Eigen::MatrixXd mean(nTrain + nGap, 3);
+        auto frameOf = [&](Eigen::Index r) { return r < nTrain ? train[static_cast<std::size_t>(r)] : req.gap.begin + (r - nTrain); };
+        for (Eigen::Index r = 0; r < x.rows(); ++r) {
+            const std::int64_t f = frameOf(r);
+            Eigen::Vector3d c = Eigen::Vector3d::Zero();
+            for (std::size_t k = 0; k < donors.size(); ++k) {
+                const Vec3 p = at(trial.markers[donors[k]].traj, f);
+                for (int d = 0; d < 3; ++d)
+                    x(r, static_cast<Eigen::Index>(3 * (k + 1) + static_cast<std::size_t>(d))) = p[static_cast<std::size_t>(d)];
+                c += Eigen::Vector3d(p[0], p[1], p[2]);
+            }
+            c /= static_cast<double>(donors.size());
+            mean.row(r) = c.transpose();
+            if (r < nTrain) {
+                const Vec3 p = at(target, f);
+                for (int d = 0; d < 3; ++d)
+                    x(r, d) = p[static_cast<std::size_t>(d)];
+            } else {
+                x.row(r).head<3>().setZero();
+            }
+            for (std::size_t k = 0; k <= donors.size(); ++k)
+                if (k > 0 || r < nTrain)
+                    x.row(r).segment<3>(static_cast<Eigen::Index>(3 * k)) -= c.transpose();
+        }
+        Eigen::MatrixXd n = x.topRows(nTrain);
+        const Eigen::RowVectorXd mu = n.colwise().mean();
+        Eigen::RowVectorXd sd = ((n.rowwise() - mu).array().square().colwise().sum()
+                                 / std::max<double>(1.0, static_cast<double>(nTrain - 1)))
+                                    .sqrt();
+        for (Eigen::Index c = 0; c < sd.size(); ++c)
+            if (!(sd(c) > 1e-12))
+                sd(c) = 1.0;
+        Eigen::RowVectorXd w(static_cast<Eigen::Index>(cols));
+        w.head<3>().setConstant(targetWeight);
+        for (std::size_t k = 0; k < donors.size(); ++k)
+            w.segment<3>(static_cast<Eigen::Index>(3 * (k + 1)))
+                .setConstant(std::exp(-dist[k] * dist[k] / (2.0 * sigma * sigma)));
+        auto normalise = [&](Eigen::MatrixXd m) {
+            m = ((m.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
+            return m;
+        };
+        Eigen::MatrixXd n0raw = n;
+        n0raw.leftCols<3>().setZero();
+        const Eigen::MatrixXd nn = normalise(n);
+        const Eigen::MatrixXd nn0 = normalise(n0raw);
+        int kN = 0, kN0 = 0;
+        const Eigen::MatrixXd vN = principalAxes(nn, minCum, kN);
+        const Eigen::MatrixXd vN0 = principalAxes(nn0, minCum, kN0);
+        const Eigen::Index k = std::max(kN, kN0);
+        const Eigen::MatrixXd vNk = vN.leftCols(k), vN0k = vN0.leftCols(k);
+        const Eigen::MatrixXd t = vN0k.transpose() * vNk;
+        const Eigen::MatrixXd x0 = normalise(x.bottomRows(nGap));
+        const Eigen::MatrixXd rec = x0 * vN0k * t * vNk.transpose();
+
+        const auto len = static_cast<std::size_t>(nGap);
+        std::vector<double> out[3];
+        for (int d = 0; d < 3; ++d) {
+            out[d].resize(len);
+            for (Eigen::Index r = 0; r < nGap; ++r)
+                out[d][static_cast<std::size_t>(r)] = rec(r, d) / w(d) * sd(d) + mu(d) + mean(nTrain + r, d);
+        }
+        if (!allFinite(out[0]) || !allFinite(out[1]) || !allFinite(out[2]))
+            return makeError(ErrorCode::Refused, "the reconstruction is not finite");
+        std::vector<std::int64_t> context;
+        if (req.gap.begin > 0 && target.isValid(req.gap.begin - 1))
+            context.push_back(req.gap.begin - 1);
+        if (req.gap.end < frames && target.isValid(req.gap.end))
+            context.push_back(req.gap.end);
+        FillOutcome o = makeOutcome(req, std::move(out[0]), std::move(out[1]), std::move(out[2]), context, id());
+        o.donors = donors;
+        o.note = std::to_string(donors.size()) + " markers, " + std::to_string(k) + " components, "
+            + std::to_string(train.size()) + " training frames";
+        return o;
+    }
+};
+
+} // namespace
+
+std::unique_ptr<FillMethod> makePcaFill()
+{
+    return std::make_unique<PcaFill>();
+}
+
+} // namespace trajfill

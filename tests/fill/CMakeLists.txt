@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(fill_test
+  fill_contract_test.cpp
+  fill_exactness_test.cpp
+  fill_inter_marker_test.cpp
+  batch_fill_test.cpp
+  evaluation_test.cpp
+  fill_real_data_test.cpp)
+target_link_libraries(fill_test PRIVATE trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
+gtest_discover_tests(fill_test DISCOVERY_TIMEOUT 30)

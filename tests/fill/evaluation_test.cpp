@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "trial_builders.h"
+
+#include <trajfill/eval/evaluation.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+using namespace trajfill;
+
+namespace {
+
+EvalConfig basicConfig()
+{
+    EvalConfig c;
+    c.gapLengths = { 5, 10 };
+    c.gapsPerLength = 20;
+    c.seed = 7;
+    c.methods = { { "linear", {}, "" }, { "lagrange5", {}, "" }, { "cubic-spline", {}, "" } };
+    return c;
+}
+
+} // namespace
+
+TEST(Evaluation, UniformBelowIsInRangeAndCoversIt)
+{
+    std::mt19937_64 rng(42);
+    std::set<std::uint64_t> seen;
+    for (int i = 0; i < 2000; ++i) {
+        const auto v = uniformBelow(rng, 7);
+        ASSERT_LT(v, 7u);
+        seen.insert(v);
+    }
+    EXPECT_EQ(seen.size(), 7u);
+    // mt19937_64's output is fixed by the C++ standard (10000th value of the default seed), so the
+    // mapping gives the same numbers everywhere.
+    std::mt19937_64 std64;
+    std64.discard(9999);
+    EXPECT_EQ(std64(), 9981545732273789042ULL);
+}
+
+TEST(Evaluation, QuantileInterpolatesLinearly)
+{
+    EXPECT_DOUBLE_EQ(quantile({ 4, 1, 3, 2 }, 0.5), 2.5);
+    EXPECT_DOUBLE_EQ(quantile({ 1, 2, 3, 4, 5 }, 0.95), 4.8);
+    EXPECT_DOUBLE_EQ(quantile({ 9 }, 0.3), 9.0);
+    EXPECT_DOUBLE_EQ(quantile({}, 0.5), 0.0);
+}
+
+TEST(Evaluation, SameSeedSameNumbersOtherSeedOtherGaps)
+{
+    const Trial t = test::makeHelix(400, 2);
+    auto a = evaluateFillMethods(t, basicConfig());
+    auto b = evaluateFillMethods(t, basicConfig());
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(a->stats.size(), 2u * 2u * 3u);
+    ASSERT_EQ(a->stats.size(), b->stats.size());
+    for (std::size_t i = 0; i < a->stats.size(); ++i) {
+        EXPECT_EQ(a->stats[i].meanMm, b->stats[i].meanMm);
+        EXPECT_EQ(a->stats[i].p95Mm, b->stats[i].p95Mm);
+    }
+    ASSERT_EQ(a->gaps.size(), b->gaps.size());
+    for (std::size_t i = 0; i < a->gaps.size(); ++i)
+        EXPECT_EQ(a->gaps[i].range, b->gaps[i].range);
+    auto cfg = basicConfig();
+    cfg.seed = 8;
+    auto c = evaluateFillMethods(t, cfg);
+    ASSERT_TRUE(c);
+    int differ = 0;
+    for (std::size_t i = 0; i < a->gaps.size(); ++i)
+        differ += a->gaps[i].range != c->gaps[i].range;
+    EXPECT_GT(differ, 10);
+}
+
+TEST(Evaluation, GapsNeverOverlapRealHolesAndLeaveContext)
+{
+    Trial t = test::makeHelix(300, 1);
+    test::punch(t, 0, 40, 45);
+    test::punch(t, 0, 180, 182);
+    test::punch(t, 0, 230, 260);
+    for (std::int64_t len : { 5, 20, 50 }) {
+        const int ctx = static_cast<int>(len / 2 + 5);
+        const auto gaps = choosePunchedGaps(t, 0, len, 200, ctx, 3);
+        ASSERT_FALSE(gaps.empty()) << len;
+        for (const auto& g : gaps) {
+            ASSERT_EQ(g.size(), len);
+            for (std::int64_t f = g.begin - ctx; f < g.end + ctx; ++f) {
+                ASSERT_GE(f, 0);
+                ASSERT_LT(f, 300);
+                ASSERT_TRUE(t.markers[0].traj.isValid(f)) << "gap " << g.begin << "+" << len << " touches hole at " << f;
+            }
+        }
+    }
+    // Nothing fits: no gaps, and the evaluation says so.
+    EXPECT_TRUE(choosePunchedGaps(t, 0, 120, 10, 65, 3).empty());
+    EvalConfig c = basicConfig();
+    c.gapLengths = { 120 };
+    auto r = evaluateFillMethods(t, c);
+    ASSERT_TRUE(r);
+    ASSERT_FALSE(r->warnings.empty());
+    EXPECT_EQ(r->stats[0].gaps, 0);
+}
+
+TEST(Evaluation, IdenticalGapSetsForEveryMethodAndTruthKept)
+{
+    const Trial t = test::makeHelix(300, 1);
+    auto r = evaluateFillMethods(t, basicConfig());
+    ASSERT_TRUE(r);
+    for (const auto& g : r->gaps) {
+        ASSERT_EQ(g.methods.size(), 3u);
+        ASSERT_EQ(g.truthX.size(), static_cast<std::size_t>(g.range.size()));
+        for (std::size_t i = 0; i < g.truthX.size(); ++i)
+            EXPECT_EQ(g.truthX[i], t.markers[0].traj.x[static_cast<std::size_t>(g.range.begin) + i]);
+        for (const auto& m : g.methods) {
+            ASSERT_TRUE(m.filled) << m.refusal;
+            ASSERT_EQ(m.x.size(), g.truthX.size());
+            // The stored per-gap error is the mean distance between fill and truth.
+            double sum = 0;
+            for (std::size_t i = 0; i < m.x.size(); ++i)
+                sum += std::hypot(m.x[i] - g.truthX[i], m.y[i] - g.truthY[i], m.z[i] - g.truthZ[i]);
+            EXPECT_NEAR(m.meanMm, sum / static_cast<double>(m.x.size()), 1e-12);
+            EXPECT_LE(m.meanMm, m.rmseMm + 1e-12);
+            EXPECT_LE(m.rmseMm, m.maxMm + 1e-12);
+        }
+    }
+    // The trial itself is not modified.
+    EXPECT_EQ(t.markers[0].traj.validCount(), 300u);
+}
+
+TEST(Evaluation, StatsAreConsistentAndOrderMethodsByAccuracyOnACurve)
+{
+    const Trial t = test::makeHelix(500, 1);
+    auto cfg = basicConfig();
+    cfg.gapLengths = { 20 };
+    cfg.gapsPerLength = 30;
+    auto r = evaluateFillMethods(t, cfg);
+    ASSERT_TRUE(r);
+    const EvalStats* lin = r->find(0, 0, 20);
+    const EvalStats* l5 = r->find(0, 1, 20);
+    const EvalStats* cs = r->find(0, 2, 20);
+    ASSERT_TRUE(lin && l5 && cs);
+    for (const EvalStats* s : { lin, l5, cs }) {
+        EXPECT_EQ(s->gaps, 30);
+        EXPECT_EQ(s->failures, 0);
+        EXPECT_LE(s->medianMm, s->p95Mm);
+        EXPECT_LE(s->p95Mm, s->maxMm);
+        EXPECT_LE(s->meanMm, s->rmseMm);
+        EXPECT_DOUBLE_EQ(s->gapMs, 200.0);
+    }
+    // On a helix (constant curvature) a 20-frame chord is far off; polynomials are not.
+    EXPECT_GT(lin->meanMm, 20 * l5->meanMm);
+    EXPECT_GT(lin->meanMm, 20 * cs->meanMm);
+    // The chord error of a circle of radius 100 over an arc of 21 * 0.05 rad peaks at
+    // r (1 - cos(half arc)) = 100 * (1 - cos(0.525)) ~ 13.5 mm at mid-gap.
+    EXPECT_NEAR(lin->maxMm, 100.0 * (1.0 - std::cos(0.525)), 0.5);
+}
+
+TEST(Evaluation, RefusalsCountAsFailures)
+{
+    const Trial t = test::makeHelix(300, 1);
+    auto cfg = basicConfig();
+    cfg.methods = { { "linear", {}, "" }, { "pattern", {}, "" } }; // no donor in a one-marker trial
+    auto r = evaluateFillMethods(t, cfg);
+    ASSERT_TRUE(r);
+    const EvalStats* p = r->find(0, 1, 5);
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(p->failures, p->gaps);
+    EXPECT_TRUE(std::isnan(p->meanMm));
+    EXPECT_FALSE(p->firstRefusal.empty());
+    EXPECT_EQ(r->find(0, 0, 5)->failures, 0);
+}
+
+TEST(Evaluation, ProgressReachesOneAndCancelStops)
+{
+    const Trial t = test::makeHelix(300, 1);
+    double last = 0;
+    int calls = 0;
+    auto r = evaluateFillMethods(t, basicConfig(), [&](double p) {
+        EXPECT_GE(p, last);
+        last = p;
+        ++calls;
+        return true;
+    });
+    ASSERT_TRUE(r);
+    EXPECT_DOUBLE_EQ(last, 1.0);
+    EXPECT_EQ(calls, 40);
+    auto c = evaluateFillMethods(t, basicConfig(), [](double p) { return p < 0.3; });
+    ASSERT_FALSE(c);
+    EXPECT_EQ(c.error().code, ErrorCode::Cancelled);
+}
+
+TEST(Evaluation, RejectsBadConfigurations)
+{
+    const Trial t = test::makeHelix(100, 1);
+    auto cfg = basicConfig();
+    cfg.methods.push_back({ "nope", {}, "" });
+    EXPECT_EQ(evaluateFillMethods(t, cfg).error().code, ErrorCode::InvalidArgument);
+    cfg = basicConfig();
+    cfg.gapLengths = { 0 };
+    EXPECT_FALSE(evaluateFillMethods(t, cfg));
+    cfg = basicConfig();
+    cfg.markers = { 3 };
+    EXPECT_FALSE(evaluateFillMethods(t, cfg));
+    cfg = basicConfig();
+    cfg.methods.clear();
+    EXPECT_FALSE(evaluateFillMethods(t, cfg));
+}
+
+TEST(Evaluation, MethodLabelsNameParameters)
+{
+    ParamValues p;
+    p.set("degree", "3");
+    EvalMethod m { "lagrange", p, "" };
+    EXPECT_EQ(m.displayLabel(), "lagrange(degree=3)");
+    m.label = "L3";
+    EXPECT_EQ(m.displayLabel(), "L3");
+}

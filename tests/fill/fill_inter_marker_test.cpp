@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Inter-marker methods (pattern, rigid body, PCA) and the automatic choice.
+#include "trial_builders.h"
+
+#include <trajfill/fill/donors.h>
+#include <trajfill/fill/fill_method.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace trajfill;
+
+namespace {
+
+Result<FillOutcome> fillWith(const std::string& id, const Trial& t, std::size_t marker, FrameRange gap,
+                             ParamValues params = {})
+{
+    return builtinFillMethods().find(id)->fill({ &t, marker, gap, std::move(params) });
+}
+
+double maxError(const FillOutcome& o, const Trial& truth, std::size_t marker)
+{
+    double e = 0;
+    const auto& t = truth.markers[marker].traj;
+    for (std::size_t i = 0; i < o.patch.x.size(); ++i) {
+        const auto f = static_cast<std::size_t>(o.patch.range.begin) + i;
+        e = std::max(e, std::hypot(o.patch.x[i] - t.x[f], o.patch.y[i] - t.y[f], o.patch.z[i] - t.z[f]));
+    }
+    return e;
+}
+
+/// A rigid body of 5 markers (body-fixed offsets) turning about a tilted axis while travelling on a
+/// curve; marker 0 is the target. Fully rigid, so rigid-body fill must be exact.
+Trial rigidTrial(std::size_t frames = 150)
+{
+    return test::makeTrial(frames, { "T", "D1", "D2", "D3", "D4" }, [](std::size_t m, std::size_t i) {
+        const double t = static_cast<double>(i) * 0.03;
+        const double off[5][3] = { { 40, 10, -20 }, { 0, 0, 0 }, { 100, 0, 0 }, { 0, 80, 0 }, { 20, 30, 90 } };
+        // Rotation: about z by a, then about x by b.
+        const double a = 1.5 * std::sin(t), b = 0.6 * std::cos(0.7 * t);
+        const double* o = off[m];
+        const double x1 = std::cos(a) * o[0] - std::sin(a) * o[1], y1 = std::sin(a) * o[0] + std::cos(a) * o[1], z1 = o[2];
+        const double y2 = std::cos(b) * y1 - std::sin(b) * z1, z2 = std::sin(b) * y1 + std::cos(b) * z1;
+        return std::array<double, 3> { 500.0 * t + x1, 300.0 * std::sin(t) + y2, 800.0 + 100.0 * std::cos(2 * t) + z2 };
+    });
+}
+
+} // namespace
+
+TEST(PatternFill, ExactWhenTheTargetIsTheDonorPlusAConstant)
+{
+    const Trial truth = test::makeTrial(100, { "T", "D", "Far" }, [](std::size_t m, std::size_t i) {
+        const double t = static_cast<double>(i) * 0.07;
+        const double dx = 300 * std::sin(t), dy = 100 * std::cos(1.3 * t), dz = 50 * t * t;
+        if (m == 0)
+            return std::array<double, 3> { dx + 12, dy - 40, dz + 7 };
+        if (m == 1)
+            return std::array<double, 3> { dx, dy, dz };
+        return std::array<double, 3> { 5.0 * std::cos(3 * t) * 100, 2000.0, -100.0 * t };
+    });
+    Trial t = truth;
+    test::punch(t, 0, 40, 70);
+    auto r = fillWith("pattern", t, 0, { 40, 70 });
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_LT(maxError(*r, truth, 0), 1e-9);
+    EXPECT_EQ(r->donors, (std::vector<std::size_t> { 1 })) << "auto must pick the donor at constant distance";
+    EXPECT_NE(r->note.find("donor D"), std::string::npos) << r->note;
+    // Linear alone is far off on this curve: the donor is what makes it exact.
+    auto lin = fillWith("linear", t, 0, { 40, 70 });
+    ASSERT_TRUE(lin);
+    EXPECT_GT(maxError(*lin, truth, 0), 10.0);
+
+    ParamValues p;
+    p.set("donor", "Far");
+    auto far = fillWith("pattern", t, 0, { 40, 70 }, p);
+    ASSERT_TRUE(far);
+    EXPECT_GT(maxError(*far, truth, 0), 10.0) << "the chosen donor must be used";
+}
+
+TEST(PatternFill, RefusesADonorMissingInTheGapAndNamesTheFrames)
+{
+    Trial t = test::makeHelix(100, 2);
+    test::punch(t, 0, 40, 50);
+    test::punch(t, 1, 44, 47);
+    ParamValues p;
+    p.set("donor", "M2");
+    auto r = fillWith("pattern", t, 0, { 40, 50 }, p);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::NotEnoughDonors);
+    // File numbering: first frame 1, so indexes 44..46 are frames 45-47.
+    EXPECT_EQ(r.error().message, "donor M2 is missing in frames 45-47");
+    p.set("donor", "NOPE");
+    auto u = fillWith("pattern", t, 0, { 40, 50 }, p);
+    ASSERT_FALSE(u);
+    EXPECT_EQ(u.error().code, ErrorCode::InvalidArgument);
+    EXPECT_NE(u.error().message.find("NOPE"), std::string::npos);
+}
+
+TEST(RigidBodyFill, ExactUnderRigidMotion)
+{
+    const Trial truth = rigidTrial();
+    Trial t = truth;
+    test::punch(t, 0, 50, 90);
+    auto r = fillWith("rigid-body", t, 0, { 50, 90 });
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_LT(maxError(*r, truth, 0), 1e-8);
+    EXPECT_GE(r->donors.size(), 3u);
+    ParamValues p;
+    p.set("donors", "D1,D2,D3");
+    auto c = fillWith("rigid-body", t, 0, { 50, 90 }, p);
+    ASSERT_TRUE(c) << c.error().message;
+    EXPECT_LT(maxError(*c, truth, 0), 1e-8);
+    EXPECT_EQ(c->donors, (std::vector<std::size_t> { 1, 2, 3 }));
+    // Single-marker methods cannot follow the rotation over 40 frames.
+    auto s = fillWith("cubic-spline", t, 0, { 50, 90 });
+    ASSERT_TRUE(s);
+    EXPECT_GT(maxError(*s, truth, 0), 1.0);
+}
+
+TEST(RigidBodyFill, RefusesTooFewOrCollinearDonors)
+{
+    Trial t = rigidTrial();
+    test::punch(t, 0, 50, 60);
+    ParamValues two;
+    two.set("donors", "D1,D2");
+    auto r = fillWith("rigid-body", t, 0, { 50, 60 }, two);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::NotEnoughDonors);
+    EXPECT_EQ(r.error().message, "needs at least 3 donor markers; 2 given");
+
+    Trial line = test::makeTrial(80, { "T", "A", "B", "C" }, [](std::size_t m, std::size_t i) {
+        const double u = static_cast<double>(i) * 0.05;
+        return std::array<double, 3> { 100.0 * u + 50.0 * static_cast<double>(m), 10.0 * u, m == 0 ? 40.0 : 0.0 };
+    });
+    test::punch(line, 0, 30, 40);
+    ParamValues abc;
+    abc.set("donors", "A,B,C");
+    auto l = fillWith("rigid-body", line, 0, { 30, 40 }, abc);
+    ASSERT_FALSE(l);
+    EXPECT_NE(l.error().message.find("one line"), std::string::npos) << l.error().message;
+}
+
+TEST(PcaFill, ReconstructsLowRankMovement)
+{
+    // 8 markers whose coordinates are fixed mixtures of 2 smooth sources plus per-marker offsets:
+    // rank 2 after removing the mean, the setting PCA reconstruction is built for.
+    const Trial truth = test::makeTrial(300, { "A", "B", "C", "D", "E", "F", "G", "H" }, [](std::size_t m, std::size_t i) {
+        const double t = static_cast<double>(i) * 0.04;
+        const double s1 = std::sin(t), s2 = std::cos(2.3 * t + 0.4);
+        const double k = static_cast<double>(m);
+        return std::array<double, 3> { 100 * k + (20 + 5 * k) * s1 + (3 * k - 8) * s2,
+                                       50 * k - (10 + 2 * k) * s1 + (15 - k) * s2,
+                                       900 + 7 * k + (4 * k) * s1 + 12 * s2 };
+    });
+    Trial t = truth;
+    test::punch(t, 3, 120, 180);
+    auto r = fillWith("pca", t, 3, { 120, 180 });
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_LT(maxError(*r, truth, 3), 0.5) << r->note;
+    auto lin = fillWith("linear", t, 3, { 120, 180 });
+    ASSERT_TRUE(lin);
+    EXPECT_GT(maxError(*lin, truth, 3), 10 * maxError(*r, truth, 3) + 1.0);
+}
+
+TEST(PcaFill, RefusesWithoutDonors)
+{
+    Trial t = test::makeHelix(100, 2);
+    test::punch(t, 0, 40, 60);
+    auto r = fillWith("pca", t, 0, { 40, 60 });
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::NotEnoughDonors);
+}
+
+TEST(AutoFill, PicksAnExactMethodAndReportsIt)
+{
+    const Trial truth = rigidTrial(300);
+    Trial t = truth;
+    test::punch(t, 0, 140, 170);
+    auto r = fillWith("auto", t, 0, { 140, 170 });
+    ASSERT_TRUE(r) << r.error().message;
+    // Rigid motion: rigid-body is exact on every test gap, so nothing beats it.
+    EXPECT_EQ(r->chosenMethod, "rigid-body") << r->note;
+    EXPECT_LT(maxError(*r, truth, 0), 1e-6);
+    EXPECT_EQ(r->note.rfind("auto: rigid-body, ", 0), 0u) << r->note;
+}
+
+TEST(AutoFill, OnASingleMarkerCubicPicksAMethodExactOnCubics)
+{
+    const Trial truth = test::makeTrial(200, { "P" }, [](std::size_t, std::size_t i) {
+        const double u = static_cast<double>(i) / 50.0;
+        return std::array<double, 3> { u * u * u - 2 * u, 3 * u * u, -u * u * u + u };
+    });
+    Trial t = truth;
+    test::punch(t, 0, 90, 100);
+    auto r = fillWith("auto", t, 0, { 90, 100 });
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_LT(maxError(*r, truth, 0), 1e-6) << r->chosenMethod;
+    EXPECT_NE(r->chosenMethod, "linear");
+    EXPECT_NE(r->chosenMethod, "lagrange2");
+}
+
+TEST(AutoFill, RefusesWhenThereIsNowhereToTest)
+{
+    Trial t = test::makeHelix(30, 1);
+    test::punch(t, 0, 5, 25);
+    auto r = fillWith("auto", t, 0, { 5, 25 });
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("test"), std::string::npos) << r.error().message;
+}
+
+TEST(Donors, ModelOutputsAreNotDonors)
+{
+    Trial t = test::makeTrial(3, { "LANK", "LTIO", "LKneeAngles", "*12", "PELO", "LTHI", "CentreOfMass" },
+                              [](std::size_t, std::size_t) { return std::array<double, 3> { 0, 0, 0 }; });
+    EXPECT_EQ(physicalMarkers(t), (std::vector<std::size_t> { 0, 5 }));
+    EXPECT_TRUE(isModelOutput(t, 1));
+    EXPECT_FALSE(isModelOutput(t, 0));
+}
