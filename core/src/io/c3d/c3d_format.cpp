@@ -1,28 +1,35 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Placeholder: the C3D reader/writer lands here.
+// The C3D format as a TrialFormat: sniffing, reading and writing live in c3d_reader.cpp / c3d_writer.cpp.
+#include "io/c3d/c3d_internal.h"
 #include "io/formats_private.h"
 
 namespace trajfill {
 namespace {
+
 class C3dFormat final : public TrialFormat
 {
 public:
     std::string id() const override { return "c3d"; }
     std::string displayName() const override { return "C3D"; }
     std::vector<std::string> extensions() const override { return { "c3d" }; }
-    int sniff(std::span<const std::byte> head) const override
+    bool canWrite() const override { return true; }
+    int sniff(std::span<const std::byte> head) const override { return io::c3d::sniffC3d(head); }
+    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
+                             const ReadOptions& options) const override
     {
-        return head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50 ? 90 : 0;
+        return io::c3d::readC3d(bytes, name, options);
     }
-    Result<ReadOutcome> read(std::span<const std::byte>, const std::string& name, const ReadOptions&) const override
+    Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const override
     {
-        return makeError(ErrorCode::Unsupported, name + ": C3D reading is not available yet");
+        return io::c3d::writeC3d(trial, out, options);
     }
 };
+
 } // namespace
 
 std::unique_ptr<TrialFormat> makeC3dFormat()
 {
     return std::make_unique<C3dFormat>();
 }
+
 } // namespace trajfill
