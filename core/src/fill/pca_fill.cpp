@@ -3,7 +3,8 @@
 // one gapped marker at a time, "R2"), with its defaults (weight scale 200 mm, target weight 0.02,
 // distal threshold 0.5, 99 % cumulative singular values).
 //  1. Markers: the target plus every physical marker seen throughout the gap; markers that have
-//     gaps elsewhere and are distal (mean distance > threshold x mean distance of all) are left out.
+//     gaps elsewhere and are distal (mean distance > threshold x mean distance of all) are left out,
+//     and so are markers whose weight (step 3) would be below 1e-4.
 //  2. Per frame, the mean position of those markers is subtracted (a frame moving with the body).
 //  3. Training frames = frames where all of them are valid. N = training data, N0 = N with the
 //     target's columns zeroed; columns z-scored with N's mean/std and weighted exp(-d^2/(2 s^2))
@@ -35,12 +36,11 @@ double unitScale(const std::string& units)
     return 1.0;
 }
 
-/// Eigen-decomposition of the (weighted, z-scored) covariance; returns axes sorted by
-/// decreasing singular value and the number needed to reach `fraction` of the singular-value sum.
-Eigen::MatrixXd principalAxes(const Eigen::MatrixXd& m, double fraction, int& needed)
+/// Eigen-decomposition of a covariance (of the weighted, z-scored data: its singular values are
+/// the square roots of the eigenvalues); returns axes sorted by decreasing singular value and the
+/// number needed to reach `fraction` of the singular-value sum.
+Eigen::MatrixXd principalAxes(const Eigen::MatrixXd& cov, double fraction, int& needed)
 {
-    const double scale = m.rows() > 1 ? 1.0 / static_cast<double>(m.rows() - 1) : 1.0;
-    const Eigen::MatrixXd cov = scale * (m.transpose() * m);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
     const Eigen::Index n = cov.cols();
     Eigen::MatrixXd v(n, n);
@@ -127,6 +127,10 @@ public:
                 const bool gapped = d.validCount() != d.frameCount();
                 if (gapped && dist[k] > distal * meanDist)
                     continue;
+                // Markers so far away that their weight is below 1e-4 (4.3 weight scales) carry no
+                // information into the weighted PCA; leaving them out keeps the fill fast.
+                if (std::exp(-dist[k] * dist[k] / (2.0 * sigma * sigma)) < 1e-4)
+                    continue;
                 kept.push_back(donors[k]);
                 keptDist.push_back(dist[k]);
             }
@@ -186,9 +190,9 @@ public:
                 if (k > 0 || r < nTrain)
                     x.row(r).segment<3>(static_cast<Eigen::Index>(3 * k)) -= c.transpose();
         }
-        Eigen::MatrixXd n = x.topRows(nTrain);
-        const Eigen::RowVectorXd mu = n.colwise().mean();
-        Eigen::RowVectorXd sd = ((n.rowwise() - mu).array().square().colwise().sum()
+        const auto trainRows = x.topRows(nTrain);
+        const Eigen::RowVectorXd mu = trainRows.colwise().mean();
+        Eigen::RowVectorXd sd = ((trainRows.rowwise() - mu).array().square().colwise().sum()
                                  / std::max<double>(1.0, static_cast<double>(nTrain - 1)))
                                     .sqrt();
         for (Eigen::Index c = 0; c < sd.size(); ++c)
@@ -199,21 +203,29 @@ public:
         for (std::size_t k = 0; k < donors.size(); ++k)
             w.segment<3>(static_cast<Eigen::Index>(3 * (k + 1)))
                 .setConstant(std::exp(-dist[k] * dist[k] / (2.0 * sigma * sigma)));
-        auto normalise = [&](Eigen::MatrixXd m) {
-            m = ((m.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
-            return m;
-        };
-        Eigen::MatrixXd n0raw = n;
-        n0raw.leftCols<3>().setZero();
-        const Eigen::MatrixXd nn = normalise(n);
-        const Eigen::MatrixXd nn0 = normalise(n0raw);
+        // N, z-scored and weighted; its covariance. N0 differs only in the target's columns, which
+        // hold the constant c = (0 - mu) / sd * w, so its covariance follows from N's without a
+        // second product: target-target c c' n/(n-1), target-other c_j * (column sum) / (n-1).
+        const Eigen::MatrixXd nn = ((trainRows.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
+        const double inv = 1.0 / std::max<double>(1.0, static_cast<double>(nTrain - 1));
+        const Eigen::MatrixXd cov = inv * (nn.transpose() * nn);
+        Eigen::MatrixXd cov0 = cov;
+        const Eigen::Vector3d c0 = (-mu.head<3>().array() / sd.head<3>().array() * w.head<3>().array()).matrix().transpose();
+        const Eigen::RowVectorXd colSum = nn.colwise().sum();
+        for (int j = 0; j < 3; ++j) {
+            for (Eigen::Index k = 0; k < cov0.cols(); ++k) {
+                const double v = k < 3 ? c0(j) * c0(k) * static_cast<double>(nTrain) * inv : c0(j) * colSum(k) * inv;
+                cov0(j, k) = v;
+                cov0(k, j) = v;
+            }
+        }
         int kN = 0, kN0 = 0;
-        const Eigen::MatrixXd vN = principalAxes(nn, minCum, kN);
-        const Eigen::MatrixXd vN0 = principalAxes(nn0, minCum, kN0);
+        const Eigen::MatrixXd vN = principalAxes(cov, minCum, kN);
+        const Eigen::MatrixXd vN0 = principalAxes(cov0, minCum, kN0);
         const Eigen::Index k = std::max(kN, kN0);
         const Eigen::MatrixXd vNk = vN.leftCols(k), vN0k = vN0.leftCols(k);
         const Eigen::MatrixXd t = vN0k.transpose() * vNk;
-        const Eigen::MatrixXd x0 = normalise(x.bottomRows(nGap));
+        Eigen::MatrixXd x0 = ((x.bottomRows(nGap).rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
         const Eigen::MatrixXd rec = x0 * vN0k * t * vNk.transpose();
 
         const auto len = static_cast<std::size_t>(nGap);
