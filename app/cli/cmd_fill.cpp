@@ -319,7 +319,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
                     out << "filled by " << g.method << (g.message.empty() ? "" : " (" + g.message + ")");
                     break;
                 case GapFillStatus::Held: out << "held: " << g.message; break;
-                case GapFillStatus::Refused: out << "not filled: " << g.method << " " << g.message; break;
+                case GapFillStatus::Refused: out << "not filled (" << g.method << "): " << g.message; break;
                 default: out << "not filled: " << g.message; break;
                 }
                 out << "\n";

@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(cli_test cli_test.cpp)
+target_link_libraries(cli_test PRIVATE trajfill_cli_lib trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
+gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)

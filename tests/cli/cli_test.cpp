@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// trajfill-cli in-process: exit statuses (0 ok, 1 usage, 2 unreadable input, 3 failed) and what
+// fill / evaluate / paper print and write, on the bundled Plug-in Gait walk and a real TRC with gaps.
+#include "cli.h"
+
+#include <trajfill/eval/evaluation.h>
+#include <trajfill/gaps/gaps.h>
+#include <trajfill/io/formats.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace trajfill;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun
+{
+    int status = -1;
+    std::string out, err;
+};
+
+CliRun runCli(std::vector<std::string> args)
+{
+    args.insert(args.begin(), "trajfill-cli");
+    std::ostringstream out, err;
+    CliRun r;
+    r.status = cli::run(args, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+const std::string kPig = std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d";
+const std::string kGaitTrc = std::string(TRAJFILL_TEST_DATA_DIR) + "/text/Gait.trc";
+const std::string kTruncatedTrc = std::string(TRAJFILL_TEST_DATA_DIR) + "/text/Truncated.trc";
+
+class CliTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        m_dir = fs::temp_directory_path() / ("trajfill-cli-test-" + std::to_string(::getpid()) + "-" + info->name());
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override
+    {
+        std::error_code ec;
+        fs::remove_all(m_dir, ec);
+    }
+    std::string path(const std::string& name) const { return (m_dir / name).string(); }
+
+    fs::path m_dir;
+};
+
+Trial readOrFail(const std::string& path)
+{
+    auto r = readTrialFile(path);
+    EXPECT_TRUE(r) << (r ? "" : r.error().describe());
+    return r ? std::move(r).value().trial : Trial {};
+}
+
+} // namespace
+
+TEST_F(CliTest, InfoGapsConvertExitStatuses)
+{
+    EXPECT_EQ(runCli({ "info", kPig }).status, 0);
+    const CliRun g = runCli({ "gaps", kGaitTrc });
+    EXPECT_EQ(g.status, 0) << g.err;
+    EXPECT_NE(g.out.find(" gaps\n"), std::string::npos);
+    // Unreadable input: 2, with the file named.
+    const CliRun missing = runCli({ "info", path("nope.c3d") });
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("nope.c3d"), std::string::npos) << missing.err;
+    EXPECT_EQ(runCli({ "gaps", kTruncatedTrc }).status, 2);
+    {
+        std::ofstream(path("garbage.c3d"), std::ios::binary) << std::string(700, '\x50');
+    }
+    EXPECT_EQ(runCli({ "info", path("garbage.c3d") }).status, 2);
+    EXPECT_EQ(runCli({ "convert", kTruncatedTrc, path("out.trc") }).status, 2);
+    // Usage: 1.
+    EXPECT_EQ(runCli({ "info" }).status, 1);
+    EXPECT_EQ(runCli({ "info", kPig, "--bogus" }).status, 1);
+    EXPECT_EQ(runCli({ "gaps", kPig, "--marker", "NOPE" }).status, 1);
+    EXPECT_EQ(runCli({ "frobnicate" }).status, 1);
+    // Convert works and writes a readable file.
+    const CliRun c = runCli({ "convert", kPig, path("pig.trc") });
+    EXPECT_EQ(c.status, 0) << c.err;
+    const Trial back = readOrFail(path("pig.trc"));
+    EXPECT_EQ(back.frameCount(), 320u);
+}
+
+TEST_F(CliTest, FillWritesFilledSamplesAndKeepsTheRest)
+{
+    // Punch two gaps into the complete PiG walk, save, fill from the command line, compare.
+    Trial truth = readOrFail(kPig);
+    ASSERT_EQ(truth.frameCount(), 320u);
+    const int lank = truth.findMarker("LANK"), lwra = truth.findMarker("LWRA");
+    ASSERT_GE(lank, 0);
+    ASSERT_GE(lwra, 0);
+    Trial gapped = truth;
+    for (std::int64_t f = 100; f < 110; ++f)
+        gapped.markers[static_cast<std::size_t>(lank)].traj.clear(f);
+    for (std::int64_t f = 200; f < 260; ++f)
+        gapped.markers[static_cast<std::size_t>(lwra)].traj.clear(f);
+    ASSERT_TRUE(writeTrialFile(gapped, path("gapped.c3d")));
+    const Trial reread = readOrFail(path("gapped.c3d"));
+
+    const CliRun r = runCli({ "fill", path("gapped.c3d"), path("filled.c3d"), "--method", "cubic-spline", "--max-gap", "20",
+                        "--markers", "LANK,LWRA" });
+    ASSERT_EQ(r.status, 0) << r.err;
+    // LANK 100..109 is frames 243-252 in the file's numbering (first frame 143).
+    EXPECT_NE(r.out.find("LANK    frames 243-252 (100 ms)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("filled by cubic-spline"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("gap of 60 frames (600 ms) is longer than the maximum 20 frames (200 ms)"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("2 gaps: 1 filled"), std::string::npos) << r.out;
+
+    const Trial filled = readOrFail(path("filled.c3d"));
+    ASSERT_EQ(filled.markers.size(), reread.markers.size());
+    const auto& ft = filled.markers[static_cast<std::size_t>(lank)].traj;
+    const auto& tt = truth.markers[static_cast<std::size_t>(lank)].traj;
+    for (std::size_t f = 100; f < 110; ++f) {
+        ASSERT_TRUE(ft.isValid(static_cast<std::int64_t>(f)));
+        EXPECT_LT(std::hypot(ft.x[f] - tt.x[f], ft.y[f] - tt.y[f], ft.z[f] - tt.z[f]), 5.0);
+    }
+    // Too long: still missing. Everything else as read.
+    EXPECT_FALSE(filled.markers[static_cast<std::size_t>(lwra)].traj.isValid(230));
+    for (std::size_t m = 0; m < filled.markers.size(); ++m) {
+        const auto& a = filled.markers[m].traj;
+        const auto& b = reread.markers[m].traj;
+        for (std::size_t f = 0; f < a.frameCount(); ++f) {
+            if (static_cast<int>(m) == lank && f >= 100 && f < 110)
+                continue;
+            ASSERT_EQ(a.valid[f], b.valid[f]) << filled.markers[m].label << " " << f;
+            if (a.valid[f]) {
+                ASSERT_EQ(a.x[f], b.x[f]);
+                ASSERT_EQ(a.z[f], b.z[f]);
+            }
+        }
+    }
+    // Provenance survives in the file.
+    ASSERT_EQ(filled.fills.size(), 1u);
+    EXPECT_EQ(filled.fills[0].marker, "LANK");
+    EXPECT_EQ(filled.fills[0].method, "cubic-spline");
+    EXPECT_EQ(filled.fills[0].range, (FrameRange { 100, 110 }));
+}
+
+TEST_F(CliTest, FillOnARealTrcWithGapsReportsEveryGap)
+{
+    const Trial in = readOrFail(kGaitTrc);
+    const auto gaps = findGaps(in);
+    ASSERT_FALSE(gaps.empty());
+    const CliRun r = runCli({ "fill", kGaitTrc, path("gait-filled.trc"), "--method", "lagrange5", "--hold-ends" });
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::size_t lines = 0;
+    std::istringstream s(r.out);
+    for (std::string line; std::getline(s, line);)
+        lines += line.find("frame") != std::string::npos && line.find("gaps:") == std::string::npos;
+    EXPECT_EQ(lines, gaps.size()) << "one line per gap";
+    const Trial out = readOrFail(path("gait-filled.trc"));
+    std::size_t before = 0, after = 0;
+    for (std::size_t m = 0; m < in.markers.size(); ++m) {
+        before += in.markers[m].traj.validCount();
+        after += out.markers[m].traj.validCount();
+    }
+    EXPECT_GT(after, before);
+}
+
+TEST_F(CliTest, FillUsageAndInputErrors)
+{
+    EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d"), "--method", "magic" }).status, 1);
+    const CliRun p = runCli({ "fill", kPig, path("o.c3d"), "--method", "lagrange", "--param", "degree=12" });
+    EXPECT_EQ(p.status, 1);
+    EXPECT_NE(p.err.find("degree"), std::string::npos) << p.err;
+    EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d"), "--method", "linear", "--param", "stride=2" }).status, 1);
+    EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d"), "--method", "lagrange2", "--param", "split=sideways" }).status, 1);
+    EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d"), "--method", "linear", "--markers", "NOPE" }).status, 1);
+    EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d") }).status, 1) << "--method is required";
+    EXPECT_EQ(runCli({ "fill", path("none.c3d"), path("o.c3d"), "--method", "linear" }).status, 2);
+    EXPECT_EQ(runCli({ "fill", kTruncatedTrc, path("o.c3d"), "--method", "linear" }).status, 2);
+    // Writing into a folder that does not exist fails: 3, and nothing is left behind.
+    const CliRun w = runCli({ "fill", kPig, path("no/such/dir/o.c3d"), "--method", "linear" });
+    EXPECT_EQ(w.status, 3) << w.err;
+    EXPECT_FALSE(fs::exists(path("no")));
+}
+
+TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
+{
+    const CliRun r = runCli({ "evaluate", kPig, "--markers", "LBHD,LWRA,LANK", "--gap-lengths", "5,10", "--gaps-per-length",
+                        "20", "--seed", "3", "--methods", "linear,lagrange2,lagrange:degree=3", "--csv", path("e.csv") });
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Gap 5 frames (50 ms): mean 3D error, mm"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Gap 10 frames (100 ms)"), std::string::npos);
+    EXPECT_NE(r.out.find("lagrange(degree=3)"), std::string::npos);
+    EXPECT_NE(r.out.find("seed 3"), std::string::npos);
+    std::ifstream csv(path("e.csv"));
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm");
+    std::vector<std::vector<std::string>> rows;
+    for (std::string line; std::getline(csv, line);) {
+        std::vector<std::string> cells;
+        std::istringstream ls(line);
+        for (std::string c; std::getline(ls, c, ',');)
+            cells.push_back(c);
+        rows.push_back(cells);
+    }
+    ASSERT_EQ(rows.size(), 3u * 3u * 2u);
+    // The CSV holds what the core evaluation computes for the same configuration.
+    const Trial t = readOrFail(kPig);
+    EvalConfig cfg;
+    cfg.markers = { static_cast<std::size_t>(t.findMarker("LBHD")), static_cast<std::size_t>(t.findMarker("LWRA")),
+                    static_cast<std::size_t>(t.findMarker("LANK")) };
+    cfg.gapLengths = { 5, 10 };
+    cfg.gapsPerLength = 20;
+    cfg.seed = 3;
+    cfg.methods = { { "linear", {}, "" } };
+    auto rep = evaluateFillMethods(t, cfg);
+    ASSERT_TRUE(rep);
+    const EvalStats* lank10 = rep->find(cfg.markers[2], 0, 10);
+    ASSERT_NE(lank10, nullptr);
+    bool found = false;
+    for (const auto& row : rows) {
+        ASSERT_EQ(row.size(), 11u);
+        EXPECT_EQ(row[4], "20");
+        if (row[0] == "LANK" && row[1] == "linear" && row[2] == "10") {
+            found = true;
+            EXPECT_EQ(row[3], "100");
+            EXPECT_NEAR(std::stod(row[6]), lank10->meanMm, 1e-5 * lank10->meanMm);
+            EXPECT_LE(std::stod(row[6]), std::stod(row[7]));  // mean <= rmse
+            EXPECT_LE(std::stod(row[8]), std::stod(row[9]));  // median <= p95
+            EXPECT_LE(std::stod(row[9]), std::stod(row[10])); // p95 <= max
+        }
+    }
+    EXPECT_TRUE(found);
+}
+
+TEST_F(CliTest, EvaluateUsageErrors)
+{
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--methods", "nope" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--methods", "lagrange:colour=red" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--gap-lengths", "5,x" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--gap-lengths", "999" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--markers", "NOPE" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--gaps-per-length", "0" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", path("none.c3d") }).status, 2);
+}
+
+TEST_F(CliTest, PaperRunsTheFoundingExperimentOnTheBundledWalk)
+{
+    const CliRun r = runCli({ "paper", "--csv", path("paper.csv") });
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* s : { "LBHD", "LWRA", "LANK", "lagrange2", "lagrange5", "cubic-spline", "rigid-body", "pca",
+                           "Gap 10 frames (100 ms)", "100 Hz", "seed 1", "paper linear 6.45" })
+        EXPECT_NE(r.out.find(s), std::string::npos) << s;
+    EXPECT_TRUE(fs::exists(path("paper.csv")));
+    // A trial without the paper's markers is a usage error; an unreadable one is 2.
+    EXPECT_EQ(runCli({ "paper", kGaitTrc }).status, 1);
+    EXPECT_EQ(runCli({ "paper", path("none.c3d") }).status, 2);
+}
