@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Fill speed: gaps per second per method (10-frame gaps in LANK of the bundled Plug-in Gait walk,
+// 100 Hz, 193 points), and the whole founding-paper experiment (3 markers x 5 lengths x 50 gaps).
+#include <trajfill/eval/evaluation.h>
+#include <trajfill/fill/fill_method.h>
+#include <trajfill/io/formats.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <optional>
+
+using namespace trajfill;
+
+namespace {
+
+const Trial* pigWalk()
+{
+    static const std::optional<Trial> trial = []() -> std::optional<Trial> {
+        auto r = readTrialFile(std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d");
+        if (!r) {
+            std::fprintf(stderr, "fill_bench: %s\n", r.error().describe().c_str());
+            return std::nullopt;
+        }
+        return std::move(r).value().trial;
+    }();
+    return trial ? &*trial : nullptr;
+}
+
+void fillGaps(benchmark::State& state, const std::string& id)
+{
+    const Trial* source = pigWalk();
+    if (!source) {
+        state.SkipWithError("cannot read the bundled walk");
+        return;
+    }
+    Trial t = *source;
+    const int lank = t.findMarker("LANK");
+    const FillMethod* m = builtinFillMethods().find(id);
+    const std::int64_t len = 10;
+    // Punched gaps at 20 positions across the trial; each fill sees one gap.
+    std::int64_t k = 0, filled = 0;
+    auto& traj = t.markers[static_cast<std::size_t>(lank)].traj;
+    for (auto _ : state) {
+        const std::int64_t begin = 40 + (k++ % 20) * 12;
+        for (std::int64_t f = begin; f < begin + len; ++f)
+            traj.valid[static_cast<std::size_t>(f)] = 0;
+        auto r = m->fill({ &t, static_cast<std::size_t>(lank), { begin, begin + len }, {} });
+        filled += r.ok();
+        benchmark::DoNotOptimize(r);
+        for (std::int64_t f = begin; f < begin + len; ++f)
+            traj.valid[static_cast<std::size_t>(f)] = 1;
+    }
+    if (filled != static_cast<std::int64_t>(state.iterations()))
+        state.SkipWithError("the method refused a gap");
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+    state.SetLabel("gaps/s = items_per_second");
+}
+
+void paperExperiment(benchmark::State& state, bool withPca)
+{
+    const Trial* t = pigWalk();
+    if (!t) {
+        state.SkipWithError("cannot read the bundled walk");
+        return;
+    }
+    EvalConfig c;
+    for (const char* l : { "LBHD", "LWRA", "LANK" })
+        c.markers.push_back(static_cast<std::size_t>(t->findMarker(l)));
+    c.gapLengths = { 5, 10, 20, 30, 50 };
+    c.gapsPerLength = 50;
+    c.seed = 1;
+    for (const char* id : { "linear", "lagrange2", "lagrange5", "polynomial", "cubic-spline", "pchip", "makima",
+                            "pattern", "rigid-body" })
+        c.methods.push_back({ id, {}, "" });
+    if (withPca)
+        c.methods.push_back({ "pca", {}, "" });
+    for (auto _ : state) {
+        auto r = evaluateFillMethods(*t, c);
+        if (!r) {
+            state.SkipWithError(r.error().message.c_str());
+            return;
+        }
+        benchmark::DoNotOptimize(r);
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 750 * static_cast<std::int64_t>(c.methods.size()));
+}
+
+void paperOnly(benchmark::State& state)
+{
+    // The paper's own three methods only.
+    const Trial* t = pigWalk();
+    if (!t) {
+        state.SkipWithError("cannot read the bundled walk");
+        return;
+    }
+    EvalConfig c;
+    for (const char* l : { "LBHD", "LWRA", "LANK" })
+        c.markers.push_back(static_cast<std::size_t>(t->findMarker(l)));
+    c.gapLengths = { 5, 10, 20, 30, 50 };
+    c.gapsPerLength = 50;
+    c.methods = { { "linear", {}, "" }, { "lagrange2", {}, "" }, { "lagrange5", {}, "" } };
+    for (auto _ : state) {
+        auto r = evaluateFillMethods(*t, c);
+        benchmark::DoNotOptimize(r);
+    }
+}
+
+} // namespace
+
+BENCHMARK_CAPTURE(fillGaps, linear, std::string("linear"));
+BENCHMARK_CAPTURE(fillGaps, lagrange2, std::string("lagrange2"));
+BENCHMARK_CAPTURE(fillGaps, lagrange5, std::string("lagrange5"));
+BENCHMARK_CAPTURE(fillGaps, polynomial, std::string("polynomial"));
+BENCHMARK_CAPTURE(fillGaps, cubic_spline, std::string("cubic-spline"));
+BENCHMARK_CAPTURE(fillGaps, pchip, std::string("pchip"));
+BENCHMARK_CAPTURE(fillGaps, makima, std::string("makima"));
+BENCHMARK_CAPTURE(fillGaps, pattern, std::string("pattern"));
+BENCHMARK_CAPTURE(fillGaps, rigid_body, std::string("rigid-body"));
+BENCHMARK_CAPTURE(fillGaps, pca, std::string("pca"));
+BENCHMARK_CAPTURE(fillGaps, auto_choice, std::string("auto"));
+BENCHMARK(paperOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(paperExperiment, without_pca, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(paperExperiment, with_pca, true)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
