@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 cmake --preset release
 cmake --build --preset release
-exec ./build/release/app/trajfill "${@:-resources/samples/PiG_Motion-FlatFoot-Hole.c3d}"
+exec ./build/release/app/trajfill "${@:-resources/samples/walkingOptiTrack.c3d}"
