@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iomanip>
 #include <map>
@@ -128,7 +129,9 @@ void printInfo(const ReadOutcome& ro, bool json, Context& ctx)
         out << " at " << fmt(t.analog.rate, 1) << " Hz (" << t.analog.samplesPerFrame << " per frame)";
     out << "\n";
     out << "Events:        " << t.events.size() << "\n";
-    for (const auto& e : t.events)
+    std::vector<Event> events = t.events;
+    std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
+    for (const auto& e : events)
         out << "  " << fmt(e.time, 3) << " s  " << (e.context.empty() ? "" : e.context + " ") << e.label << "\n";
     std::size_t withGaps = 0, never = 0;
     for (const auto& s : summaries) {
