@@ -67,7 +67,21 @@ bool resolveMarkers(const Trial& t, const std::string& list, const std::string& 
                     Context& ctx)
 {
     for (const auto& label : splitList(list)) {
-        const int m = t.findMarker(label);
+        int m = t.findMarker(label);
+        if (m < 0) {
+            // Vicon subject prefixes ("liu:LANK"): accept the bare name when exactly one label ends in it.
+            int found = -1, count = 0;
+            for (std::size_t i = 0; i < t.markers.size(); ++i) {
+                const std::string& l = t.markers[i].label;
+                const auto colon = l.rfind(':');
+                if (colon != std::string::npos && l.compare(colon + 1, std::string::npos, label) == 0) {
+                    found = static_cast<int>(i);
+                    ++count;
+                }
+            }
+            if (count == 1)
+                m = found;
+        }
         if (m < 0)
             return usageError(ctx, file + ": no marker named '" + label + "'");
         out.push_back(static_cast<std::size_t>(m));

@@ -216,4 +216,7 @@ TEST(Donors, ModelOutputsAreNotDonors)
     EXPECT_EQ(physicalMarkers(t), (std::vector<std::size_t> { 0, 5 }));
     EXPECT_TRUE(isModelOutput(t, 1));
     EXPECT_FALSE(isModelOutput(t, 0));
+    // Vicon subject prefixes do not hide a bone point.
+    Trial p = test::makeTrial(3, { "Sub:LANK", "Sub:LTIO" }, [](std::size_t, std::size_t) { return std::array<double, 3> { 0, 0, 0 }; });
+    EXPECT_EQ(physicalMarkers(p), (std::vector<std::size_t> { 0 }));
 }

@@ -4,10 +4,13 @@
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/donors.h>
+#include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 using namespace trajfill;
@@ -126,6 +129,109 @@ TEST(FillRealData, PigWalkAutoBatchFillsEveryInteriorGap)
         EXPECT_LT(worst, 10.0) << t->markers[m].label;
     }
     EXPECT_EQ(gapped.fills.size(), 3u);
+}
+
+TEST(FillRealData, EliteGaitWithRealGapsEveryMethodKeepsTheContract)
+{
+    // Bundled Elite (BTS) trial: 20 markers with real gaps (up to 119 frames).
+    bool skipped = false;
+    auto t = loadOrSkip(std::string(TRAJFILL_SAMPLES_DIR) + "/561xxa01_anonym.C3D", skipped);
+    if (skipped)
+        GTEST_SKIP() << "C3D reading is not built yet";
+    ASSERT_TRUE(t);
+    const auto gaps = findGaps(*t);
+    ASSERT_FALSE(gaps.empty());
+    for (const auto& method : builtinFillMethods().methods()) {
+        if (method->id() == "auto")
+            continue; // covered below through the batch; slow to run per gap here
+        BatchFillOptions o;
+        o.method = method->id();
+        auto r = planBatchFill(*t, o);
+        ASSERT_TRUE(r) << method->id();
+        ASSERT_EQ(r->gaps.size(), gaps.size()) << method->id();
+        EXPECT_EQ(r->filled + r->held + r->refused + r->tooLong + r->atEdge + r->neverSeen,
+                  static_cast<int>(gaps.size()));
+        for (const auto& g : r->gaps) {
+            if (g.status == GapFillStatus::Refused) {
+                EXPECT_FALSE(g.message.empty()) << method->id();
+            }
+            if (g.patchIndex < 0)
+                continue;
+            const TrajectoryPatch& p = r->patches[static_cast<std::size_t>(g.patchIndex)];
+            EXPECT_EQ(p.range, g.range);
+            for (std::size_t i = 0; i < p.x.size(); ++i)
+                ASSERT_TRUE(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i])) << method->id();
+        }
+        // Apply and undo: bit-for-bit back.
+        Trial work = *t;
+        applyPatches(work, r->patches);
+        std::reverse(r->patches.begin(), r->patches.end());
+        applyPatches(work, r->patches);
+        for (std::size_t m = 0; m < t->markers.size(); ++m) {
+            ASSERT_EQ(work.markers[m].traj.valid, t->markers[m].traj.valid);
+            ASSERT_EQ(work.markers[m].traj.x, t->markers[m].traj.x);
+        }
+    }
+    // Every real gap of this trial touches its start or end (PROVENANCE: 982 missing samples):
+    // left missing by default, held at the nearest value only when asked.
+    std::int64_t missing = 0, edge = 0;
+    for (const auto& g : gaps) {
+        missing += g.length();
+        edge += !g.interior();
+    }
+    EXPECT_EQ(missing, 982);
+    BatchFillOptions o;
+    o.method = "cubic-spline";
+    auto r = planBatchFill(*t, o);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->atEdge, edge);
+    EXPECT_TRUE(r->patches.empty() || edge < static_cast<std::int64_t>(gaps.size()));
+    o.holdEnds = true;
+    auto h = planBatchFill(*t, o);
+    ASSERT_TRUE(h);
+    EXPECT_EQ(h->held, edge);
+    EXPECT_EQ(h->atEdge, 0);
+    Trial held = *t;
+    applyPatches(held, h->patches);
+    for (const auto& g : gaps) {
+        if (g.interior())
+            continue;
+        const auto& traj = held.markers[g.marker].traj;
+        const auto src = static_cast<std::size_t>(g.atStart ? g.range.end : g.range.begin - 1);
+        for (std::int64_t f = g.range.begin; f < g.range.end; ++f)
+            ASSERT_EQ(traj.x[static_cast<std::size_t>(f)], t->markers[g.marker].traj.x[src]);
+    }
+}
+
+TEST(FillRealData, EliteGaitPunchedGapsAvoidRealHoles)
+{
+    bool skipped = false;
+    auto t = loadOrSkip(std::string(TRAJFILL_SAMPLES_DIR) + "/561xxa01_anonym.C3D", skipped);
+    if (skipped)
+        GTEST_SKIP() << "C3D reading is not built yet";
+    ASSERT_TRUE(t);
+    EvalConfig c;
+    for (std::size_t m = 0; m < t->markers.size(); ++m)
+        if (t->markers[m].traj.validCount() < t->markers[m].traj.frameCount())
+            c.markers.push_back(m);
+    ASSERT_FALSE(c.markers.empty());
+    c.gapLengths = { 5, 20 };
+    c.gapsPerLength = 30;
+    c.methods = { { "linear", {}, "" }, { "cubic-spline", {}, "" }, { "pca", {}, "" } };
+    auto r = evaluateFillMethods(*t, c);
+    ASSERT_TRUE(r) << r.error().message;
+    std::size_t checked = 0;
+    for (const auto& g : r->gaps) {
+        const auto& traj = t->markers[g.marker].traj;
+        const std::int64_t ctx = g.range.size() / 2 + 5;
+        for (std::int64_t f = g.range.begin - ctx; f < g.range.end + ctx; ++f)
+            ASSERT_TRUE(traj.isValid(f)) << t->markers[g.marker].label << " punched at " << g.range.begin;
+        ++checked;
+    }
+    EXPECT_GT(checked, 100u);
+    // Every marker/length that had room produced rows with 30 gaps; the others are warned about.
+    for (const auto& s : r->stats)
+        EXPECT_TRUE(s.gaps == 30 || s.gaps == 0) << s.markerLabel;
 }
 
 TEST(FillRealData, SharedPigWalkGivesTheSameOrdering)

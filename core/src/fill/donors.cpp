@@ -69,16 +69,24 @@ bool looksLikeModelOutput(const std::string& label)
     return false;
 }
 
+/// The label without a Vicon subject prefix ("Subject:LFEO" -> "LFEO").
+std::string bare(const std::string& label)
+{
+    const auto colon = label.rfind(':');
+    return colon == std::string::npos ? label : label.substr(colon + 1);
+}
+
 } // namespace
 
 bool isModelOutput(const Trial& trial, std::size_t marker)
 {
-    const std::string& label = trial.markers.at(marker).label;
+    const std::string label = bare(trial.markers.at(marker).label);
     if (!label.empty() && label[0] == '*')
         return true;
     if (isPigBonePoint(label) || looksLikeModelOutput(label))
         return true;
-    return c3dModelOutputLabels(trial).count(label) != 0;
+    const auto listed = c3dModelOutputLabels(trial);
+    return listed.count(label) != 0 || listed.count(trial.markers[marker].label) != 0;
 }
 
 std::vector<std::size_t> physicalMarkers(const Trial& trial)
@@ -86,9 +94,9 @@ std::vector<std::size_t> physicalMarkers(const Trial& trial)
     const auto listed = c3dModelOutputLabels(trial);
     std::vector<std::size_t> out;
     for (std::size_t m = 0; m < trial.markers.size(); ++m) {
-        const std::string& label = trial.markers[m].label;
+        const std::string label = bare(trial.markers[m].label);
         if ((!label.empty() && label[0] == '*') || isPigBonePoint(label) || looksLikeModelOutput(label)
-            || listed.count(label))
+            || listed.count(trial.markers[m].label) || listed.count(label))
             continue;
         out.push_back(m);
     }
