@@ -85,6 +85,14 @@ inline const C3dMeta::Item* findItem(const C3dMeta& meta, const std::string& gro
     return nullptr;
 }
 
+inline int findGroupIdForTest(const C3dMeta& meta, const std::string& group)
+{
+    for (const auto& it : meta.items)
+        if (it.isGroup && it.name == group)
+            return it.groupId;
+    return 0;
+}
+
 inline unsigned intelU16(const C3dMeta::Item* it)
 {
     if (!it || it->data.size() < 2)
