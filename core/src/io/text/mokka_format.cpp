@@ -524,7 +524,8 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
         if (arate <= 0 && rows > 0 && samples > 0)
             arate = trial.frameRate * std::round(static_cast<double>(samples) / static_cast<double>(rows));
         an.rate = arate;
-        an.samplesPerFrame = trial.frameRate > 0 && arate > 0 ? static_cast<int>(std::lround(arate / trial.frameRate)) : 0;
+        const double ratio = trial.frameRate > 0 && arate > 0 ? arate / trial.frameRate : 0.0;
+        an.samplesPerFrame = ratio >= 0.5 && ratio < 1e6 ? static_cast<int>(std::lround(ratio)) : 0;
         analogRead = true;
     }
 

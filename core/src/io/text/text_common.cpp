@@ -241,7 +241,7 @@ void appendBytes(std::vector<std::byte>& out, std::string_view s)
 std::size_t sampleBudget(std::size_t fileBytes)
 {
     constexpr std::size_t kFloor = std::size_t { 1 } << 20;
-    constexpr std::size_t kPerByte = 8;
+    constexpr std::size_t kPerByte = 4;
     if (fileBytes > (std::numeric_limits<std::size_t>::max() - kFloor) / kPerByte)
         return std::numeric_limits<std::size_t>::max();
     return kFloor + kPerByte * fileBytes;
