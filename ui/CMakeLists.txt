@@ -6,3 +6,5 @@ target_include_directories(trajfill_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(trajfill_ui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 target_link_libraries(trajfill_ui PUBLIC trajfill_core Qt6::Widgets Qt6::PrintSupport Qt6::Concurrent
   QCustomPlotQt6::QCustomPlotQt6 PRIVATE trajfill_warnings)
+# The editor looks for the bundled sample trial here (and next to the executable).
+target_compile_definitions(trajfill_ui PRIVATE TRAJFILL_SAMPLES_DIR="${TRAJFILL_SAMPLES_DIR}")

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "compare/compare_model.h"
+#include "compare/compare_view.h"
+#include "document.h"
+#include "fill/fill_controller.h"
+#include "main_window.h"
+#include "plot/trace_plot_widget.h"
+#include "ui_test_support.h"
+
+#include "trial_builders.h"
+
+#include <trajfill/eval/evaluation.h>
+#include <trajfill/fill/fill_method.h>
+
+#include <QPushButton>
+#include <QTableView>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace trajfill;
+using namespace trajfill::ui;
+
+class CompareTest : public QObject
+{
+    Q_OBJECT
+private:
+    static Trial walkLike()
+    {
+        // Three markers moving together (so inter-marker methods have donors), one gap.
+        Trial t = test::makeTrial(500, { "LBHD", "RBHD", "LFHD" }, [](std::size_t m, std::size_t i) {
+            const double s = static_cast<double>(i) * 0.02;
+            return std::array<double, 3> { 1000 * s + 30.0 * static_cast<double>(m), 50 * std::sin(3 * s) + 10.0 * static_cast<double>(m),
+                                           1600 + 20 * std::cos(6 * s) };
+        });
+        test::punch(t, 0, 240, 260);
+        return t;
+    }
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+
+    void oneRowAndOneOverlayPerMethod()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.document()->setTrial(walkLike(), QStringLiteral("synthetic"));
+        w.showCompare(true);
+        w.compareView()->setSeed(7);
+        w.compareView()->setTestGapCount(15);
+        w.selectGap(0, { 240, 260 });
+        const auto& methods = builtinFillMethods().methods();
+        CompareModel* model = w.compareView()->model();
+        QCOMPARE(model->rowCount(), static_cast<int>(methods.size()));
+        int filling = 0;
+        for (int r = 0; r < model->rowCount(); ++r)
+            filling += model->row(r).fills ? 1 : 0;
+        QVERIFY(filling >= 1); // linear at least
+        QCOMPARE(static_cast<int>(w.compareView()->overlays().size()), filling);
+        QCOMPARE(w.tracePlot()->overlayGraphCount(), 3 * filling); // x, y and z of each
+
+        // The numbers are the core evaluation's for the same seed and count.
+        EvalConfig cfg;
+        cfg.markers = { 0 };
+        cfg.gapLengths = { 20 };
+        cfg.gapsPerLength = 15;
+        cfg.seed = 7;
+        cfg.keepGapDetails = false;
+        for (const auto& m : methods)
+            cfg.methods.push_back(EvalMethod { m->id(), {}, {} });
+        Result<EvalReport> report = evaluateFillMethods(w.document()->trial(), cfg);
+        QVERIFY2(report.ok(), report.ok() ? "" : report.error().message.c_str());
+        for (int r = 0; r < model->rowCount(); ++r) {
+            const EvalStats* s = report->find(0, static_cast<std::size_t>(r), 20);
+            QVERIFY(s);
+            QCOMPARE(model->row(r).id, QString::fromStdString(methods[static_cast<std::size_t>(r)]->id()));
+            if (s->gaps > s->failures) {
+                QCOMPARE(model->row(r).meanMm, s->meanMm);
+                QCOMPARE(model->row(r).maxMm, s->maxMm);
+            }
+        }
+        // The best row is pre-selected.
+        QCOMPARE(w.compareView()->selectedRow(), model->bestRow());
+
+        // Leaving the mode leaves the document untouched.
+        w.showCompare(false);
+        QCOMPARE(w.document()->undoStack()->count(), 0);
+        QVERIFY(!w.document()->trial().markers[0].traj.isValid(250));
+        QCOMPARE(w.tracePlot()->overlayGraphCount(), 0);
+    }
+
+    void applyingARowEqualsApplyingThatMethod()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.document()->setTrial(walkLike(), QStringLiteral("synthetic"));
+        w.showCompare(true);
+        w.selectGap(0, { 240, 260 });
+        CompareModel* model = w.compareView()->model();
+        for (int r = 0; r < model->rowCount(); ++r) {
+            if (!model->row(r).fills)
+                continue;
+            const QString id = model->row(r).id;
+            const FillMethod* fm = builtinFillMethods().find(id.toStdString());
+            QVERIFY(fm);
+            FillRequest req;
+            req.trial = &w.document()->trial();
+            req.marker = 0;
+            req.gap = { 240, 260 };
+            req.params = w.fillController()->params();
+            Result<FillOutcome> expected = fm->fill(req);
+            QVERIFY(expected.ok());
+
+            w.compareView()->table()->selectRow(r);
+            QPushButton* apply = nullptr;
+            for (auto* b : w.compareView()->findChildren<QPushButton*>())
+                if (b->text().startsWith(QStringLiteral("Apply")))
+                    apply = b;
+            QVERIFY(apply);
+            apply->click();
+            QCOMPARE(w.document()->undoStack()->count(), 1);
+            const Trajectory& tr = w.document()->trial().markers[0].traj;
+            QVERIFY(test::sameBits(std::vector<double>(tr.x.begin() + 240, tr.x.begin() + 260), expected->patch.x));
+            QVERIFY(test::sameBits(std::vector<double>(tr.z.begin() + 240, tr.z.begin() + 260), expected->patch.z));
+            QCOMPARE(QString::fromStdString(w.document()->trial().fills.back().method).isEmpty(), false);
+            w.document()->undoStack()->undo();
+            w.document()->undoStack()->clear();
+            w.selectGap(0, { 240, 260 });
+        }
+    }
+};
+
+QTEST_MAIN(CompareTest)
+#include "compare_test.moc"

@@ -1,0 +1,332 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "document.h"
+#include "fill/fill_controller.h"
+#include "main_window.h"
+#include "models/gap_table_model.h"
+#include "models/marker_list_model.h"
+#include "plot/trace_plot_widget.h"
+#include "ui_test_support.h"
+
+#include "trial_builders.h"
+
+#include <trajfill/gaps/gaps.h>
+#include <trajfill/io/formats.h>
+#include <trajfill/model/compare.h>
+
+#include <QAction>
+#include <QFontMetrics>
+#include <QImage>
+#include <QMessageBox>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace trajfill;
+using namespace trajfill::ui;
+
+namespace {
+
+QString samplePath(const char* name)
+{
+    return QStringLiteral(TRAJFILL_SAMPLES_DIR "/") + QLatin1String(name);
+}
+
+/// Pixels close to a colour in an image region.
+int countColor(const QImage& img, QColor c, int tol = 40)
+{
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const QColor p = img.pixelColor(x, y);
+            if (std::abs(p.red() - c.red()) < tol && std::abs(p.green() - c.green()) < tol && std::abs(p.blue() - c.blue()) < tol)
+                ++n;
+        }
+    return n;
+}
+
+} // namespace
+
+class MainWindowTest : public QObject
+{
+    Q_OBJECT
+private:
+    /// Load a file through the window (off the GUI thread) and wait for it.
+    static bool load(MainWindow& w, const QString& path, QString* message)
+    {
+        QSignalSpy spy(&w, &MainWindow::loadFinished);
+        if (!w.openFile(path))
+            return false;
+        if (!spy.wait(60000))
+            return false;
+        *message = spy.first().at(1).toString();
+        return spy.first().at(0).toBool();
+    }
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+
+    void fontsAvailable()
+    {
+        QVERIFY2(QFontMetrics(QFont()).inFontUcs4('A'), "no usable font: apt-get install fonts-dejavu-core");
+    }
+
+    void welcomeOffersSample()
+    {
+        MainWindow w;
+        QVERIFY(!w.document()->hasTrial());
+        const QString sample = MainWindow::findSampleTrial();
+        QVERIFY2(!sample.isEmpty(), "the bundled sample trial was not found");
+        QVERIFY(QFileInfo::exists(sample));
+        QVERIFY(!w.action(QStringLiteral("actionSave"))->isEnabled());
+    }
+
+    void syntheticSelectPreviewApplyUndo()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Trial t = test::makeHelix(400, 3);
+        test::punch(t, 1, 150, 180);
+        test::punch(t, 2, 20, 30);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic.c3d"));
+        QCOMPARE(w.currentMarker(), 1); // the first marker with a gap is selected
+        QVERIFY(w.selectFirstGap());
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(1));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 150, 180 }));
+        QVERIFY(w.fillController()->preview());
+        QVERIFY(w.previewText().contains(QStringLiteral("Preview")));
+        QCOMPARE(w.tracePlot()->previewPointCount(), 32); // 30 filled + the two frames it joins
+        QVERIFY(w.tracePlot()->contextPointCount() >= 2);
+        const auto [lo, hi] = w.tracePlot()->visibleFrames();
+        QVERIFY(lo <= 150 && hi >= 180); // the selected gap is in view
+        w.action(QStringLiteral("actionZoomGap"))->trigger();
+        const auto [zlo, zhi] = w.tracePlot()->visibleFrames();
+        QVERIFY(zlo <= 150 && zhi >= 180);
+        QVERIFY(zhi - zlo < 100); // zoomed to the gap
+
+        // The grab shows the green measured curve and the red preview.
+        QTest::qWait(50);
+        const QImage img = w.tracePlot()->grab().toImage();
+        QVERIFY2(countColor(img, QColor(220, 0, 0)) > 50, "no red preview pixels");
+        QVERIFY2(countColor(img, QColor(0, 150, 0)) > 50, "no green measured pixels");
+
+        const TrajectoryPatch preview = w.fillController()->preview()->patch;
+        const Trajectory before = w.document()->trial().markers[1].traj;
+        QVERIFY(!w.isWindowModified());
+        w.action(QStringLiteral("actionApply"))->trigger();
+        QVERIFY(w.isWindowModified());
+        QVERIFY(w.windowTitle().contains(QStringLiteral("[*]")));
+        const Trajectory& after = w.document()->trial().markers[1].traj;
+        QVERIFY(test::sameBits(std::vector<double>(after.x.begin() + 150, after.x.begin() + 180), preview.x));
+        // The gap table now shows the stretch as filled.
+        const int row = w.gapModel()->findRow(1, { 150, 180 });
+        QVERIFY(row >= 0);
+        QCOMPARE(w.gapModel()->row(row).state, GapTableModel::State::Filled);
+        w.action(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(test::sameTrajectory(w.document()->trial().markers[1].traj, before));
+        QVERIFY(!w.isWindowModified());
+        w.action(QStringLiteral("actionRedo"))->trigger();
+        QVERIFY(test::sameBits(std::vector<double>(w.document()->trial().markers[1].traj.x.begin() + 150,
+                                                   w.document()->trial().markers[1].traj.x.begin() + 180),
+                               preview.x));
+    }
+
+    void nextAndPreviousGapAcrossMarkers()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        Trial t = test::makeHelix(300, 3);
+        test::punch(t, 0, 50, 60);
+        test::punch(t, 2, 10, 20);
+        test::punch(t, 2, 100, 104);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        w.nextGap(1); // nothing selected yet: the first gap of the trial
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(0));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 50, 60 }));
+        w.selectGap(0, { 50, 60 });
+        w.action(QStringLiteral("actionNextGap"))->trigger();
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(2));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 10, 20 }));
+        QCOMPARE(w.currentMarker(), 2);
+        w.action(QStringLiteral("actionNextGap"))->trigger();
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 100, 104 }));
+        w.action(QStringLiteral("actionNextGap"))->trigger(); // wraps around
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(0));
+        w.action(QStringLiteral("actionPrevGap"))->trigger();
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 100, 104 }));
+    }
+
+    void refusalShownWherePreviewWouldBe()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        Trial t = test::makeHelix(200, 1);
+        test::punch(t, 0, 0, 12);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        w.setMethod(QStringLiteral("linear"));
+        w.selectGap(0, { 0, 12 });
+        QVERIFY(!w.fillController()->preview());
+        QVERIFY(w.previewText().contains(QStringLiteral("Refused")));
+        QVERIFY(!w.tracePlot()->message().isEmpty());
+        QVERIFY(!w.action(QStringLiteral("actionApply"))->isEnabled());
+        QVERIFY(!w.applyPreview());
+    }
+
+    void batchFillSummary()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        Trial t = test::makeHelix(300, 2);
+        test::punch(t, 0, 50, 60);
+        test::punch(t, 0, 100, 160);
+        test::punch(t, 1, 0, 5);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        w.setMaxGap(20);
+        w.fillAll(2);
+        QVERIFY(w.document()->trial().markers[0].traj.isValid(55));
+        QVERIFY(!w.document()->trial().markers[0].traj.isValid(120));
+        QCOMPARE(w.document()->undoStack()->count(), 1);
+        const QString s = w.batchSummary();
+        QVERIFY2(s.contains(QStringLiteral("Filled 1 gap")), qPrintable(s));
+        QVERIFY2(s.contains(QStringLiteral("longer than the maximum")), qPrintable(s));
+    }
+
+    void unsavedChangesAskFirst()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        Trial t = test::makeHelix(100, 1);
+        test::punch(t, 0, 40, 45);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        w.selectFirstGap();
+        QVERIFY(w.applyPreview());
+        int asked = 0;
+        w.setUnsavedAnswer([&] {
+            ++asked;
+            return int(QMessageBox::Cancel);
+        });
+        QVERIFY(!w.maybeSave());
+        QVERIFY(!w.openFile(samplePath("PiG_Motion-FlatFoot-Hole.c3d")));
+        QCOMPARE(asked, 2);
+        QVERIFY(w.document()->isModified()); // nothing was lost
+        w.setUnsavedAnswer([] { return int(QMessageBox::Discard); });
+        QVERIFY(w.maybeSave());
+    }
+
+    void sampleOpenFillSaveReopen()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QString msg;
+        const bool ok = load(w, samplePath("561xxa01_anonym.C3D"), &msg);
+        if (!ok && msg.contains(QStringLiteral("not available yet")))
+            QSKIP("the C3D reader is not in this build yet");
+        QVERIFY2(ok, qPrintable(msg));
+        const Trial& t = w.document()->trial();
+        // Facts from resources/samples/PROVENANCE.md.
+        QCOMPARE(t.markers.size(), std::size_t(34));
+        QCOMPARE(t.frameCount(), std::size_t(361));
+        std::size_t missing = 0;
+        for (const auto& s : summarizeGaps(t))
+            missing += s.missing;
+        QCOMPARE(missing, std::size_t(982));
+        QCOMPARE(w.markerModel()->rowCount(), 34);
+
+        // Every gap of this trial touches its start or end, so an interpolation refuses it
+        // and an inter-marker method (chosen by auto) fills it.
+        w.setMethod(QStringLiteral("linear"));
+        QVERIFY(w.selectFirstGap());
+        QVERIFY(!w.fillController()->preview());
+        QVERIFY(w.previewText().contains(QStringLiteral("Refused")));
+        w.setMethod(QStringLiteral("auto"));
+        QVERIFY2(w.fillController()->preview(), qPrintable(w.fillController()->refusal()));
+        const std::size_t marker = w.fillController()->gapMarker();
+        const FrameRange gap = w.fillController()->gap();
+        const TrajectoryPatch preview = w.fillController()->preview()->patch;
+        const Trajectory before = t.markers[marker].traj;
+        QVERIFY(w.applyPreview());
+        w.document()->undoStack()->undo();
+        QVERIFY(test::sameTrajectory(w.document()->trial().markers[marker].traj, before));
+        w.document()->undoStack()->redo();
+        QVERIFY(w.isWindowModified());
+
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString out = dir.filePath(QStringLiteral("filled.c3d"));
+        QSignalSpy saved(&w, &MainWindow::saveFinished);
+        const bool wrote = w.saveTo(out);
+        if (!wrote && w.lastMessage().contains(QStringLiteral("cannot be written")))
+            QSKIP("the C3D writer is not in this build yet");
+        QVERIFY2(wrote, qPrintable(w.lastMessage()));
+        QCOMPARE(saved.count(), 1);
+        QVERIFY2(saved.first().at(2).toString().contains(QStringLiteral("verified")), qPrintable(saved.first().at(2).toString()));
+        QVERIFY2(saved.first().at(1).toBool(), qPrintable(saved.first().at(2).toString()));
+        QVERIFY(!w.isWindowModified());
+
+        // Reopen in a fresh window and compare with what was saved.
+        const Trial saveState = w.document()->trial();
+        MainWindow w2;
+        w2.setInteractive(false);
+        QVERIFY2(load(w2, out, &msg), qPrintable(msg));
+        const Trial& back = w2.document()->trial();
+        QCOMPARE(back.markers.size(), saveState.markers.size());
+        const Trajectory& filled = back.markers[marker].traj;
+        for (std::int64_t f = gap.begin; f < gap.end; ++f) {
+            const auto k = static_cast<std::size_t>(f - gap.begin);
+            QVERIFY(filled.isValid(f));
+            QCOMPARE(static_cast<float>(filled.x[static_cast<std::size_t>(f)]), static_cast<float>(preview.x[k]));
+        }
+        CompareOptions o;
+        o.relTolerance = 1.2e-7;
+        o.absTolerance = 1e-9;
+        const CompareReport cmp = compareTrials(saveState, back, o);
+        QVERIFY2(cmp.same(), cmp.summary().c_str());
+    }
+
+    void completeSampleHasNoGaps()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        QString msg;
+        const bool ok = load(w, samplePath("PiG_Motion-FlatFoot-Hole.c3d"), &msg);
+        if (!ok && msg.contains(QStringLiteral("not available yet")))
+            QSKIP("the C3D reader is not in this build yet");
+        QVERIFY2(ok, qPrintable(msg));
+        QCOMPARE(w.document()->trial().frameCount(), std::size_t(320));
+        QCOMPARE(w.document()->trial().firstFrame, std::int64_t(143));
+        // The 35 physical markers are complete (PROVENANCE.md); their rows show no gaps.
+        const int lbhd = w.document()->trial().findMarker("LBHD");
+        QVERIFY(lbhd >= 0);
+        QCOMPARE(w.markerModel()->summary(lbhd).gapCount, std::size_t(0));
+    }
+
+    void brokenFileGivesPlainError()
+    {
+        QTemporaryDir dir;
+        const QString bad = dir.filePath(QStringLiteral("broken.c3d"));
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray("\x02\x50garbage", 9));
+        }
+        MainWindow w;
+        w.setInteractive(false);
+        Trial t = test::makeHelix(50, 1);
+        w.document()->setTrial(t, QStringLiteral("kept"));
+        QString msg;
+        QVERIFY(!load(w, bad, &msg));
+        QVERIFY2(msg.contains(QStringLiteral("broken.c3d")), qPrintable(msg));
+        // The open document is untouched by the failed load.
+        QCOMPARE(w.document()->path(), QStringLiteral("kept"));
+        QCOMPARE(w.document()->trial().frameCount(), std::size_t(50));
+    }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

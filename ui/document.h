@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <trajfill/model/frame_range.h>
+#include <trajfill/model/patch.h>
+#include <trajfill/model/trial.h>
+
+#include <QObject>
+#include <QString>
+
+#include <map>
+#include <string>
+#include <utility>
+
+class QUndoStack;
+
+namespace trajfill::ui {
+
+/// The one open trial, its undo history and its transient per-gap notes (refusals).
+/// All edits go through swapPatch(), called by undo commands only.
+class Document : public QObject
+{
+    Q_OBJECT
+public:
+    explicit Document(QObject* parent = nullptr);
+    ~Document() override;
+
+    bool hasTrial() const { return m_hasTrial; }
+    const Trial& trial() const { return m_trial; }
+    /// Replace the trial (after a load): clears the history and the notes, emits markersReset().
+    void setTrial(Trial trial, const QString& path);
+    void close();
+
+    QString path() const { return m_path; }
+    void setPath(const QString& path);
+    QString displayName() const;
+
+    QUndoStack* undoStack() const { return m_undoStack; }
+    bool isModified() const;
+    void markSaved();
+
+    /// Exchange the patch with the trial (apply / undo). Emits trajectoryChanged.
+    void swapPatch(TrajectoryPatch& patch);
+
+    /// Why a fill of this gap was refused (empty when none was).
+    QString refusal(std::size_t marker, FrameRange range) const;
+    void setRefusal(std::size_t marker, FrameRange range, const QString& reason);
+
+    /// The fill record covering this frame range of the marker, or nullptr.
+    const FillRecord* fillRecordFor(std::size_t marker, FrameRange range) const;
+
+signals:
+    void trajectoryChanged(int marker, qint64 begin, qint64 end);
+    void markersReset();
+    void notesChanged();
+    void modifiedChanged(bool modified);
+    void pathChanged(const QString& path);
+
+private:
+    Trial m_trial;
+    bool m_hasTrial = false;
+    QString m_path;
+    QUndoStack* m_undoStack = nullptr;
+    std::map<std::pair<std::size_t, std::pair<std::int64_t, std::int64_t>>, QString> m_refusals;
+};
+
+} // namespace trajfill::ui

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <trajfill/fill/batch.h>
+#include <trajfill/fill/fill_method.h>
+#include <trajfill/model/frame_range.h>
+
+#include <QObject>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace trajfill::ui {
+
+class Document;
+
+/// Preview, then apply. Holds the chosen method and parameters and the selected gap, computes
+/// the preview with the same FillMethod::fill() that apply uses, and on apply pushes exactly
+/// that patch. The preview is dropped whenever the target or a donor changes.
+class FillController : public QObject
+{
+    Q_OBJECT
+public:
+    explicit FillController(Document* document, QObject* parent = nullptr);
+
+    void setMethod(const QString& id);
+    /// Method and its parameters at once (one recomputation).
+    void setMethod(const QString& id, const ParamValues& params);
+    QString methodId() const { return m_methodId; }
+    const FillMethod* method() const;
+    void setParams(const ParamValues& params);
+    const ParamValues& params() const { return m_params; }
+
+    /// Select one gap (0-based frames) and compute its preview at once.
+    void setGap(std::size_t marker, FrameRange gap);
+    void clearGap();
+    bool hasGap() const { return m_gap.has_value(); }
+    std::size_t gapMarker() const { return m_marker; }
+    FrameRange gap() const { return m_gap.value_or(FrameRange {}); }
+
+    /// The current preview, or nullptr when there is none (no gap, or refused).
+    const FillOutcome* preview() const { return m_preview ? &*m_preview : nullptr; }
+    /// Why the method refused the selected gap (empty when it did not).
+    QString refusal() const { return m_refusal; }
+    /// Wall time of the last preview computation in milliseconds.
+    double lastPreviewMs() const { return m_lastMs; }
+
+    /// Push the previewed patch as one undo step. False when there is nothing to apply.
+    bool applyPreview();
+
+    /// Fill every gap of these markers (all when empty) no longer than maxGapFrames (0 = no
+    /// limit) as one undo step. Refusals are noted in the document. Returns the plan.
+    Result<BatchFillResult> fillAll(const std::vector<std::size_t>& markers, std::int64_t maxGapFrames);
+
+    /// One-line account of a batch result for a user.
+    static QString describe(const BatchFillResult& result, const Trial& trial);
+
+signals:
+    void previewChanged();
+
+private:
+    void recompute();
+    void onTrajectoryChanged(int marker, qint64 begin, qint64 end);
+
+    Document* m_document;
+    QString m_methodId = QStringLiteral("linear");
+    ParamValues m_params;
+    std::size_t m_marker = 0;
+    std::optional<FrameRange> m_gap;
+    std::optional<FillOutcome> m_preview;
+    QString m_refusal;
+    double m_lastMs = 0.0;
+    bool m_applying = false;
+};
+
+} // namespace trajfill::ui

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <trajfill/model/frame_range.h>
+
+#include <QColor>
+#include <QString>
+#include <QWidget>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+class QCustomPlot;
+class QCPAxisRect;
+class QCPGraph;
+class QCPColorMap;
+class QCPItemRect;
+class QCPItemStraightLine;
+class QCPItemText;
+class QCPRange;
+class QMouseEvent;
+
+namespace trajfill {
+struct FillOutcome;
+}
+
+namespace trajfill::ui {
+
+class Document;
+
+/// The x, y and z traces of one marker in three stacked axis rects sharing one time axis
+/// (frames below, seconds above), with a strip on top showing where any marker is missing.
+/// Gaps are shaded bands, filled stretches dashed, the preview red over the measured green,
+/// context frames circled. The widget never edits the document; clicks go out as signals.
+class TracePlotWidget : public QWidget
+{
+    Q_OBJECT
+public:
+    /// A fill drawn over the traces (the compare view): samples for frames [range).
+    struct Overlay
+    {
+        QString name;
+        QColor color;
+        FrameRange range;
+        std::vector<double> x, y, z;
+    };
+
+    explicit TracePlotWidget(Document* document, QWidget* parent = nullptr);
+    ~TracePlotWidget() override;
+
+    void setMarker(int marker);
+    int marker() const { return m_marker; }
+
+    /// Draw this outcome as the preview (nullptr clears it).
+    void setPreview(const FillOutcome* outcome);
+    void setOverlays(const std::vector<Overlay>& overlays);
+    void setSelectedGap(FrameRange gap);
+    void clearSelectedGap();
+    /// A note drawn over the traces at this gap (a refusal's reason); empty text hides it.
+    void setMessage(const QString& text, FrameRange at = {});
+    QString message() const;
+    void setCursorFrame(std::int64_t index);
+    std::int64_t cursorFrame() const { return m_cursor; }
+
+    /// Show frames [range) with a margin of a quarter of its length each side.
+    void zoomToFrames(FrameRange range);
+    void fitView();
+    /// The visible range as 0-based frame indexes.
+    std::pair<double, double> visibleFrames() const;
+
+    QCustomPlot* plot() const { return m_plot; }
+    int gapBandCount() const;
+    int previewPointCount() const;
+    int overlayGraphCount() const { return static_cast<int>(m_overlayGraphs.size()); }
+    int contextPointCount() const;
+    /// Fraction of markers missing in the strip's cell holding this frame (0..1).
+    double stripValueAt(std::int64_t index) const;
+
+signals:
+    void gapClicked(int marker, qint64 begin, qint64 end);
+    void hoverFrame(qint64 index);
+    void cursorFrameChanged(qint64 index);
+
+private:
+    void buildLayout();
+    void rebuildAll();
+    void rebuildTraces();
+    void rebuildBands();
+    void rebuildStrip();
+    void rebuildPreview();
+    void onRangeChanged(const QCPRange& range);
+    void onMousePress(QMouseEvent* event);
+    void onMouseRelease(QMouseEvent* event);
+    void onMouseMove(QMouseEvent* event);
+    void rescaleY();
+    double keyOf(std::int64_t index) const;
+    std::int64_t indexAt(double key) const;
+    QCPItemRect* addBand(QCPAxisRect* rect, FrameRange range, const QColor& color);
+
+    Document* m_document;
+    QCustomPlot* m_plot;
+    QCPAxisRect* m_stripRect = nullptr;
+    std::array<QCPAxisRect*, 3> m_rects {};
+    std::array<QCPGraph*, 3> m_real {};
+    std::array<QCPGraph*, 3> m_filled {};
+    std::array<QCPGraph*, 3> m_preview {};
+    std::array<QCPGraph*, 3> m_context {};
+    std::array<QCPItemStraightLine*, 3> m_cursorLines {};
+    std::vector<QCPGraph*> m_overlayGraphs;
+    std::vector<QCPItemRect*> m_bands;
+    std::vector<QCPItemRect*> m_selectionBands;
+    QCPColorMap* m_strip = nullptr;
+    QCPItemText* m_message = nullptr;
+    std::vector<double> m_stripValues;
+
+    int m_marker = -1;
+    std::int64_t m_cursor = -1;
+    FrameRange m_selected;
+    bool m_hasSelection = false;
+    bool m_syncing = false;
+    QPoint m_pressPos;
+
+    // The preview as drawn (a copy: the controller may drop its outcome at any time).
+    bool m_hasPreview = false;
+    std::size_t m_previewMarker = 0;
+    FrameRange m_previewRange;
+    std::vector<double> m_px, m_py, m_pz;
+    std::vector<std::int64_t> m_contextFrames;
+    std::vector<Overlay> m_overlays;
+};
+
+} // namespace trajfill::ui
