@@ -4,6 +4,7 @@
 // where the header and the parameters disagree, the value the data confirm wins and a warning
 // says so.
 #include "io/c3d/c3d_internal.h"
+#include "io/c3d/c3d_memory.h"
 #include "io/c3d/c3d_numbers.h"
 #include "io/c3d/c3d_params.h"
 
@@ -454,12 +455,12 @@ ReadOutcome Reader::run()
     auto decodeMarkers = [&](std::size_t mBegin, std::size_t mEnd, bool reportProgress) {
         for (std::size_t m = mBegin; m < mEnd; ++m) {
             Trajectory& t = trial.markers[m].traj;
-            t.x.resize(nFrames);
-            t.y.resize(nFrames);
-            t.z.resize(nFrames);
-            t.valid.resize(nFrames);
-            t.residual.resize(nFrames);
-            t.cameraMask.resize(nFrames);
+            resizeLarge(t.x, nFrames);
+            resizeLarge(t.y, nFrames);
+            resizeLarge(t.z, nFrames);
+            resizeLarge(t.valid, nFrames);
+            resizeLarge(t.residual, nFrames);
+            resizeLarge(t.cameraMask, nFrames);
         }
         if (!haveData)
             return;
@@ -558,7 +559,7 @@ ReadOutcome Reader::run()
         meta.analogChannels = static_cast<int>(channels);
         meta.analogSamplesPerFrame = static_cast<int>(spf);
         meta.analogWordSize = static_cast<int>(word);
-        meta.analogRaw.resize(nFrames * nc * ns * word);
+        resizeLarge(meta.analogRaw, nFrames * nc * ns * word);
         const bool unsignedInts = sameName(firstString(findParam(items, "ANALOG", "FORMAT")), "UNSIGNED");
         auto offsets = numberList(items, "ANALOG", "OFFSET");
         auto scales = numberList(items, "ANALOG", "SCALE");

@@ -4,6 +4,7 @@
 // never overflow a 16-bit range. Parameters of the source file are kept in their order with
 // their values; only those describing what changed are rewritten.
 #include "io/c3d/c3d_internal.h"
+#include "io/c3d/c3d_memory.h"
 #include "io/c3d/c3d_numbers.h"
 #include "io/c3d/c3d_params.h"
 
@@ -313,7 +314,7 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     const std::size_t total = kBlock + params.size() + ((dataBytes + kBlock - 1) / kBlock) * kBlock;
     try {
         out.clear();
-        out.resize(total);
+        resizeLarge(out, total);
     } catch (const std::bad_alloc&) {
         return makeError(ErrorCode::Io, "not enough memory for a C3D of " + std::to_string(total) + " bytes");
     }
