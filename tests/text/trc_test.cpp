@@ -216,3 +216,39 @@ TEST(TrcWriter, WritesOpenSimHeaderAndEmptyFieldsForMissing)
     EXPECT_EQ(lines[7].substr(lines[7].size() - 4), "\t\t\t\t");
     EXPECT_EQ(lines.size(), 9u);
 }
+
+TEST(TrcReader, OneNamePerFieldLoneCrLineEndsAndByteOrderMark)
+{
+    // Names not padded with two empty fields, classic-Mac CR line ends, a UTF-8 BOM, no X1 Y1 Z1 line.
+    const std::string text = "\xEF\xBB\xBFPathFileType\t4\t(X/Y/Z)\tmac.trc\r"
+                             "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\r"
+                             "200\t200\t2\t3\tmm\r"
+                             "Frame#\tTime\tA\tB\tC\r"
+                             "1\t0\t1\t2\t3\t4\t5\t6\t7\t8\t9\r"
+                             "2\t0.005\t1\t2\t3\t\t\t\t7\t8\t9\r";
+    auto r = readAs("trc", text);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const Trial& t = r->trial;
+    ASSERT_EQ(t.markers.size(), 3u);
+    EXPECT_EQ(t.markers[2].label, "C");
+    EXPECT_EQ(t.frameCount(), 2u);
+    EXPECT_DOUBLE_EQ(t.frameRate, 200.0);
+    EXPECT_FALSE(t.markers[1].traj.isValid(1));
+    EXPECT_DOUBLE_EQ(t.markers[2].traj.x[1], 7.0);
+    EXPECT_TRUE(hasWarningWith(*r, "X1 Y1 Z1"));
+    EXPECT_EQ(format("trc").sniff(asBytes(text)), 100);
+}
+
+TEST(TrcReader, RateFromTimeColumnWhenHeaderHasNone)
+{
+    const std::string text = "PathFileType\t4\n"
+                             "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+                             "x\tx\t3\t1\tmm\n"
+                             "Frame#\tTime\tA\t\t\n"
+                             "\t\tX1\tY1\tZ1\n"
+                             "1\t0.000\t1\t2\t3\n2\t0.004\t1\t2\t3\n3\t0.008\t1\t2\t3\n";
+    auto r = readAs("trc", text);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    EXPECT_DOUBLE_EQ(r->trial.frameRate, 250.0);
+    EXPECT_TRUE(hasWarningWith(*r, "Time column"));
+}
