@@ -20,7 +20,7 @@ Document::~Document()
 void Document::setTrial(Trial trial, const QString& path)
 {
     m_undoStack->clear();
-    m_trial = std::move(trial);
+    m_trial = std::make_shared<Trial>(std::move(trial));
     m_hasTrial = true;
     m_refusals.clear();
     setPath(path);
@@ -31,7 +31,7 @@ void Document::setTrial(Trial trial, const QString& path)
 void Document::close()
 {
     m_undoStack->clear();
-    m_trial = Trial {};
+    m_trial = std::make_shared<Trial>();
     m_hasTrial = false;
     m_refusals.clear();
     setPath({});
@@ -64,7 +64,9 @@ void Document::markSaved()
 
 void Document::swapPatch(TrajectoryPatch& patch)
 {
-    patch.swapWith(m_trial);
+    if (m_trial.use_count() > 1)
+        m_trial = std::make_shared<Trial>(*m_trial);
+    patch.swapWith(*m_trial);
     emit trajectoryChanged(static_cast<int>(patch.marker), patch.range.begin, patch.range.end);
 }
 
@@ -85,10 +87,10 @@ void Document::setRefusal(std::size_t marker, FrameRange range, const QString& r
 
 const FillRecord* Document::fillRecordFor(std::size_t marker, FrameRange range) const
 {
-    if (marker >= m_trial.markers.size())
+    if (marker >= m_trial->markers.size())
         return nullptr;
-    const std::string& label = m_trial.markers[marker].label;
-    for (auto it = m_trial.fills.rbegin(); it != m_trial.fills.rend(); ++it) {
+    const std::string& label = m_trial->markers[marker].label;
+    for (auto it = m_trial->fills.rbegin(); it != m_trial->fills.rend(); ++it) {
         if (it->marker == label && it->range.overlaps(range))
             return &*it;
     }

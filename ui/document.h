@@ -9,6 +9,7 @@
 #include <QString>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -26,7 +27,10 @@ public:
     ~Document() override;
 
     bool hasTrial() const { return m_hasTrial; }
-    const Trial& trial() const { return m_trial; }
+    const Trial& trial() const { return *m_trial; }
+    /// The trial as it is now, for a worker thread. Edits made while a snapshot is held go to
+    /// a copy (copy on write), so the snapshot never changes under the worker.
+    std::shared_ptr<const Trial> snapshot() const { return m_trial; }
     /// Replace the trial (after a load): clears the history and the notes, emits markersReset().
     void setTrial(Trial trial, const QString& path);
     void close();
@@ -57,7 +61,7 @@ signals:
     void pathChanged(const QString& path);
 
 private:
-    Trial m_trial;
+    std::shared_ptr<Trial> m_trial = std::make_shared<Trial>();
     bool m_hasTrial = false;
     QString m_path;
     QUndoStack* m_undoStack = nullptr;

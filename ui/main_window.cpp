@@ -901,6 +901,10 @@ void MainWindow::onPreviewChanged()
         m_previewLabel->setText(text);
         m_previewLabel->setStyleSheet(QStringLiteral("color: #000;"));
         m_plot->setMessage({});
+    } else if (m_fill->isComputing()) {
+        m_previewLabel->setText(tr("Computing the preview with %1...").arg(m_method->currentText().toHtmlEscaped()));
+        m_previewLabel->setStyleSheet(QStringLiteral("color: #555;"));
+        m_plot->setMessage({});
     } else if (m_fill->hasGap() && !m_fill->refusal().isEmpty()) {
         const QString reason = m_fill->refusal();
         m_previewLabel->setText(tr("<b>Refused</b>: %1").arg(reason.toHtmlEscaped()));

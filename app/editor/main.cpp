@@ -4,8 +4,9 @@
 //   trajfill --screenshot OUT.png [--method ID] [--compare] [--size WxH] [FILE]
 //                                            open FILE (default: the sample), select the first
 //                                            gap, preview it, save the window as a PNG, quit
-//   trajfill --measure [--method ID] [FILE...]             print load time, window build time and preview
-//                                            latency for each FILE (default: the sample)
+//   trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]             print load time, window build time and preview
+//                                            latency for each FILE (default: the sample);
+//                                            --synthetic N first writes a 40-marker N-frame C3D
 #include "compare/compare_view.h"
 #include "document.h"
 #include "fill/fill_controller.h"
@@ -14,24 +15,52 @@
 #include "plot/trace_plot_widget.h"
 
 #include <trajfill/gaps/gaps.h>
+#include <trajfill/io/formats.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QTemporaryDir>
 #include <QTimer>
 
+#include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace {
 
 using trajfill::ui::MainWindow;
 
+/// A smooth synthetic trial (helices, one per marker) written as C3D with the core writer.
+QString writeSyntheticTrial(std::size_t frames, std::size_t markers, const QString& dir)
+{
+    trajfill::Trial t;
+    t.frameRate = 100.0;
+    for (std::size_t m = 0; m < markers; ++m) {
+        trajfill::Marker mk;
+        mk.label = "M" + std::to_string(m + 1);
+        mk.traj.resize(frames, true);
+        for (std::size_t i = 0; i < frames; ++i) {
+            const double s = static_cast<double>(i) * 0.01 + static_cast<double>(m);
+            mk.traj.set(static_cast<std::int64_t>(i), 300 * std::cos(s), 300 * std::sin(s), 10 * s);
+        }
+        t.markers.push_back(std::move(mk));
+    }
+    const QString path = dir + QStringLiteral("/synthetic_%1_frames.c3d").arg(frames);
+    const trajfill::Status st = trajfill::writeTrialFile(t, path.toStdString());
+    if (!st.ok()) {
+        std::fprintf(stderr, "cannot write %s: %s\n", qPrintable(path), st.error().describe().c_str());
+        return {};
+    }
+    return path;
+}
+
 int measure(const QStringList& files, const QString& method)
 {
     MainWindow w;
+    w.setInteractive(false);
     if (!method.isEmpty())
         w.setMethod(method);
-    w.setInteractive(false);
     w.resize(1400, 900);
     w.show();
     QApplication::processEvents();
@@ -41,34 +70,45 @@ int measure(const QStringList& files, const QString& method)
             std::fprintf(stderr, "%s: %s\n", qPrintable(file), qPrintable(r.error));
             return 1;
         }
-        const auto frames = r.outcome->trial.frameCount();
-        const auto markers = r.outcome->trial.markers.size();
+        trajfill::Trial trial = std::move(r.outcome->trial);
+        const auto frames = trial.frameCount();
+        const auto markers = trial.markers.size();
+        const auto gapCount = trajfill::findGaps(trial).size();
+        // Preview latency needs an interior gap: punch 30 frames mid-trial when there is none.
+        bool punched = false;
+        std::optional<trajfill::Gap> target;
+        for (const auto& g : trajfill::findGaps(trial))
+            if (g.interior()) {
+                target = g;
+                break;
+            }
+        if (!target && markers > 0 && frames > 100) {
+            const auto mid = static_cast<std::int64_t>(frames / 2);
+            for (std::int64_t f = mid; f < mid + 30; ++f)
+                trial.markers[0].traj.clear(f);
+            target = trajfill::Gap { 0, { mid, mid + 30 }, false, false };
+            punched = true;
+        }
         QElapsedTimer t;
         t.start();
-        w.document()->setTrial(std::move(r.outcome->trial), file);
-        w.tracePlot()->fitView();
-        QApplication::processEvents();
+        w.document()->setTrial(std::move(trial), file);
+        QApplication::processEvents(); // the queued replot draws the traces
         const double showMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
-        const auto gaps = trajfill::findGaps(w.document()->trial());
-        double previewMs = -1.0, fillMs = -1.0, totalMs = -1.0;
-        for (const auto& g : gaps) {
-            if (!g.interior())
-                continue;
+        std::printf("%s: %zu markers x %zu frames, %zu gaps\n  read %.1f ms, show (models + plots drawn) %.1f ms\n",
+                    qPrintable(QFileInfo(file).fileName()), markers, frames, gapCount, r.milliseconds, showMs);
+        if (target) {
             t.restart();
-            w.selectGap(g.marker, g.range);
-            QApplication::processEvents(); // the queued replot draws the preview
-            totalMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
-            previewMs = w.fillController()->lastPreviewMs();
-            fillMs = previewMs;
-            break;
+            w.selectGap(target->marker, target->range);
+            QApplication::processEvents();
+            while (w.fillController()->isComputing()) // large trials compute off the GUI thread
+                QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+            QApplication::processEvents();
+            const double totalMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
+            const auto* fc = w.fillController();
+            std::printf("  select %s%lld-frame gap -> preview drawn %.2f ms (fill %.3f ms, method %s%s)\n",
+                        punched ? "punched " : "", static_cast<long long>(target->range.size()), totalMs, fc->lastPreviewMs(),
+                        qPrintable(fc->methodId()), fc->preview() ? "" : qPrintable(QStringLiteral(", refused: ") + fc->refusal()));
         }
-        std::printf("%s: %zu markers x %zu frames, %zu gaps\n  read %.1f ms, show (models + plots) %.1f ms\n",
-                    qPrintable(QFileInfo(file).fileName()), markers, frames, gaps.size(), r.milliseconds, showMs);
-        if (totalMs >= 0)
-            std::printf("  select gap -> preview drawn %.2f ms (fill computation %.3f ms, method %s)\n", totalMs, fillMs,
-                        qPrintable(w.fillController()->methodId()));
-        else
-            std::printf("  no interior gap to preview\n");
         w.document()->close();
     }
     return 0;
@@ -87,6 +127,7 @@ int main(int argc, char** argv)
     QString screenshot;
     bool compare = false;
     bool measureMode = false;
+    long long synthetic = 0;
     QString method;
     QSize size(1500, 950);
     QStringList files;
@@ -98,6 +139,8 @@ int main(int argc, char** argv)
             method = args[++i];
         } else if (a == QLatin1String("--compare")) {
             compare = true;
+        } else if (a == QLatin1String("--synthetic") && i + 1 < args.size()) {
+            synthetic = args[++i].toLongLong();
         } else if (a == QLatin1String("--measure")) {
             measureMode = true;
         } else if (a == QLatin1String("--size") && i + 1 < args.size()) {
@@ -106,7 +149,7 @@ int main(int argc, char** argv)
                 size = QSize(wh[0].toInt(), wh[1].toInt());
         } else if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
             std::printf("usage: trajfill [FILE]\n       trajfill --screenshot OUT.png [--method ID] [--compare] [--size WxH] [FILE]\n"
-                        "       trajfill --measure [--method ID] [FILE...]\n");
+                        "       trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]\n");
             return 0;
         } else {
             files << a;
@@ -114,6 +157,13 @@ int main(int argc, char** argv)
     }
 
     if (measureMode) {
+        QTemporaryDir tmp;
+        if (synthetic > 0) {
+            const QString path = writeSyntheticTrial(static_cast<std::size_t>(synthetic), 40, tmp.path());
+            if (path.isEmpty())
+                return 1;
+            files << path;
+        }
         if (files.isEmpty())
             files << MainWindow::findSampleTrial();
         return measure(files, method);

@@ -245,6 +245,7 @@ private slots:
         QVERIFY(!w.fillController()->preview());
         QVERIFY(w.previewText().contains(QStringLiteral("Refused")));
         w.setMethod(QStringLiteral("auto"));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.fillController()->isComputing(), 30000);
         QVERIFY2(w.fillController()->preview(), qPrintable(w.fillController()->refusal()));
         const std::size_t marker = w.fillController()->gapMarker();
         const FrameRange gap = w.fillController()->gap();

@@ -154,6 +154,39 @@ private slots:
         QVERIFY(!doc.isModified());
     }
 
+    void largeTrialPreviewComputesOffTheGuiThread()
+    {
+        Document doc;
+        doc.setTrial(gappy(), QStringLiteral("synthetic"));
+        FillController fill(&doc);
+        fill.setMethod(QStringLiteral("linear"));
+        fill.setAsyncThreshold(0); // every trial counts as large
+        fill.setGap(0, { 100, 130 });
+        QVERIFY(fill.isComputing());
+        QVERIFY(!fill.preview());
+        QTRY_VERIFY_WITH_TIMEOUT(fill.preview() != nullptr, 10000);
+        QVERIFY(!fill.isComputing());
+        // The same samples as the synchronous path.
+        FillController sync(&doc);
+        sync.setMethod(QStringLiteral("linear"));
+        sync.setGap(0, { 100, 130 });
+        QVERIFY(sync.preview());
+        QVERIFY(test::sameBits(fill.preview()->patch.x, sync.preview()->patch.x));
+
+        // An edit of another marker while the worker runs: the stale result is not shown, a new
+        // one is computed on the edited trial, and the worker's snapshot never saw the edit.
+        fill.setGap(0, { 200, 205 });
+        QVERIFY(fill.isComputing());
+        TrajectoryPatch other = TrajectoryPatch::filled(1, { 40, 60 }, std::vector<double>(20, 7.0), std::vector<double>(20, 7.0),
+                                                        std::vector<double>(20, 7.0));
+        doc.undoStack()->push(new ApplyFillCommand(&doc, other, QStringLiteral("B")));
+        QVERIFY(doc.trial().markers[1].traj.isValid(50));
+        QTRY_VERIFY_WITH_TIMEOUT(fill.preview() != nullptr, 10000);
+        QCOMPARE(fill.preview()->patch.range, (FrameRange { 200, 205 }));
+        QVERIFY(fill.applyPreview());
+        QCOMPARE(doc.undoStack()->count(), 2);
+    }
+
     void batchOfOneMarker()
     {
         Document doc;

@@ -6,6 +6,7 @@
 #include "document.h"
 
 #include <QElapsedTimer>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -37,6 +38,7 @@ FillController::FillController(Document* document, QObject* parent) : QObject(pa
 {
     connect(document, &Document::trajectoryChanged, this, &FillController::onTrajectoryChanged);
     connect(document, &Document::markersReset, this, &FillController::clearGap);
+    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<Work>>::finished, this, &FillController::onWorkerFinished);
 }
 
 const FillMethod* FillController::method() const
@@ -75,6 +77,8 @@ void FillController::setGap(std::size_t marker, FrameRange gap)
 
 void FillController::clearGap()
 {
+    ++m_generation;
+    m_computing = false;
     m_gap.reset();
     m_preview.reset();
     m_refusal.clear();
@@ -83,6 +87,8 @@ void FillController::clearGap()
 
 void FillController::recompute()
 {
+    ++m_generation;
+    m_computing = false;
     m_preview.reset();
     m_refusal.clear();
     if (m_gap && m_document->hasTrial() && m_marker < m_document->trial().markers.size()) {
@@ -90,7 +96,8 @@ void FillController::recompute()
         if (!fm) {
             m_refusal = tr("no fill method \"%1\"").arg(m_methodId);
         } else {
-            const Trajectory& traj = m_document->trial().markers[m_marker].traj;
+            const Trial& trial = m_document->trial();
+            const Trajectory& traj = trial.markers[m_marker].traj;
             bool missing = false;
             for (std::int64_t f = m_gap->begin; f < m_gap->end && !missing; ++f)
                 missing = !traj.isValid(f);
@@ -98,21 +105,62 @@ void FillController::recompute()
                 m_refusal = tr("these frames are already filled");
             } else {
                 FillRequest req;
-                req.trial = &m_document->trial();
                 req.marker = m_marker;
                 req.gap = *m_gap;
                 req.params = m_params;
-                QElapsedTimer timer;
-                timer.start();
-                Result<FillOutcome> r = fm->fill(req);
-                m_lastMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
-                if (r.ok())
-                    m_preview = std::move(r).value();
-                else
-                    m_refusal = QString::fromStdString(r.error().message);
+                const std::size_t samples = trial.frameCount() * trial.markers.size();
+                if (samples > m_asyncThreshold) {
+                    // Large trial: compute on a worker from a snapshot; the GUI stays responsive.
+                    auto work = std::make_shared<Work>();
+                    work->generation = m_generation;
+                    work->trial = m_document->snapshot();
+                    m_computing = true;
+                    m_watcher.setFuture(QtConcurrent::run([work, fm, req]() mutable {
+                        QElapsedTimer timer;
+                        timer.start();
+                        req.trial = work->trial.get();
+                        work->result = fm->fill(req);
+                        work->milliseconds = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+                        return work;
+                    }));
+                } else {
+                    req.trial = &trial;
+                    QElapsedTimer timer;
+                    timer.start();
+                    Result<FillOutcome> r = fm->fill(req);
+                    m_lastMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+                    if (r.ok())
+                        m_preview = std::move(r).value();
+                    else
+                        m_refusal = QString::fromStdString(r.error().message);
+                }
             }
         }
     }
+    emit previewChanged();
+}
+
+void FillController::onWorkerFinished()
+{
+    const std::shared_ptr<Work> work = m_watcher.result();
+    if (!work)
+        return;
+    // Let go of the snapshot at once: while it is held, every edit copies the trial.
+    const bool sameTrial = work->trial == m_document->snapshot();
+    work->trial.reset();
+    // A newer request makes this result stale; an edit since the snapshot asks for a new one.
+    if (work->generation != m_generation || !work->result)
+        return;
+    if (!sameTrial) {
+        recompute();
+        return;
+    }
+    m_computing = false;
+    m_lastMs = work->milliseconds;
+    if (work->result->ok())
+        m_preview = std::move(*work->result).value();
+    else
+        m_refusal = QString::fromStdString(work->result->error().message);
     emit previewChanged();
 }
 

@@ -5,9 +5,11 @@
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/model/frame_range.h>
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -43,6 +45,10 @@ public:
     const FillOutcome* preview() const { return m_preview ? &*m_preview : nullptr; }
     /// Why the method refused the selected gap (empty when it did not).
     QString refusal() const { return m_refusal; }
+    /// True while a preview is being computed on a worker thread (large trials).
+    bool isComputing() const { return m_computing; }
+    /// Trials with more samples than this compute previews off the GUI thread (0 = always).
+    void setAsyncThreshold(std::size_t samples) { m_asyncThreshold = samples; }
     /// Wall time of the last preview computation in milliseconds.
     double lastPreviewMs() const { return m_lastMs; }
 
@@ -61,6 +67,7 @@ signals:
 
 private:
     void recompute();
+    void onWorkerFinished();
     void onTrajectoryChanged(int marker, qint64 begin, qint64 end);
 
     Document* m_document;
@@ -72,6 +79,17 @@ private:
     QString m_refusal;
     double m_lastMs = 0.0;
     bool m_applying = false;
+    bool m_computing = false;
+    std::size_t m_asyncThreshold = 250000;
+    quint64 m_generation = 0;
+    struct Work
+    {
+        quint64 generation = 0;
+        std::shared_ptr<const Trial> trial;
+        std::optional<Result<FillOutcome>> result;
+        double milliseconds = 0.0;
+    };
+    QFutureWatcher<std::shared_ptr<Work>> m_watcher;
 };
 
 } // namespace trajfill::ui
