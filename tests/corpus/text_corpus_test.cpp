@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -217,6 +218,37 @@ TEST(TextCorpus, EveryTextFileMatchesItsProvenanceRow)
             } else {
                 ADD_FAILURE() << "gaps column not understood: " << gaps;
             }
+
+            // Written back in its own format (Nexus CSV, which is read-only, as TRC) and read again:
+            // everything the format carries is kept.
+            const std::string id = t.source.format == "nexus-csv" ? "trc" : t.source.format;
+            const TrialFormat* f = builtinFormats().find(id);
+            ASSERT_NE(f, nullptr);
+            std::vector<std::byte> out;
+            WriteOptions wo;
+            wo.precision = 12; // Mokka text: 12 significant digits; TRC and CSV write exact values
+            const double rel = id == "mokka" ? 1e-11 : 0.0;
+            ASSERT_TRUE(f->write(t, out, wo).ok());
+            auto back = f->read(out, where + " (written back)", {});
+            ASSERT_TRUE(back.ok()) << back.error().describe();
+            const Trial& u = back->trial;
+            ASSERT_EQ(u.markers.size(), t.markers.size());
+            ASSERT_EQ(u.frameCount(), t.frameCount());
+            EXPECT_EQ(u.firstFrame, t.firstFrame);
+            EXPECT_DOUBLE_EQ(u.frameRate, t.frameRate);
+            EXPECT_EQ(u.units, t.units);
+            std::size_t differ = 0;
+            for (std::size_t m = 0; m < t.markers.size(); ++m) {
+                EXPECT_EQ(u.markers[m].label, t.markers[m].label);
+                const Trajectory& p = t.markers[m].traj;
+                const Trajectory& q = u.markers[m].traj;
+                auto same = [rel](double a, double b) { return std::fabs(a - b) <= rel * std::fabs(a); };
+                for (std::size_t i = 0; i < p.frameCount(); ++i)
+                    if (p.valid[i] != q.valid[i]
+                        || (p.valid[i] && !(same(p.x[i], q.x[i]) && same(p.y[i], q.y[i]) && same(p.z[i], q.z[i]))))
+                        ++differ;
+            }
+            EXPECT_EQ(differ, 0u) << "samples changed by a write and read back";
             ++checked;
         }
     }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace trajfill;
@@ -251,4 +252,101 @@ TEST(TrcReader, RateFromTimeColumnWhenHeaderHasNone)
     ASSERT_TRUE(r.ok()) << r.error().describe();
     EXPECT_DOUBLE_EQ(r->trial.frameRate, 250.0);
     EXPECT_TRUE(hasWarningWith(*r, "Time column"));
+}
+
+namespace {
+
+/// OpenSim's TRC reading rules (TRCFileAdapter, opensim-core): tab-delimited tokens with empty
+/// tokens erased for the header lines; exactly the 8 header keys and 8 values; NumMarkers + 2 column
+/// labels (Frame#, Time, names); X<k> Y<k> Z<k> labels; blank lines skipped before the data; every data
+/// row has NumMarkers * 3 + 2 tokens (a trailing tab ends the last token), a missing marker has three
+/// empty tokens, the data ends at the first empty line.
+std::string openSimProblems(const std::string& text)
+{
+    std::vector<std::string> lines;
+    std::size_t b = 0;
+    for (std::size_t e; (e = text.find('\n', b)) != std::string::npos; b = e + 1)
+        lines.push_back(text.substr(b, e - b));
+    auto tokens = [](const std::string& l, bool eraseEmpty) {
+        std::vector<std::string> t;
+        std::size_t s = 0;
+        for (;;) {
+            const auto p = l.find('\t', s);
+            const std::string tok = l.substr(s, p == std::string::npos ? std::string::npos : p - s);
+            if (p == std::string::npos) {
+                if (!tok.empty())
+                    t.push_back(tok);
+                break;
+            }
+            t.push_back(tok);
+            s = p + 1;
+        }
+        if (eraseEmpty)
+            t.erase(std::remove(t.begin(), t.end(), std::string()), t.end());
+        return t;
+    };
+    if (lines.size() < 6)
+        return "fewer than 6 lines";
+    if (tokens(lines[0], true).at(0) != "PathFileType")
+        return "line 1";
+    const auto keys = tokens(lines[1], true);
+    const std::vector<std::string> expectedKeys { "DataRate", "CameraRate", "NumFrames", "NumMarkers", "Units",
+                                                  "OrigDataRate", "OrigDataStartFrame", "OrigNumFrames" };
+    if (keys != expectedKeys)
+        return "header keys";
+    const auto values = tokens(lines[2], true);
+    if (values.size() != keys.size())
+        return "header values";
+    const std::size_t n = std::stoul(values[3]);
+    const auto labels = tokens(lines[3], true);
+    if (labels.size() != n + 2 || labels[0] != "Frame#" || labels[1] != "Time")
+        return "column labels";
+    const auto xyz = tokens(lines[4], true);
+    for (std::size_t i = 1; i <= n; ++i)
+        for (std::size_t k = 0; k < 3; ++k)
+            if (xyz.at((i - 1) * 3 + k) != std::string(1, "XYZ"[k]) + std::to_string(i))
+                return "xyz labels";
+    std::size_t row = 5;
+    while (row < lines.size() && lines[row].empty())
+        ++row;
+    std::size_t rows = 0;
+    for (; row < lines.size() && !lines[row].empty(); ++row, ++rows) {
+        const auto t = tokens(lines[row], false);
+        if (t.size() != n * 3 + 2)
+            return "row " + std::to_string(row + 1) + " has " + std::to_string(t.size()) + " tokens";
+        for (std::size_t c = 2; c < t.size(); c += 3) {
+            const bool e0 = t[c].empty(), e1 = t[c + 1].empty(), e2 = t[c + 2].empty();
+            if (!(e0 && e1 && e2))
+                for (std::size_t k = 0; k < 3; ++k)
+                    (void)std::stod(t[c + k]);
+        }
+        (void)std::stod(t[1]);
+    }
+    if (rows != std::stoul(values[2]))
+        return "NumFrames";
+    return {};
+}
+
+} // namespace
+
+TEST(TrcWriter, OutputFollowsOpenSimReadingRules)
+{
+    Trial t = makeHelix(50, 4, 100.0);
+    t.markers[1].label = "R Knee";   // spaces are fine in OpenSim labels
+    t.markers[2].label = "";         // an empty label must not shift the columns
+    punch(t, 0, 0, 3);
+    punch(t, 3, 10, 50);
+    const std::string s = writeAs("trc", t);
+    EXPECT_EQ(openSimProblems(s), "");
+    // The checker is not a rubber stamp: a real OpenSim-readable file passes, a damaged one fails.
+    auto real = readTrialFile(textFixture("Res16bits.trc"));
+    ASSERT_TRUE(real.ok());
+    EXPECT_EQ(openSimProblems(writeAs("trc", real->trial)), "");
+    std::string damaged = s;
+    damaged.replace(damaged.find("\tX2\t"), 4, "\tQ2\t");
+    EXPECT_NE(openSimProblems(damaged), "");
+    auto back = readAs("trc", s);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back->trial.markers[2].label, "Marker3");
+    EXPECT_EQ(back->trial.markers[1].label, "R Knee");
 }
