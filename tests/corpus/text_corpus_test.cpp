@@ -227,7 +227,7 @@ TEST(TextCorpus, EveryTextFileMatchesItsProvenanceRow)
             std::vector<std::byte> out;
             WriteOptions wo;
             wo.precision = 12; // Mokka text: 12 significant digits; TRC and CSV write exact values
-            const double rel = id == "mokka" ? 1e-11 : 0.0;
+            const double tol = id == "mokka" ? 1e-11 : 0.0;
             ASSERT_TRUE(f->write(t, out, wo).ok());
             auto back = f->read(out, where + " (written back)", {});
             ASSERT_TRUE(back.ok()) << back.error().describe();
@@ -242,7 +242,7 @@ TEST(TextCorpus, EveryTextFileMatchesItsProvenanceRow)
                 EXPECT_EQ(u.markers[m].label, t.markers[m].label);
                 const Trajectory& p = t.markers[m].traj;
                 const Trajectory& q = u.markers[m].traj;
-                auto same = [rel](double a, double b) { return std::fabs(a - b) <= rel * std::fabs(a); };
+                auto same = [tol](double a, double b) { return std::fabs(a - b) <= tol * std::fabs(a); };
                 for (std::size_t i = 0; i < p.frameCount(); ++i)
                     if (p.valid[i] != q.valid[i]
                         || (p.valid[i] && !(same(p.x[i], q.x[i]) && same(p.y[i], q.y[i]) && same(p.z[i], q.z[i]))))
