@@ -96,7 +96,12 @@ int measure(const QStringList& files, const QString& method)
         const double showMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
         std::printf("%s: %zu markers x %zu frames, %zu gaps\n  read %.1f ms, show (models + plots drawn) %.1f ms\n",
                     qPrintable(QFileInfo(file).fileName()), markers, frames, gapCount, r.milliseconds, showMs);
+        const double fullMs = w.tracePlot()->measureReplotMs();
         if (target) {
+            w.tracePlot()->zoomToFrames(target->range);
+            std::printf("  replot: whole trial %.1f ms, zoomed to a gap %.1f ms\n", fullMs, w.tracePlot()->measureReplotMs());
+            w.tracePlot()->fitView();
+            QApplication::processEvents();
             t.restart();
             w.selectGap(target->marker, target->range);
             QApplication::processEvents();

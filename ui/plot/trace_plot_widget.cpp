@@ -8,6 +8,7 @@
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/gaps/gaps.h>
 
+#include <QElapsedTimer>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -261,6 +262,11 @@ void TracePlotWidget::rebuildTraces()
                 fill[static_cast<qsizetype>(f)] = QCPGraphData(keyOf(static_cast<std::int64_t>(f)), near && tr.valid[f] ? v[f] : kNaN);
             }
         }
+        // Long trials: thin, aliased lines (wide antialiased strokes of dense curves are slow).
+        const bool big = n > 50000;
+        m_real[i]->setPen(QPen(kMeasured, big ? 1.0 : 1.6));
+        m_real[i]->setAntialiased(!big);
+        m_filled[i]->setAntialiased(!big);
         m_real[i]->data()->set(real, true);
         m_filled[i]->data()->set(fill, true);
     }
@@ -416,6 +422,15 @@ void TracePlotWidget::rebuildPreview()
             m_overlayGraphs.push_back(g);
         }
     }
+}
+
+double TracePlotWidget::measureReplotMs(int count)
+{
+    QElapsedTimer timer;
+    timer.start();
+    for (int i = 0; i < count; ++i)
+        m_plot->replot(QCustomPlot::rpImmediateRefresh);
+    return static_cast<double>(timer.nsecsElapsed()) / 1e6 / std::max(1, count);
 }
 
 int TracePlotWidget::gapBandCount() const

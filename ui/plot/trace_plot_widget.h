@@ -70,6 +70,8 @@ public:
     std::pair<double, double> visibleFrames() const;
 
     QCustomPlot* plot() const { return m_plot; }
+    /// Mean wall time of `count` immediate full replots, in ms (for --measure).
+    double measureReplotMs(int count = 5);
     int gapBandCount() const;
     int previewPointCount() const;
     int overlayGraphCount() const { return static_cast<int>(m_overlayGraphs.size()); }
