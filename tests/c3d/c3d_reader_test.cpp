@@ -7,11 +7,14 @@
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
+#include <trial_builders.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -403,4 +406,29 @@ TEST(C3dReader, ProgressIsReportedAndCanCancel)
     const auto r = c3d().read(bytes, "16_07.c3d", cancel);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().code, ErrorCode::Cancelled);
+}
+
+TEST(C3dReader, ThreeMissingSampleConventionsAllReadAsMissing)
+{
+    // Negative residual, x=y=z=0 with residual 0, and NaN coordinates with residual 0.
+    const Trial t = makeHelix(10, 3);
+    std::vector<std::byte> bytes;
+    ASSERT_TRUE(c3d().write(t, bytes, {}).ok());
+    const std::size_t dataStart = (static_cast<std::size_t>(static_cast<unsigned>(bytes[16]) | (static_cast<unsigned>(bytes[17]) << 8)) - 1) * 512;
+    const std::size_t frameBytes = 3 * 16;
+    auto putFloat = [&](std::size_t at, float v) { std::memcpy(bytes.data() + at, &v, 4); };
+    putFloat(dataStart + 2 * frameBytes + 0 * 16, std::numeric_limits<float>::quiet_NaN());
+    putFloat(dataStart + 2 * frameBytes + 0 * 16 + 12, 0.0f);
+    for (int a = 0; a < 4; ++a)
+        putFloat(dataStart + 3 * frameBytes + 1 * 16 + 4 * static_cast<std::size_t>(a), 0.0f);
+    putFloat(dataStart + 4 * frameBytes + 2 * 16 + 12, -1.0f); // coordinates left as they were
+    const auto r = c3d().read(bytes, "conventions.c3d", {});
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    const auto& m = r->trial.markers;
+    EXPECT_FALSE(m[0].traj.isValid(2));
+    EXPECT_FALSE(m[1].traj.isValid(3));
+    EXPECT_FALSE(m[2].traj.isValid(4));
+    EXPECT_EQ(m[0].traj.validCount() + m[1].traj.validCount() + m[2].traj.validCount(), 27u);
+    EXPECT_EQ(m[0].traj.x[2], 0.0); // NaN is not kept
+    EXPECT_LT(m[2].traj.residual[4], 0.0f);
 }
