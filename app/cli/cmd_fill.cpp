@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -127,6 +128,22 @@ bool parseParams(const FillMethod& method, const std::vector<std::string>& items
     return true;
 }
 
+/// Marker-valued parameters must name markers of the trial ("auto" and empty mean automatic).
+bool checkMarkerParams(const FillMethod& method, const ParamValues& values, const Trial& t, const std::string& file,
+                       Context& ctx)
+{
+    for (const auto& spec : method.parameters()) {
+        if (spec.kind != ParamSpec::Kind::Marker && spec.kind != ParamSpec::Kind::MarkerList)
+            continue;
+        if (!values.has(spec.key))
+            continue;
+        for (const auto& label : values.list(spec.key))
+            if (label != "auto" && t.findMarker(label) < 0)
+                return usageError(ctx, file + ": parameter " + spec.key + ": no marker named '" + label + "'");
+    }
+    return true;
+}
+
 /// "lagrange:degree=3:stride=2" -> method with parameters.
 bool parseMethodSpec(const std::string& spec, EvalMethod& out, Context& ctx)
 {
@@ -141,7 +158,11 @@ bool parseMethodSpec(const std::string& spec, EvalMethod& out, Context& ctx)
         return usageError(ctx, "unknown method '" + parts[0] + "' (known: " + known + ")");
     }
     out.id = parts[0];
-    return parseParams(*m, std::vector<std::string>(parts.begin() + 1, parts.end()), out.params, ctx);
+    // Lists inside a --methods item use '+' ("rigid-body:donors=LASI+RASI+LPSI"), since ',' separates methods.
+    std::vector<std::string> items(parts.begin() + 1, parts.end());
+    for (auto& item : items)
+        std::replace(item.begin(), item.end(), '+', ',');
+    return parseParams(*m, items, out.params, ctx);
 }
 
 /// The paper's Table 1 layout: one block per gap length, markers down, methods across.
@@ -315,6 +336,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
                 return;
             if (!resolveMarkers(*trial, o->markers, o->in, opt.markers, ctx))
                 return;
+            if (!checkMarkerParams(*method, opt.params, *trial, o->in, ctx))
+                return;
             auto plan = planBatchFill(*trial, opt);
             if (!plan) {
                 *ctx.err << "trajfill-cli: " << plan.error().describe() << "\n";
@@ -367,8 +390,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
             ->check(CLI::Range(1, 100000));
         cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)");
         cmd->add_option("--methods", o->methods,
-                        "methods, comma-separated; parameters as id:key=value, e.g. lagrange:degree=3 "
-                        "(default: every method but auto)");
+                        "methods, comma-separated; parameters as id:key=value, e.g. lagrange:degree=3 or "
+                        "rigid-body:donors=LASI+RASI+LPSI (default: every method but auto)");
         cmd->add_option("--csv", o->csv, "also write the statistics as CSV");
         cmd->callback([o, &ctx] {
             EvalConfig cfg;
@@ -402,10 +425,17 @@ void addFillCommands(CLI::App& app, Context& ctx)
             auto trial = loadTrial(o->file, ctx);
             if (!trial)
                 return;
-            if (o->markers.empty())
+            if (o->markers.empty()) {
                 cfg.markers = physicalMarkers(*trial);
-            else if (!resolveMarkers(*trial, o->markers, o->file, cfg.markers, ctx))
+                if (cfg.markers.empty()) {
+                    usageError(ctx, o->file + ": has no markers to evaluate");
+                    return;
+                }
+            } else if (!resolveMarkers(*trial, o->markers, o->file, cfg.markers, ctx))
                 return;
+            for (const auto& m : cfg.methods)
+                if (!checkMarkerParams(*builtinFillMethods().find(m.id), m.params, *trial, o->file, ctx))
+                    return;
             const auto frames = static_cast<std::int64_t>(trial->frameCount());
             for (const auto l : cfg.gapLengths)
                 if (l > frames) {

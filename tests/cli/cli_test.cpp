@@ -182,6 +182,9 @@ TEST_F(CliTest, FillUsageAndInputErrors)
     EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d"), "--method", "linear", "--param", "stride=2" }).status, 1);
     EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d"), "--method", "lagrange2", "--param", "split=sideways" }).status, 1);
     EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d"), "--method", "linear", "--markers", "NOPE" }).status, 1);
+    const CliRun d = runCli({ "fill", kPig, path("o.c3d"), "--method", "pattern", "--param", "donor=NOPE" });
+    EXPECT_EQ(d.status, 1);
+    EXPECT_NE(d.err.find("no marker named 'NOPE'"), std::string::npos) << d.err;
     EXPECT_EQ(runCli({ "fill", kPig, path("o.c3d") }).status, 1) << "--method is required";
     EXPECT_EQ(runCli({ "fill", path("none.c3d"), path("o.c3d"), "--method", "linear" }).status, 2);
     EXPECT_EQ(runCli({ "fill", kTruncatedTrc, path("o.c3d"), "--method", "linear" }).status, 2);
@@ -195,6 +198,10 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
 {
     const CliRun r = runCli({ "evaluate", kPig, "--markers", "LBHD,LWRA,LANK", "--gap-lengths", "5,10", "--gaps-per-length",
                         "20", "--seed", "3", "--methods", "linear,lagrange2,lagrange:degree=3", "--csv", path("e.csv") });
+    const CliRun rb = runCli({ "evaluate", kPig, "--markers", "LANK", "--gap-lengths", "20", "--gaps-per-length", "5",
+                               "--methods", "rigid-body:donors=LTIB+LHEE+LTOE" });
+    EXPECT_EQ(rb.status, 0) << rb.err;
+    EXPECT_NE(rb.out.find("rigid-body(donors=LTIB,LHEE,LTOE)"), std::string::npos) << rb.out;
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("Gap 5 frames (50 ms): mean 3D error, mm"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("Gap 10 frames (100 ms)"), std::string::npos);
@@ -250,6 +257,7 @@ TEST_F(CliTest, EvaluateUsageErrors)
     EXPECT_EQ(runCli({ "evaluate", kPig, "--gap-lengths", "999" }).status, 1);
     EXPECT_EQ(runCli({ "evaluate", kPig, "--markers", "NOPE" }).status, 1);
     EXPECT_EQ(runCli({ "evaluate", kPig, "--gaps-per-length", "0" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--methods", "rigid-body:donors=LASI+NOPE+RASI" }).status, 1);
     EXPECT_EQ(runCli({ "evaluate", path("none.c3d") }).status, 2);
 }
 

@@ -148,6 +148,7 @@ TEST(Evaluation, StatsAreConsistentAndOrderMethodsByAccuracyOnACurve)
         EXPECT_LE(s->p95Mm, s->maxMm);
         EXPECT_LE(s->meanMm, s->rmseMm);
         EXPECT_DOUBLE_EQ(s->gapMs, 200.0);
+        EXPECT_EQ(s->contextFrames, 15); // floor(20/2) + 5, what the spline asks for too
     }
     // On a helix (constant curvature) a 20-frame chord is far off; polynomials are not.
     EXPECT_GT(lin->meanMm, 20 * l5->meanMm);

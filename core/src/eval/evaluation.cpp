@@ -259,6 +259,7 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                 s.method = config.methods[k].displayLabel();
                 s.gapFrames = len;
                 s.gapMs = trial.frameRate > 0 ? 1000.0 * static_cast<double>(len) / trial.frameRate : 0.0;
+                s.contextFrames = ctx;
                 s.gaps = static_cast<int>(ranges.size());
                 s.failures = failures[k];
                 s.firstRefusal = firstRefusal[k];
@@ -282,7 +283,6 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
             }
         }
     }
-    report.config.contextFrames = config.contextFrames;
     return report;
 }
 

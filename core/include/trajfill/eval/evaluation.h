@@ -76,6 +76,7 @@ struct EvalStats
     std::string method;                    ///< EvalMethod::displayLabel()
     std::int64_t gapFrames = 0;
     double gapMs = 0.0;
+    int contextFrames = 0;                 ///< valid frames demanded on each side of these gaps
     int gaps = 0;                          ///< punched gaps
     int failures = 0;                      ///< refusals (included in gaps)
     double meanMm = 0.0, rmseMm = 0.0, medianMm = 0.0, p95Mm = 0.0, maxMm = 0.0;
@@ -85,7 +86,7 @@ struct EvalStats
 
 struct EvalReport
 {
-    EvalConfig config;                     ///< as run (methods, seed, context resolved)
+    EvalConfig config;                     ///< as run (markers resolved; per-length context in EvalStats)
     double frameRate = 0.0;
     std::vector<EvalStats> stats;          ///< marker-major, then gap length, then method
     std::vector<PunchedGapResult> gaps;    ///< marker-major, then length, then draw order
