@@ -183,8 +183,8 @@ std::vector<Event> decodeEvents(const Items& items, const std::vector<std::uint8
         const auto descriptions = stringList(items, "EVENT", "DESCRIPTIONS");
         const auto times = numberList(items, "EVENT", "TIMES");
         std::size_t n = times.size() / 2;
-        if (const auto used = firstNumber(findParam(items, "EVENT", "USED"), true))
-            n = std::min(n, static_cast<std::size_t>(*used));
+        if (const auto used = firstNumber(findParam(items, "EVENT", "USED"), true); used && *used >= 0.0)
+            n = std::min(n, static_cast<std::size_t>(std::min(*used, 1e6)));
         for (std::size_t i = 0; i < n; ++i) {
             Event e;
             e.label = i < labels.size() ? labels[i] : std::string();

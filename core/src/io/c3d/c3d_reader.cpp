@@ -36,6 +36,15 @@ struct ParseError
     throw ParseError { code, std::move(message), offset };
 }
 
+/// A count or block number from a parameter: only finite values in [0, 2^32) (a float parameter
+/// may hold anything).
+std::optional<std::int64_t> toCount(std::optional<double> v)
+{
+    if (!v || !std::isfinite(*v) || *v < 0.0 || *v >= 4294967296.0)
+        return std::nullopt;
+    return static_cast<std::int64_t>(*v);
+}
+
 std::string fmtNumber(double v)
 {
     char buf[64];
@@ -253,9 +262,12 @@ ReadOutcome Reader::run()
 
     // --- points: count and storage
     std::int64_t nPoints = hPoints;
-    if (const auto used = firstNumber(findParam(items, "POINT", "USED"), true)) {
-        const auto u = static_cast<std::int64_t>(*used);
-        if (u != hPoints) {
+    if (const auto used = toCount(firstNumber(findParam(items, "POINT", "USED"), true))) {
+        const auto u = *used;
+        if (u > 65535) {
+            warn("POINT:USED says " + std::to_string(u) + " points, more than C3D can hold; using the header's "
+                 + std::to_string(hPoints));
+        } else if (u != hPoints) {
             warn("POINT:USED says " + std::to_string(u) + " points, the header " + std::to_string(hPoints)
                  + "; using POINT:USED");
             nPoints = u;
@@ -295,8 +307,8 @@ ReadOutcome Reader::run()
 
     // --- analog layout
     std::int64_t channels = 0;
-    if (const auto used = firstNumber(findParam(items, "ANALOG", "USED"), true))
-        channels = static_cast<std::int64_t>(*used);
+    if (const auto used = toCount(firstNumber(findParam(items, "ANALOG", "USED"), true)))
+        channels = *used;
     else if (hAnalogPerFrame > 0)
         warn("the header announces " + std::to_string(hAnalogPerFrame)
              + " analog samples per frame but there is no ANALOG:USED; analog data skipped as unlabelled words");
@@ -305,7 +317,7 @@ ReadOutcome Reader::run()
     if (channels > 0) {
         if (hAnalogPerFrame > 0 && hAnalogPerFrame % channels == 0)
             spf = hAnalogPerFrame / channels;
-        else if (aRate && rate > 0 && std::isfinite(*aRate) && *aRate > 0) {
+        else if (aRate && rate > 0 && std::isfinite(*aRate) && *aRate > 0 && *aRate / rate < 65536.0) {
             spf = std::max<std::int64_t>(1, std::llround(*aRate / rate));
             warn("the header's analog sample count (" + std::to_string(hAnalogPerFrame)
                  + ") does not fit ANALOG:USED = " + std::to_string(channels) + "; using ANALOG:RATE / POINT:RATE = "
@@ -320,16 +332,16 @@ ReadOutcome Reader::run()
     const std::size_t frameBytes = static_cast<std::size_t>(nPoints * 4 + analogWords) * word;
 
     // --- data start
-    const auto pDataStart = firstNumber(findParam(items, "POINT", "DATA_START"), true);
+    const auto pDataStart = toCount(firstNumber(findParam(items, "POINT", "DATA_START"), true));
     auto validStart = [&](std::int64_t b) {
         return b > static_cast<std::int64_t>(paramBlock) && static_cast<std::size_t>(b - 1) * kBlock <= size;
     };
     std::int64_t dataStart = hDataStart;
     if (!validStart(dataStart)) {
-        if (pDataStart && validStart(static_cast<std::int64_t>(*pDataStart))) {
+        if (pDataStart && validStart(*pDataStart)) {
             warn("the header's data start block " + std::to_string(hDataStart) + " is impossible; using POINT:DATA_START = "
-                 + fmtNumber(*pDataStart));
-            dataStart = static_cast<std::int64_t>(*pDataStart);
+                 + std::to_string(*pDataStart));
+            dataStart = *pDataStart;
         } else if (frameBytes > 0) {
             fail(ErrorCode::Malformed, name + ": the data section start (block " + std::to_string(hDataStart)
                                            + ") lies outside the file (" + std::to_string(size) + " bytes)",
@@ -337,8 +349,8 @@ ReadOutcome Reader::run()
         } else {
             dataStart = 0;
         }
-    } else if (pDataStart && static_cast<std::int64_t>(*pDataStart) != dataStart) {
-        warn("POINT:DATA_START (" + fmtNumber(*pDataStart) + ") contradicts the header (" + std::to_string(hDataStart)
+    } else if (pDataStart && *pDataStart != dataStart) {
+        warn("POINT:DATA_START (" + std::to_string(*pDataStart) + ") contradicts the header (" + std::to_string(hDataStart)
              + "); using the header");
     }
     const std::size_t dataOffset = dataStart > 0 ? static_cast<std::size_t>(dataStart - 1) * kBlock : size;
@@ -347,8 +359,8 @@ ReadOutcome Reader::run()
     const std::uint64_t avail = frameBytes > 0 ? (size - std::min(size, dataOffset)) / frameBytes
                                                : std::numeric_limits<std::uint64_t>::max();
     std::int64_t nHeader = hLast >= hFirst ? hLast - hFirst + 1 : 0;
-    const auto pFrames = firstNumber(findParam(items, "POINT", "FRAMES"), true);
-    const auto pLong = firstNumber(findParam(items, "POINT", "LONG_FRAMES"));
+    const auto pFrames = toCount(firstNumber(findParam(items, "POINT", "FRAMES"), true));
+    const auto pLong = toCount(firstNumber(findParam(items, "POINT", "LONG_FRAMES")));
     std::int64_t first = hFirst;
     std::optional<std::int64_t> actualFirst, actualLast;
     {
@@ -358,8 +370,10 @@ ReadOutcome Reader::run()
             const auto sv = numbers(*s, true);
             const auto ev = numbers(*e, true);
             if (sv.size() >= 2 && ev.size() >= 2) {
-                actualFirst = static_cast<std::int64_t>(sv[0] + sv[1] * 65536.0);
-                actualLast = static_cast<std::int64_t>(ev[0] + ev[1] * 65536.0);
+                actualFirst = toCount(sv[0] + sv[1] * 65536.0);
+                actualLast = toCount(ev[0] + ev[1] * 65536.0);
+                if (!actualFirst || !actualLast)
+                    actualFirst = actualLast = std::nullopt;
             }
         }
     }
@@ -367,14 +381,14 @@ ReadOutcome Reader::run()
     std::vector<std::pair<std::string, std::int64_t>> candidates; // in order of trust
     if (actualFirst && actualLast && *actualLast >= *actualFirst)
         candidates.emplace_back("TRIAL:ACTUAL_START_FIELD/END_FIELD", *actualLast - *actualFirst + 1);
-    if (pLong && std::isfinite(*pLong) && *pLong > 0 && *pLong < 4e9)
-        candidates.emplace_back("POINT:LONG_FRAMES", static_cast<std::int64_t>(*pLong));
+    if (pLong && *pLong > 0)
+        candidates.emplace_back("POINT:LONG_FRAMES", *pLong);
     if (!headerSaturated && nHeader > 0)
         candidates.insert(candidates.begin(), { "the header", nHeader });
     else if (nHeader > 0)
         candidates.emplace_back("the header", nHeader);
-    if (pFrames && std::isfinite(*pFrames) && *pFrames > 0)
-        candidates.emplace_back("POINT:FRAMES", static_cast<std::int64_t>(*pFrames));
+    if (pFrames && *pFrames > 0)
+        candidates.emplace_back("POINT:FRAMES", *pFrames);
     std::int64_t frames = 0;
     std::string chosenFrom;
     if (!candidates.empty()) {
