@@ -395,6 +395,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--csv", o->csv, "also write the statistics as CSV");
         cmd->callback([o, &ctx] {
             EvalConfig cfg;
+            cfg.keepGapDetails = false; // the table and CSV need only the statistics
             cfg.gapsPerLength = o->gaps;
             cfg.seed = o->seed;
             for (const auto& l : splitList(o->lengths)) {
@@ -477,6 +478,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
                 return;
             cfg.gapLengths = { 5, 10, 20, 30, 50 };
             cfg.gapsPerLength = 50;
+            cfg.keepGapDetails = false;
             cfg.seed = o->seed;
             for (const char* id : { "linear", "lagrange2", "lagrange5", "polynomial", "cubic-spline", "pchip",
                                     "makima", "pattern", "rigid-body", "pca" })

@@ -218,3 +218,39 @@ TEST(Evaluation, MethodLabelsNameParameters)
     m.label = "L3";
     EXPECT_EQ(m.displayLabel(), "L3");
 }
+
+TEST(Evaluation, AddingAMarkerDoesNotMoveAnotherMarkersGaps)
+{
+    const Trial t = test::makeHelix(400, 3);
+    auto one = basicConfig();
+    one.markers = { 1 };
+    auto three = basicConfig();
+    three.markers = { 0, 1, 2 };
+    auto a = evaluateFillMethods(t, one);
+    auto b = evaluateFillMethods(t, three);
+    ASSERT_TRUE(a && b);
+    std::vector<FrameRange> ga, gb;
+    for (const auto& g : a->gaps)
+        ga.push_back(g.range);
+    for (const auto& g : b->gaps)
+        if (g.marker == 1)
+            gb.push_back(g.range);
+    EXPECT_EQ(ga, gb);
+    EXPECT_EQ(a->find(1, 0, 10)->meanMm, b->find(1, 0, 10)->meanMm);
+}
+
+TEST(Evaluation, WithoutDetailsKeepsStatisticsOnly)
+{
+    const Trial t = test::makeHelix(300, 1);
+    auto cfg = basicConfig();
+    cfg.keepGapDetails = false;
+    auto r = evaluateFillMethods(t, cfg);
+    auto full = evaluateFillMethods(t, basicConfig());
+    ASSERT_TRUE(r && full);
+    ASSERT_EQ(r->gaps.size(), full->gaps.size());
+    EXPECT_TRUE(r->gaps[0].truthX.empty());
+    EXPECT_TRUE(r->gaps[0].methods[0].x.empty());
+    EXPECT_EQ(r->gaps[0].methods[0].meanMm, full->gaps[0].methods[0].meanMm);
+    for (std::size_t i = 0; i < r->stats.size(); ++i)
+        EXPECT_EQ(r->stats[i].p95Mm, full->stats[i].p95Mm);
+}
