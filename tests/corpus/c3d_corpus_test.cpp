@@ -97,6 +97,10 @@ TEST(C3dCorpus, EveryFileMatchesTheIndependentReaderAndRoundTrips)
                 const Json& sib = files[s->second];
                 // The same trial stored another way: same numbers within the int16 scale.
                 checkAgainstFacts(r->trial, sib, k + " (vs " + s->second + ")", 0.2);
+                Trial back;
+                roundTrip(r->trial, k, &back);
+                checkAgainstFacts(back, sib, k + " written back (vs " + s->second + ")", 0.2);
+                continue;
             }
             roundTrip(r->trial, k);
             continue;
@@ -109,7 +113,11 @@ TEST(C3dCorpus, EveryFileMatchesTheIndependentReaderAndRoundTrips)
             // int16 files: ezc3d rounds the scaled value to 4 decimals, as do we here.
             checkAgainstFacts(r->trial, f, k, 1e-3);
         }
-        roundTrip(r->trial, k);
+        Trial back;
+        roundTrip(r->trial, k, &back);
+        // What we wrote, read again, is still what the independent reader saw in the original.
+        if (!kHeaderOnly.count(k))
+            checkAgainstFacts(back, f, k + " written back", 1e-3);
         ++checked;
     }
     RecordProperty("checked", static_cast<int>(checked));

@@ -293,6 +293,8 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
         header = meta->header;
     header[0] = 2;
     header[1] = 0x50;
+    // Words 148-149 point to a label-and-range section that is not written again.
+    std::fill(header.begin() + 294, header.begin() + 298, std::uint8_t { 0 });
     const auto clampU16 = [](std::int64_t v) { return static_cast<std::uint16_t>(std::clamp<std::int64_t>(v, 0, 65535)); };
     storeU16(header.data() + 2, clampU16(static_cast<std::int64_t>(nMarkers)));
     storeU16(header.data() + 4, clampU16(static_cast<std::int64_t>(nc * spf)));
