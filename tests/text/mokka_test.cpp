@@ -203,3 +203,17 @@ TEST(MokkaWriter, RefusesSeparatorsThatCannotBeReadBack)
         EXPECT_FALSE(st.ok()) << "separator '" << sep << "'";
     }
 }
+
+TEST(MokkaReader, AnalogBlockRightAfterThePointsWithoutEmptyLine)
+{
+    const std::string text = "Time,A,,\ns,mm,mm,mm\n,X,Y,Z\n0,1,2,3\n0.5,1,2,3\n"
+                             "Time,EMG\ns,V\n0,0.5\n0.25,0.75\n0.5,1\n0.75,1.25\n";
+    auto r = readAs("mokka", text);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    EXPECT_EQ(r->trial.frameCount(), 2u);
+    EXPECT_DOUBLE_EQ(r->trial.frameRate, 2.0);
+    ASSERT_EQ(r->trial.analog.channelCount(), 1u);
+    EXPECT_DOUBLE_EQ(r->trial.analog.rate, 4.0);
+    EXPECT_EQ(r->trial.analog.samplesPerFrame, 2);
+    EXPECT_FLOAT_EQ(r->trial.analog.channels[0][3], 1.25f);
+}

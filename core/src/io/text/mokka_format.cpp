@@ -351,7 +351,7 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
     std::size_t rows = 0, zeroMissing = 0, emptyMissing = 0;
     double firstTime = 0.0, lastTime = 0.0;
     std::size_t i = block->axesLine + 1;
-    for (; i < lines.size() && !isBlank(lines[i]); ++i) {
+    for (; i < lines.size() && !isBlank(lines[i]) && !startsWithTimeWord(lines[i]); ++i) {
         progress.update(ends[i], lineNo(i));
         splitOn(lines[i], sep, cells);
         const auto time = parseNumber(cells[0]);
