@@ -176,3 +176,38 @@ TEST(TextRoundTrip, ThroughFilesOnDisk)
         std::remove(path.c_str());
     }
 }
+
+TEST(TextProgress, EveryReaderReportsProgressAndHonoursCancel)
+{
+    const Trial big = makeHelix(30000, 12);
+    std::vector<std::pair<std::string, std::string>> inputs;
+    for (const char* id : { "trc", "mokka", "csv" })
+        inputs.emplace_back(id, writeAs(id, big));
+    // A Nexus CSV of the same size, built from the CSV text (its rows are frame,time,x,y,z...).
+    std::string nexus = "TRAJECTORIES\n100,Hz\n,";
+    for (std::size_t m = 0; m < big.markers.size(); ++m)
+        nexus += ",M" + std::to_string(m + 1) + ",,";
+    nexus += "\nField #,Time";
+    for (std::size_t m = 0; m < big.markers.size(); ++m)
+        nexus += ",X,Y,Z";
+    inputs.emplace_back("nexus-csv", nexus + "\n" + inputs.back().second.substr(inputs.back().second.find('\n') + 1));
+    for (const auto& [id, text] : inputs) {
+        ASSERT_GT(text.size(), 2u << 20) << id;
+        int calls = 0;
+        ReadOptions ro;
+        ro.progress = [&](double f) {
+            EXPECT_GE(f, 0.0);
+            EXPECT_LE(f, 1.0);
+            ++calls;
+            return true;
+        };
+        auto r = format(id).read(asBytes(text), "big", ro);
+        ASSERT_TRUE(r.ok()) << id << ": " << r.error().describe();
+        EXPECT_EQ(r->trial.frameCount(), 30000u) << id;
+        EXPECT_GE(calls, 2) << id;
+        ro.progress = [](double) { return false; };
+        auto c = format(id).read(asBytes(text), "big", ro);
+        ASSERT_FALSE(c.ok()) << id;
+        EXPECT_EQ(c.error().code, ErrorCode::Cancelled) << id;
+    }
+}
