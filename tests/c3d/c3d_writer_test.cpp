@@ -85,6 +85,11 @@ TEST_P(C3dRoundTrip, ReadsBackAsTheSameTrial)
     EXPECT_TRUE(back.c3d->floatStorage);
     EXPECT_EQ(back.source.detail, "Intel float");
     EXPECT_EQ(back.events.size(), t.events.size());
+    const auto bytes = writeOk(t);
+    ASSERT_GT(bytes.size(), 1024u);
+    EXPECT_EQ(static_cast<unsigned>(bytes[1]), 0x50u);
+    EXPECT_EQ(static_cast<unsigned>(bytes[512 + 3]), 84u) << "processor byte of the parameter section";
+    EXPECT_EQ(bytes.size() % 512, 0u);
     // Written twice: the same bytes (a stable writer).
     EXPECT_TRUE(writeOk(t) == writeOk(back)) << "writing the re-read trial gives other bytes";
 }
@@ -353,4 +358,28 @@ TEST(C3dWriter, CancelledWrite)
     const auto st = c3d().write(t, out, o);
     ASSERT_FALSE(st.ok());
     EXPECT_EQ(st.error().code, ErrorCode::Cancelled);
+}
+
+TEST(C3dWriter, TrimmedInt16FileReencodesAnalog)
+{
+    Trial t = readFile("Eb015vi.c3d"); // DEC int16, 16 analog channels, 4 samples per frame
+    const std::size_t n = 100;
+    for (auto& m : t.markers) {
+        auto& tr = m.traj;
+        tr.x.resize(n);
+        tr.y.resize(n);
+        tr.z.resize(n);
+        tr.valid.resize(n);
+        tr.residual.resize(n);
+        tr.cameraMask.resize(n);
+    }
+    for (auto& ch : t.analog.channels)
+        ch.resize(n * 4);
+    const auto o = readBack(writeOk(t));
+    EXPECT_EQ(o.trial.frameCount(), n);
+    ASSERT_EQ(o.trial.analog.channelCount(), 16u);
+    for (std::size_t c = 0; c < 16; ++c)
+        EXPECT_EQ(o.trial.analog.channels[c], t.analog.channels[c]) << c;
+    EXPECT_EQ(o.trial.analog.labels, t.analog.labels);
+    EXPECT_DOUBLE_EQ(o.trial.analog.rate, t.analog.rate);
 }
