@@ -165,7 +165,10 @@ public:
         // Rows: training frames, then gap frames. Column block 0 is the target.
         const auto nTrain = static_cast<Eigen::Index>(train.size());
         const auto nGap = static_cast<Eigen::Index>(req.gap.size());
-        Eigen::MatrixXd x(nTrain + nGap, static_cast<Eigen::Index>(cols));
+        // Per-thread work matrices: repeated fills of the same shape (an evaluation) reuse them
+        // instead of mapping fresh pages for every gap.
+        thread_local Eigen::MatrixXd x, nn;
+        x.resize(nTrain + nGap, static_cast<Eigen::Index>(cols));
         Eigen::MatrixXd mean(nTrain + nGap, 3);
         auto frameOf = [&](Eigen::Index r) { return r < nTrain ? train[static_cast<std::size_t>(r)] : req.gap.begin + (r - nTrain); };
         for (Eigen::Index r = 0; r < x.rows(); ++r) {
@@ -206,9 +209,13 @@ public:
         // N, z-scored and weighted; its covariance. N0 differs only in the target's columns, which
         // hold the constant c = (0 - mu) / sd * w, so its covariance follows from N's without a
         // second product: target-target c c' n/(n-1), target-other c_j * (column sum) / (n-1).
-        const Eigen::MatrixXd nn = ((trainRows.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
+        nn.resize(nTrain, static_cast<Eigen::Index>(cols));
+        nn = ((trainRows.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
         const double inv = 1.0 / std::max<double>(1.0, static_cast<double>(nTrain - 1));
-        const Eigen::MatrixXd cov = inv * (nn.transpose() * nn);
+        Eigen::MatrixXd cov(nn.cols(), nn.cols());
+        cov.setZero();
+        cov.selfadjointView<Eigen::Lower>().rankUpdate(nn.transpose(), inv);
+        cov.triangularView<Eigen::StrictlyUpper>() = cov.transpose();
         Eigen::MatrixXd cov0 = cov;
         const Eigen::Vector3d c0 = (-mu.head<3>().array() / sd.head<3>().array() * w.head<3>().array()).matrix().transpose();
         const Eigen::RowVectorXd colSum = nn.colwise().sum();
