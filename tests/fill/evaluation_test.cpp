@@ -254,3 +254,26 @@ TEST(Evaluation, WithoutDetailsKeepsStatisticsOnly)
     for (std::size_t i = 0; i < r->stats.size(); ++i)
         EXPECT_EQ(r->stats[i].p95Mm, full->stats[i].p95Mm);
 }
+
+TEST(Evaluation, ErrorsAreInMillimetresWhateverTheUnits)
+{
+    Trial mm = test::makeHelix(300, 1);
+    Trial m = mm;
+    m.units = "m";
+    for (auto& v : m.markers[0].traj.x)
+        v /= 1000.0;
+    for (auto& v : m.markers[0].traj.y)
+        v /= 1000.0;
+    for (auto& v : m.markers[0].traj.z)
+        v /= 1000.0;
+    auto a = evaluateFillMethods(mm, basicConfig());
+    auto b = evaluateFillMethods(m, basicConfig());
+    ASSERT_TRUE(a && b);
+    for (std::size_t i = 0; i < a->stats.size(); ++i)
+        EXPECT_NEAR(a->stats[i].meanMm, b->stats[i].meanMm, 1e-6 * a->stats[i].meanMm + 1e-9);
+    Trial odd = mm;
+    odd.units = "furlong";
+    auto c = evaluateFillMethods(odd, basicConfig());
+    ASSERT_TRUE(c);
+    EXPECT_FALSE(c->warnings.empty());
+}

@@ -152,6 +152,14 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
         * static_cast<double>(config.gapsPerLength);
     double done = 0.0;
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    // Errors are reported in mm whatever the trial's point units.
+    double toMm = 1.0;
+    if (trial.units == "m")
+        toMm = 1000.0;
+    else if (trial.units == "cm")
+        toMm = 10.0;
+    else if (trial.units != "mm")
+        report.warnings.push_back("point units '" + trial.units + "' are not m, cm or mm; errors are in those units");
 
     for (const std::size_t m : markers) {
         const Trajectory& truth = trial.markers[m].traj;
@@ -200,7 +208,7 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                         std::vector<double> e(n);
                         double sum = 0.0, sum2 = 0.0, mx = 0.0;
                         for (std::size_t i = 0; i < n; ++i) {
-                            e[i] = std::hypot(p.x[i] - truth.x[b + i], p.y[i] - truth.y[b + i], p.z[i] - truth.z[b + i]);
+                            e[i] = toMm * std::hypot(p.x[i] - truth.x[b + i], p.y[i] - truth.y[b + i], p.z[i] - truth.z[b + i]);
                             if (!std::isfinite(e[i]))
                                 good = false;
                             sum += e[i];

@@ -68,6 +68,7 @@ struct PunchedGapResult
 
 /// Aggregate per marker x method x gap length. Errors are pooled over every filled frame of
 /// every filled gap (all gaps of a row have the same length, so mean = mean of gap means).
+/// All errors are in mm: trials in m or cm are converted (Trial::units).
 struct EvalStats
 {
     std::size_t marker = 0;
