@@ -140,9 +140,12 @@ public:
         }
         if (bestId.empty())
             return makeError(ErrorCode::Refused, "no method could fill both the test gaps and the gap");
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "auto: %s, %.2f %s on %zu test gap%s", bestId.c_str(), bestErr,
-                      trial.units.c_str(), tests.size(), tests.size() == 1 ? "" : "s");
+        // Report in mm whatever the point units.
+        const double toMm = trial.units == "m" ? 1000.0 : trial.units == "cm" ? 10.0 : 1.0;
+        const char* unit = (trial.units == "m" || trial.units == "cm" || trial.units == "mm") ? "mm" : trial.units.c_str();
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "auto: %s, %.2f %s on %zu test gap%s", bestId.c_str(), bestErr * toMm, unit,
+                      tests.size(), tests.size() == 1 ? "" : "s");
         const std::string innerNote = bestOutcome.note;
         bestOutcome.note = buf;
         if (!innerNote.empty())
