@@ -274,15 +274,18 @@ TEST_F(CliTest, PaperRunsTheFoundingExperimentOnTheBundledWalk)
     EXPECT_EQ(runCli({ "paper", path("none.c3d") }).status, 2);
 }
 
-TEST_F(CliTest, PaperOnASharedCmuWalkWithSubjectPrefixes)
+TEST_F(CliTest, EvaluateOnASharedCmuWalkWithSubjectPrefixes)
 {
     const std::string cmu = std::string(TRAJFILL_SHARED_DATA_DIR) + "/cmu-walk/07_01.c3d";
     if (!fs::exists(TRAJFILL_SHARED_DATA_DIR))
         GTEST_SKIP() << "shared data folder " << TRAJFILL_SHARED_DATA_DIR << " is not on this machine";
     // CMU labels carry a subject prefix ("liu:LANK"); the bare names still find them. 120 Hz.
-    const CliRun r = runCli({ "paper", cmu });
+    // (The full `paper` run on this file is the same code path as on the bundled walk; a small
+    // evaluation keeps the test quick in sanitizer builds.)
+    const CliRun r = runCli({ "evaluate", cmu, "--markers", "LBHD,LWRA,LANK", "--gap-lengths", "10", "--gaps-per-length",
+                              "10", "--methods", "linear,cubic-spline" });
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("120 Hz"), std::string::npos);
     EXPECT_NE(r.out.find("Gap 10 frames (83 ms)"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("LANK"), std::string::npos);
+    EXPECT_NE(r.out.find("liu:LANK"), std::string::npos);
 }
