@@ -3,6 +3,7 @@
 
 #include "compare/compare_view.h"
 #include "document.h"
+#include "eval/evaluation_window.h"
 #include "fill/fill_controller.h"
 #include "fill/param_form.h"
 #include "io/export_dialog.h"
@@ -264,7 +265,7 @@ void MainWindow::buildDocks()
     gapDock->setObjectName(QStringLiteral("gapsDock"));
     gapDock->setWidget(gapPanel);
     addDockWidget(Qt::LeftDockWidgetArea, gapDock);
-    resizeDocks({ markerDock }, { 340 }, Qt::Horizontal);
+    resizeDocks({ markerDock }, { 390 }, Qt::Horizontal);
 
     // Fill
     auto* fillPanel = new QWidget(this);
@@ -423,6 +424,9 @@ void MainWindow::buildActions()
                          [this](bool on) { showCompare(on); });
     compare->setCheckable(true);
     view->addAction(compare);
+    fill->addSeparator();
+    fill->addAction(make(QStringLiteral("actionEvaluate"), tr("&Evaluate Methods..."), { QKeySequence(QStringLiteral("Ctrl+Shift+E")) },
+                         [this] { openEvaluation(); }));
     view->addSeparator();
     for (auto* dock : findChildren<QDockWidget*>())
         view->addAction(dock->toggleViewAction());
@@ -827,7 +831,7 @@ void MainWindow::selectGap(std::size_t marker, FrameRange range)
     m_selecting = false;
     m_plot->setSelectedGap(range);
     const auto [lo, hi] = m_plot->visibleFrames();
-    if (static_cast<double>(range.begin) < lo || static_cast<double>(range.end) > hi || (hi - lo) > 40.0 * static_cast<double>(std::max<std::int64_t>(range.size(), 5)))
+    if (static_cast<double>(range.begin) < lo || static_cast<double>(range.end) > hi || (hi - lo) > 15.0 * static_cast<double>(std::max<std::int64_t>(range.size(), 5)))
         m_plot->zoomToFrames(range);
     m_plot->setCursorFrame(range.begin);
     m_fill->setGap(marker, range);
@@ -1024,6 +1028,17 @@ void MainWindow::updateMaxGapLabel()
         m_maxGapMs->setText(tr("= %1 ms").arg(1000.0 * m_maxGap->value() / rate, 0, 'f', 0));
     else
         m_maxGapMs->setText(tr("(rate unknown)"));
+}
+
+EvaluationWindow* MainWindow::openEvaluation()
+{
+    if (!m_document->hasTrial())
+        return nullptr;
+    auto* w = new EvaluationWindow(m_document, this);
+    w->setAttribute(Qt::WA_DeleteOnClose);
+    connect(m_document, &Document::markersReset, w, &QWidget::close);
+    w->show();
+    return w;
 }
 
 void MainWindow::showCompare(bool on)

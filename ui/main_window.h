@@ -27,6 +27,7 @@ class QTableView;
 namespace trajfill::ui {
 
 class CompareView;
+class EvaluationWindow;
 class Document;
 class FillController;
 class GapTableModel;
@@ -68,6 +69,8 @@ public:
     void setMethod(const QString& id);
     void setMaxGap(int frames);
     void showCompare(bool on);
+    /// Open the evaluation mode on the current trial (a non-modal window; nullptr without a trial).
+    EvaluationWindow* openEvaluation();
 
     static QString findSampleTrial();
 

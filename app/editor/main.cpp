@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The TrajFill editor.
 //   trajfill [FILE]                          open FILE (or offer the bundled sample)
-//   trajfill --screenshot OUT.png [--method ID] [--compare] [--size WxH] [FILE]
+//   trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate] [--punch LABEL:FIRST:COUNT]
+//            [--size WxH] [FILE]
 //                                            open FILE (default: the sample), select the first
 //                                            gap, preview it, save the window as a PNG, quit
 //   trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]             print load time, window build time and preview
@@ -9,6 +10,7 @@
 //                                            --synthetic N first writes a 40-marker N-frame C3D
 #include "compare/compare_view.h"
 #include "document.h"
+#include "eval/evaluation_window.h"
 #include "fill/fill_controller.h"
 #include "io/load_job.h"
 #include "main_window.h"
@@ -132,6 +134,8 @@ int main(int argc, char** argv)
     QString screenshot;
     bool compare = false;
     bool measureMode = false;
+    bool evaluate = false;
+    QString punch;
     long long synthetic = 0;
     QString method;
     QSize size(1500, 950);
@@ -142,6 +146,10 @@ int main(int argc, char** argv)
             screenshot = args[++i];
         } else if (a == QLatin1String("--method") && i + 1 < args.size()) {
             method = args[++i];
+        } else if (a == QLatin1String("--evaluate")) {
+            evaluate = true;
+        } else if (a == QLatin1String("--punch") && i + 1 < args.size()) {
+            punch = args[++i];
         } else if (a == QLatin1String("--compare")) {
             compare = true;
         } else if (a == QLatin1String("--synthetic") && i + 1 < args.size()) {
@@ -153,7 +161,8 @@ int main(int argc, char** argv)
             if (wh.size() == 2)
                 size = QSize(wh[0].toInt(), wh[1].toInt());
         } else if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
-            std::printf("usage: trajfill [FILE]\n       trajfill --screenshot OUT.png [--method ID] [--compare] [--size WxH] [FILE]\n"
+            std::printf("usage: trajfill [FILE]\n       trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate]\n"
+                        "                [--punch LABEL:FIRST:COUNT] [--size WxH] [FILE]\n"
                         "       trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]\n");
             return 0;
         } else {
@@ -188,11 +197,47 @@ int main(int argc, char** argv)
                 QApplication::exit(1);
                 return;
             }
-            w.selectFirstGap();
+            if (!punch.isEmpty()) {
+                // LABEL:FIRST:COUNT (file numbering): a test gap made in memory only.
+                const QStringList p = punch.split(QLatin1Char(':'));
+                trajfill::Trial t = w.document()->trial();
+                const int m = p.size() == 3 ? t.findMarker(p[0].toStdString()) : -1;
+                if (m < 0) {
+                    std::fprintf(stderr, "--punch: no marker %s\n", qPrintable(p.value(0)));
+                    QApplication::exit(1);
+                    return;
+                }
+                const std::int64_t first = t.toIndex(p[1].toLongLong());
+                for (std::int64_t f = first; f < first + p[2].toLongLong(); ++f)
+                    t.markers[static_cast<std::size_t>(m)].traj.clear(f);
+                w.document()->setTrial(std::move(t), w.document()->path());
+                w.selectGap(static_cast<std::size_t>(m), { first, first + p[2].toLongLong() });
+            } else {
+                w.selectFirstGap();
+            }
             if (compare)
                 w.showCompare(true);
-            QTimer::singleShot(400, &w, [&] {
-                const bool saved = w.grab().save(screenshot);
+            QWidget* target = &w;
+            if (evaluate) {
+                auto* ev = w.openEvaluation();
+                ev->resize(size);
+                target = ev;
+                QObject::connect(ev, &trajfill::ui::EvaluationWindow::finished, ev, [&, ev](bool) {
+                    ev->selectCell(20, 0, 0); // 20-frame gaps, first marker, first method
+                    QTimer::singleShot(400, ev, [&, ev] {
+                        const bool saved = ev->grab().save(screenshot);
+                        std::fprintf(saved ? stdout : stderr, "%s %s\n", saved ? "wrote" : "could not write", qPrintable(screenshot));
+                        QApplication::exit(saved ? 0 : 1);
+                    });
+                });
+                ev->run();
+                return;
+            }
+            QTimer::singleShot(400, &w, [&, target] {
+                while (w.fillController()->isComputing())
+                    QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+                QApplication::processEvents();
+                const bool saved = target->grab().save(screenshot);
                 std::fprintf(saved ? stdout : stderr, "%s %s\n", saved ? "wrote" : "could not write", qPrintable(screenshot));
                 QApplication::exit(saved ? 0 : 1);
             });

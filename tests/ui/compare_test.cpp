@@ -2,6 +2,8 @@
 #include "compare/compare_model.h"
 #include "compare/compare_view.h"
 #include "document.h"
+#include "eval/eval_table_model.h"
+#include "eval/evaluation_window.h"
 #include "fill/fill_controller.h"
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
@@ -13,6 +15,7 @@
 #include <trajfill/fill/fill_method.h>
 
 #include <QPushButton>
+#include <QTemporaryDir>
 #include <QTableView>
 #include <QUndoStack>
 #include <QtTest>
@@ -126,6 +129,74 @@ private slots:
             w.document()->undoStack()->clear();
             w.selectGap(0, { 240, 260 });
         }
+    }
+
+    void evaluationModeTableEqualsCoreAndLeavesDocument()
+    {
+        Document doc;
+        doc.setTrial(walkLike(), QStringLiteral("/tmp/walk like.c3d"));
+        const Trial before = doc.trial();
+        EvaluationWindow ev(&doc);
+        const std::vector<std::string> methods = { "linear", "cubic-spline", "lagrange5" };
+        ev.configure({ "RBHD", "LFHD" }, { 5, 12 }, 9, 42, methods);
+        const EvalConfig cfg = ev.config();
+        QCOMPARE(cfg.markers.size(), std::size_t(2));
+        QCOMPARE(cfg.methods.size(), std::size_t(3));
+        QSignalSpy done(&ev, &EvaluationWindow::finished);
+        ev.run();
+        QVERIFY(done.wait(60000));
+        QVERIFY(done.first().at(0).toBool());
+        QVERIFY(ev.report());
+
+        // N methods -> N columns, one row per marker, numbers equal to the core for the same seed.
+        EvalTableModel* model = ev.model();
+        QCOMPARE(model->columnCount(), 3);
+        QCOMPARE(model->rowCount(), 2);
+        QCOMPARE(ev.errorGraphCount(), 3);
+        Result<EvalReport> core = evaluateFillMethods(before, cfg);
+        QVERIFY(core.ok());
+        for (std::int64_t len : { 5, 12 }) {
+            ev.selectCell(len, 0, 0);
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 3; ++c) {
+                    const EvalStats* mine = model->stats(r, c);
+                    const EvalStats* ref = core->find(model->markerOfRow(r), static_cast<std::size_t>(c), len);
+                    QVERIFY(mine && ref);
+                    QCOMPARE(mine->meanMm, ref->meanMm);
+                    QCOMPARE(mine->maxMm, ref->maxMm);
+                    QCOMPARE(model->index(r, c).data(Qt::UserRole).toDouble(), ref->meanMm);
+                }
+        }
+        model->setStatistic(EvalTableModel::Statistic::Max);
+        QCOMPARE(model->index(0, 0).data(Qt::UserRole).toDouble(), model->stats(0, 0)->maxMm);
+
+        QTemporaryDir dir;
+        const QStringList files = ev.exportTo(dir.path());
+        QVERIFY2(files.contains(QStringLiteral("walk_like_evaluation.csv")), qPrintable(files.join(',')));
+        QVERIFY2(files.size() >= 5, qPrintable(files.join(','))); // csv + error png/pdf + gap png/pdf
+        QFile csv(dir.filePath(QStringLiteral("walk_like_evaluation.csv")));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QCOMPARE(csv.readAll().count('\n'), qsizetype(1 + 2 * 2 * 3)); // header + markers x lengths x methods
+
+        // Leaving the mode leaves the document untouched.
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QVERIFY(test::sameTrajectory(doc.trial().markers[0].traj, before.markers[0].traj));
+        QVERIFY(test::sameTrajectory(doc.trial().markers[1].traj, before.markers[1].traj));
+    }
+
+    void evaluationCancels()
+    {
+        Document doc;
+        doc.setTrial(test::makeHelix(20000, 3), QStringLiteral("long"));
+        EvaluationWindow ev(&doc);
+        ev.configure({ "M1", "M2", "M3" }, { 5, 10, 20, 40, 80 }, 1000, 1, { "cubic-spline", "lagrange5" });
+        QSignalSpy done(&ev, &EvaluationWindow::finished);
+        ev.run();
+        QVERIFY(ev.isRunning());
+        ev.cancel();
+        QVERIFY(done.wait(60000));
+        QVERIFY(!done.first().at(0).toBool());
+        QVERIFY2(ev.status().contains(QStringLiteral("Cancelled")), qPrintable(ev.status()));
     }
 };
 

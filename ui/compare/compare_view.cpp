@@ -158,7 +158,7 @@ void CompareView::refresh()
         if (r.ok()) {
             row.fills = true;
             TracePlotWidget::Overlay o;
-            o.name = row.name;
+            o.name = row.id; // short: the legend runs in one line under the plots
             o.color = row.color;
             o.range = r->patch.range;
             o.x = r->patch.x;

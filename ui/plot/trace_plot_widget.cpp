@@ -180,6 +180,7 @@ void TracePlotWidget::buildLayout()
     m_plot->plotLayout()->setRowStretchFactor(4, 0.001);
     legend->setLayer(QStringLiteral("legend"));
     legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    legend->setWrap(7);
     legend->setBorderPen(Qt::NoPen);
     legend->setMargins(QMargins(0, 0, 0, 0));
     m_plot->legend = legend;

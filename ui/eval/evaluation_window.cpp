@@ -1,0 +1,508 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Includes qcustomplot.h (slow to compile): keep plotting of the evaluation mode here only.
+#include "eval/evaluation_window.h"
+
+#include "document.h"
+#include "eval/eval_table_model.h"
+
+#include <trajfill/fill/donors.h>
+#include <trajfill/fill/fill_method.h>
+
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableView>
+#include <QTextStream>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+#include <qcustomplot.h>
+
+#include <cmath>
+#include <limits>
+
+namespace trajfill::ui {
+
+namespace {
+
+QColor methodColor(std::size_t i)
+{
+    static const QColor colors[] = { QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40),
+                                     QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
+                                     QColor(188, 189, 34), QColor(23, 190, 207), QColor(0, 0, 0), QColor(120, 60, 0) };
+    return colors[i % (sizeof(colors) / sizeof(colors[0]))];
+}
+
+QString safeName(QString s)
+{
+    for (QChar& c : s)
+        if (!c.isLetterOrNumber() && c != QLatin1Char('-') && c != QLatin1Char('_'))
+            c = QLatin1Char('_');
+    return s;
+}
+
+} // namespace
+
+EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
+    : QDialog(parent)
+    , m_document(document)
+    , m_model(new EvalTableModel(this))
+    , m_markers(new QListWidget(this))
+    , m_methods(new QListWidget(this))
+    , m_lengths(new QLineEdit(QStringLiteral("5, 10, 20, 50"), this))
+    , m_gaps(new QSpinBox(this))
+    , m_seed(new QSpinBox(this))
+    , m_run(new QPushButton(tr("Run"), this))
+    , m_cancel(new QPushButton(tr("Cancel"), this))
+    , m_progress(new QProgressBar(this))
+    , m_status(new QLabel(this))
+    , m_length(new QComboBox(this))
+    , m_statistic(new QComboBox(this))
+    , m_table(new QTableView(this))
+    , m_errorPlot(new QCustomPlot(this))
+    , m_gapPlot(new QCustomPlot(this))
+    , m_gapIndex(new QSpinBox(this))
+    , m_gapLabel(new QLabel(this))
+{
+    setWindowTitle(tr("Evaluate fill methods - %1").arg(document->displayName()));
+    setSizeGripEnabled(true);
+    resize(1500, 950);
+
+    const Trial& t = document->trial();
+    QStringList wanted = { QStringLiteral("LBHD"), QStringLiteral("LWRA"), QStringLiteral("LANK") };
+    bool anyWanted = false;
+    m_markers->setSelectionMode(QAbstractItemView::MultiSelection);
+    m_methods->setSelectionMode(QAbstractItemView::MultiSelection);
+    for (std::size_t m : physicalMarkers(t)) {
+        auto* item = new QListWidgetItem(QString::fromStdString(t.markers[m].label), m_markers);
+        item->setData(Qt::UserRole, static_cast<qulonglong>(m));
+        const bool pick = wanted.contains(item->text());
+        item->setSelected(pick);
+        anyWanted = anyWanted || pick;
+    }
+    if (!anyWanted)
+        for (int i = 0; i < std::min(3, m_markers->count()); ++i)
+            m_markers->item(i)->setSelected(true);
+    for (const auto& fm : builtinFillMethods().methods()) {
+        auto* item = new QListWidgetItem(QString::fromStdString(fm->displayName()), m_methods);
+        item->setData(Qt::UserRole, QString::fromStdString(fm->id()));
+        item->setSelected(fm->id() != "auto"); // auto re-runs every method per gap: opt in
+    }
+    m_gaps->setRange(1, 1000);
+    m_gaps->setValue(20);
+    m_seed->setRange(0, 1000000000);
+    m_seed->setValue(1);
+    m_cancel->setEnabled(false);
+    m_progress->setRange(0, 1000);
+    m_progress->setValue(0);
+    m_status->setWordWrap(true);
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Markers"), m_markers);
+    form->addRow(tr("Gap lengths (frames)"), m_lengths);
+    form->addRow(tr("Gaps per length"), m_gaps);
+    form->addRow(tr("Seed"), m_seed);
+    form->addRow(tr("Methods"), m_methods);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(m_run);
+    buttons->addWidget(m_cancel);
+    auto* exportButton = new QPushButton(tr("Export table and figures..."), this);
+    auto* left = new QVBoxLayout;
+    left->addLayout(form);
+    left->addLayout(buttons);
+    left->addWidget(m_progress);
+    left->addWidget(m_status);
+    left->addWidget(exportButton);
+    auto* leftWidget = new QWidget(this);
+    leftWidget->setLayout(left);
+    leftWidget->setMaximumWidth(330);
+
+    m_statistic->addItem(tr("mean mm"), static_cast<int>(EvalTableModel::Statistic::Mean));
+    m_statistic->addItem(tr("RMSE mm"), static_cast<int>(EvalTableModel::Statistic::Rmse));
+    m_statistic->addItem(tr("median mm"), static_cast<int>(EvalTableModel::Statistic::Median));
+    m_statistic->addItem(tr("max mm"), static_cast<int>(EvalTableModel::Statistic::Max));
+    m_table->setModel(m_model);
+    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    auto* tableBar = new QHBoxLayout;
+    tableBar->addWidget(new QLabel(tr("Gap length"), this));
+    tableBar->addWidget(m_length);
+    tableBar->addWidget(new QLabel(tr("Statistic"), this));
+    tableBar->addWidget(m_statistic);
+    tableBar->addStretch();
+    auto* tableBox = new QWidget(this);
+    auto* tl = new QVBoxLayout(tableBox);
+    tl->setContentsMargins(0, 0, 0, 0);
+    tl->addLayout(tableBar);
+    tl->addWidget(m_table);
+
+    auto* gapBox = new QWidget(this);
+    auto* gl = new QVBoxLayout(gapBox);
+    gl->setContentsMargins(0, 0, 0, 0);
+    auto* gapBar = new QHBoxLayout;
+    gapBar->addWidget(new QLabel(tr("Punched gap"), this));
+    m_gapIndex->setRange(1, 1);
+    gapBar->addWidget(m_gapIndex);
+    gapBar->addWidget(m_gapLabel, 1);
+    gl->addLayout(gapBar);
+    gl->addWidget(m_gapPlot);
+    m_gapPlot->setMinimumSize(400, 300);
+    m_errorPlot->setMinimumSize(300, 300);
+
+    auto* plots = new QSplitter(Qt::Horizontal, this);
+    plots->addWidget(m_errorPlot);
+    plots->addWidget(gapBox);
+    plots->setStretchFactor(1, 2);
+    auto* right = new QSplitter(Qt::Vertical, this);
+    right->addWidget(tableBox);
+    right->addWidget(plots);
+    right->setStretchFactor(1, 2);
+    auto* main = new QHBoxLayout(this);
+    main->addWidget(leftWidget);
+    main->addWidget(right, 1);
+
+    // Error plot: one graph per method, error against gap length.
+    m_errorPlot->xAxis->setLabel(tr("gap length (frames)"));
+    m_errorPlot->yAxis->setLabel(tr("mean error (mm)"));
+    m_errorPlot->legend->setVisible(true);
+    m_errorPlot->legend->setFont(QFont(font().family(), 8));
+    m_errorPlot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    // Gap plot: x, y, z stacked.
+    m_gapPlot->plotLayout()->clear();
+    for (int c = 0; c < 3; ++c) {
+        auto* rect = new QCPAxisRect(m_gapPlot, true);
+        m_gapPlot->plotLayout()->addElement(c, 0, rect);
+        rect->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("%1 (mm)").arg(QLatin1Char("xyz"[c])));
+        rect->axis(QCPAxis::atBottom)->setTickLabels(c == 2);
+        if (c == 2)
+            rect->axis(QCPAxis::atBottom)->setLabel(tr("frame"));
+    }
+
+    connect(m_run, &QPushButton::clicked, this, &EvaluationWindow::run);
+    connect(m_cancel, &QPushButton::clicked, this, &EvaluationWindow::cancel);
+    connect(&m_watcher, &QFutureWatcher<void>::finished, this, &EvaluationWindow::onFinished);
+    connect(m_length, &QComboBox::currentIndexChanged, this, [this] {
+        m_model->setGapLength(m_length->currentData().toLongLong());
+        onCellChanged();
+    });
+    connect(m_statistic, &QComboBox::currentIndexChanged, this, [this] {
+        m_model->setStatistic(static_cast<EvalTableModel::Statistic>(m_statistic->currentData().toInt()));
+        refreshPlots();
+    });
+    connect(m_table->selectionModel(), &QItemSelectionModel::currentChanged, this, &EvaluationWindow::onCellChanged);
+    connect(m_gapIndex, &QSpinBox::valueChanged, this, &EvaluationWindow::onCellChanged);
+    connect(exportButton, &QPushButton::clicked, this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), QFileInfo(m_document->path()).path());
+        if (!dir.isEmpty())
+            m_status->setText(tr("Wrote %1").arg(exportTo(dir).join(QStringLiteral(", "))));
+    });
+    auto* poll = new QTimer(this);
+    poll->setInterval(100);
+    connect(poll, &QTimer::timeout, this, [this] {
+        if (m_job && isRunning())
+            m_progress->setValue(m_job->permille.load());
+    });
+    poll->start();
+}
+
+EvaluationWindow::~EvaluationWindow()
+{
+    cancel();
+    m_watcher.waitForFinished();
+}
+
+void EvaluationWindow::configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths, int gaps,
+                                 int seed, const std::vector<std::string>& methods)
+{
+    if (!markers.empty())
+        for (int i = 0; i < m_markers->count(); ++i)
+            m_markers->item(i)->setSelected(std::find(markers.begin(), markers.end(), m_markers->item(i)->text().toStdString()) != markers.end());
+    if (!lengths.empty()) {
+        QStringList l;
+        for (auto v : lengths)
+            l << QString::number(v);
+        m_lengths->setText(l.join(QStringLiteral(", ")));
+    }
+    if (gaps > 0)
+        m_gaps->setValue(gaps);
+    if (seed >= 0)
+        m_seed->setValue(seed);
+    if (!methods.empty())
+        for (int i = 0; i < m_methods->count(); ++i)
+            m_methods->item(i)->setSelected(std::find(methods.begin(), methods.end(), m_methods->item(i)->data(Qt::UserRole).toString().toStdString()) != methods.end());
+}
+
+EvalConfig EvaluationWindow::config() const
+{
+    EvalConfig cfg;
+    for (int i = 0; i < m_markers->count(); ++i)
+        if (m_markers->item(i)->isSelected())
+            cfg.markers.push_back(static_cast<std::size_t>(m_markers->item(i)->data(Qt::UserRole).toULongLong()));
+    for (const QString& part : m_lengths->text().split(QRegularExpression(QStringLiteral("[,; ]+")), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const long long v = part.toLongLong(&ok);
+        if (ok && v > 0)
+            cfg.gapLengths.push_back(v);
+    }
+    cfg.gapsPerLength = m_gaps->value();
+    cfg.seed = static_cast<std::uint64_t>(m_seed->value());
+    for (int i = 0; i < m_methods->count(); ++i)
+        if (m_methods->item(i)->isSelected()) {
+            EvalMethod em;
+            em.id = m_methods->item(i)->data(Qt::UserRole).toString().toStdString();
+            cfg.methods.push_back(em);
+        }
+    return cfg;
+}
+
+void EvaluationWindow::run()
+{
+    if (isRunning() || !m_document->hasTrial())
+        return;
+    m_job = std::make_shared<Job>();
+    m_job->trial = m_document->snapshot();
+    m_job->config = config();
+    if (m_job->config.markers.empty() || m_job->config.gapLengths.empty() || m_job->config.methods.empty()) {
+        m_status->setText(tr("Choose at least one marker, one gap length and one method."));
+        return;
+    }
+    m_status->setText(tr("Running..."));
+    m_run->setEnabled(false);
+    m_cancel->setEnabled(true);
+    m_progress->setValue(0);
+    auto job = m_job;
+    m_watcher.setFuture(QtConcurrent::run([job] {
+        job->result = evaluateFillMethods(*job->trial, job->config, [job](double p) {
+            job->permille = static_cast<int>(p * 1000.0);
+            return !job->cancel.load();
+        });
+        job->trial.reset();
+    }));
+}
+
+void EvaluationWindow::cancel()
+{
+    if (m_job)
+        m_job->cancel = true;
+}
+
+bool EvaluationWindow::isRunning() const
+{
+    return m_watcher.isRunning();
+}
+
+QString EvaluationWindow::status() const
+{
+    return m_status->text();
+}
+
+void EvaluationWindow::onFinished()
+{
+    m_run->setEnabled(true);
+    m_cancel->setEnabled(false);
+    if (!m_job || !m_job->result) {
+        emit finished(false);
+        return;
+    }
+    Result<EvalReport>& r = *m_job->result;
+    if (!r.ok()) {
+        m_status->setText(r.error().code == ErrorCode::Cancelled ? tr("Cancelled.")
+                                                                 : tr("Evaluation failed: %1").arg(QString::fromStdString(r.error().message)));
+        emit finished(false);
+        return;
+    }
+    m_progress->setValue(1000);
+    m_report = std::make_shared<const EvalReport>(std::move(r).value());
+    m_job.reset();
+    m_model->setReport(m_report);
+    m_length->blockSignals(true);
+    m_length->clear();
+    for (auto len : m_report->config.gapLengths)
+        m_length->addItem(QStringLiteral("%1 frames (%2 ms)").arg(len).arg(m_report->frameRate > 0 ? 1000.0 * static_cast<double>(len) / m_report->frameRate : 0.0, 0, 'f', 0),
+                          static_cast<qlonglong>(len));
+    m_length->blockSignals(false);
+    m_model->setGapLength(m_report->config.gapLengths.front());
+    QString s = tr("Done: %1 markers x %2 methods x %3 lengths, seed %4.")
+                    .arg(m_model->rowCount())
+                    .arg(m_model->columnCount())
+                    .arg(m_report->config.gapLengths.size())
+                    .arg(m_report->config.seed);
+    for (const auto& w : m_report->warnings)
+        s += QStringLiteral("\n") + QString::fromStdString(w);
+    m_status->setText(s);
+    if (m_model->rowCount() > 0 && m_model->columnCount() > 0)
+        m_table->setCurrentIndex(m_model->index(0, 0));
+    refreshPlots();
+    emit finished(true);
+}
+
+int EvaluationWindow::errorGraphCount() const
+{
+    return m_errorPlot->graphCount();
+}
+
+void EvaluationWindow::refreshPlots()
+{
+    m_errorPlot->clearGraphs();
+    if (!m_report || m_model->rowCount() == 0)
+        return;
+    const QModelIndex cur = m_table->currentIndex();
+    const int row = cur.isValid() ? cur.row() : 0;
+    const std::size_t marker = m_model->markerOfRow(row);
+    const auto stat = static_cast<EvalTableModel::Statistic>(m_statistic->currentData().toInt());
+    double ymax = 0;
+    for (std::size_t mi = 0; mi < m_report->config.methods.size(); ++mi) {
+        QCPGraph* g = m_errorPlot->addGraph();
+        g->setName(QString::fromStdString(m_report->config.methods[mi].displayLabel()));
+        g->setPen(QPen(methodColor(mi), 1.8));
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 5));
+        for (auto len : m_report->config.gapLengths) {
+            const EvalStats* s = m_report->find(marker, mi, len);
+            if (s && s->gaps > s->failures) {
+                const double v = EvalTableModel::value(*s, stat);
+                g->addData(static_cast<double>(len), v);
+                ymax = std::max(ymax, v);
+            }
+        }
+    }
+    m_errorPlot->yAxis->setLabel(tr("%1 (%2)").arg(m_statistic->currentText(), QString::fromStdString(m_document->trial().markers.size() > marker ? m_document->trial().markers[marker].label : std::string())));
+    m_errorPlot->xAxis->setRange(0, static_cast<double>(m_report->config.gapLengths.back()) * 1.05 + 1);
+    m_errorPlot->yAxis->setRange(0, ymax * 1.1 + 0.1);
+    m_errorPlot->replot();
+}
+
+void EvaluationWindow::onCellChanged()
+{
+    refreshPlots();
+    const QModelIndex cur = m_table->currentIndex();
+    if (cur.isValid())
+        showGap(cur.row(), cur.column(), m_gapIndex->value() - 1);
+}
+
+void EvaluationWindow::showGap(int row, int column, int k)
+{
+    for (int c = 0; c < 3; ++c)
+        while (m_gapPlot->graphCount() > 0)
+            m_gapPlot->removeGraph(0);
+    if (!m_report || row < 0 || row >= m_model->rowCount() || column < 0 || column >= m_model->columnCount()) {
+        m_gapPlot->replot();
+        return;
+    }
+    const std::size_t marker = m_model->markerOfRow(row);
+    std::vector<const PunchedGapResult*> gaps;
+    for (const auto& g : m_report->gaps)
+        if (g.marker == marker && g.range.size() == m_model->gapLength())
+            gaps.push_back(&g);
+    m_gapIndex->blockSignals(true);
+    m_gapIndex->setRange(1, std::max<int>(1, static_cast<int>(gaps.size())));
+    m_gapIndex->blockSignals(false);
+    if (gaps.empty() || k < 0 || k >= static_cast<int>(gaps.size())) {
+        m_gapLabel->setText(tr("no punched gap of this length"));
+        m_gapPlot->replot();
+        return;
+    }
+    const PunchedGapResult& g = *gaps[static_cast<std::size_t>(k)];
+    const MethodGapResult& mr = g.methods[static_cast<std::size_t>(column)];
+    const Trial& t = m_document->trial();
+    const Trajectory& traj = t.markers[marker].traj;
+    const std::int64_t pad = std::max<std::int64_t>(20, g.range.size());
+    const std::int64_t a = std::max<std::int64_t>(0, g.range.begin - pad);
+    const std::int64_t b = std::min<std::int64_t>(static_cast<std::int64_t>(traj.frameCount()), g.range.end + pad);
+    for (int c = 0; c < 3; ++c) {
+        QCPAxisRect* rect = m_gapPlot->axisRect(c);
+        QCPGraph* truth = m_gapPlot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        truth->setPen(QPen(QColor(0, 150, 0), 1.8));
+        const auto& v = c == 0 ? traj.x : (c == 1 ? traj.y : traj.z);
+        const auto& tv = c == 0 ? g.truthX : (c == 1 ? g.truthY : g.truthZ);
+        for (std::int64_t f = a; f < b; ++f) {
+            const auto i = static_cast<std::size_t>(f);
+            double y = traj.isValid(f) ? v[i] : std::numeric_limits<double>::quiet_NaN();
+            if (g.range.contains(f) && static_cast<std::size_t>(f - g.range.begin) < tv.size())
+                y = tv[static_cast<std::size_t>(f - g.range.begin)];
+            truth->addData(static_cast<double>(t.toFileFrame(f)), y);
+        }
+        QCPGraph* fill = m_gapPlot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+        fill->setPen(QPen(QColor(220, 0, 0), 2.0));
+        const auto& fv = c == 0 ? mr.x : (c == 1 ? mr.y : mr.z);
+        for (std::size_t i = 0; i < fv.size(); ++i)
+            fill->addData(static_cast<double>(t.toFileFrame(g.range.begin + static_cast<std::int64_t>(i))), fv[i]);
+        truth->rescaleAxes();
+        fill->rescaleValueAxis(true);
+    }
+    const QString method = QString::fromStdString(m_report->config.methods[static_cast<std::size_t>(column)].displayLabel());
+    if (mr.filled)
+        m_gapLabel->setText(tr("%1 frames %2-%3, %4: mean %5 mm, max %6 mm (green: truth, red: fill)")
+                                .arg(QString::fromStdString(t.markers[marker].label))
+                                .arg(t.toFileFrame(g.range.begin))
+                                .arg(t.toFileFrame(g.range.end - 1))
+                                .arg(method)
+                                .arg(mr.meanMm, 0, 'f', 2)
+                                .arg(mr.maxMm, 0, 'f', 2));
+    else
+        m_gapLabel->setText(tr("%1 refused: %2").arg(method, QString::fromStdString(mr.refusal)));
+    m_gapPlot->replot();
+}
+
+void EvaluationWindow::selectCell(std::int64_t gapLength, int row, int column)
+{
+    const int i = m_length->findData(static_cast<qlonglong>(gapLength));
+    if (i >= 0)
+        m_length->setCurrentIndex(i);
+    if (row >= 0 && row < m_model->rowCount() && column >= 0 && column < m_model->columnCount())
+        m_table->setCurrentIndex(m_model->index(row, column));
+    onCellChanged();
+}
+
+QString EvaluationWindow::baseName() const
+{
+    return safeName(QFileInfo(m_document->path()).completeBaseName());
+}
+
+QStringList EvaluationWindow::exportTo(const QString& folder)
+{
+    QStringList written;
+    if (!m_report)
+        return written;
+    QDir dir(folder);
+    const QString csv = dir.filePath(baseName() + QStringLiteral("_evaluation.csv"));
+    QFile f(csv);
+    if (f.open(QIODevice::WriteOnly | QIODevice::Text)) {
+        QTextStream out(&f);
+        out << "marker,method,gap_frames,gap_ms,gaps,refused,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,edge_jump_mm\n";
+        for (const EvalStats& s : m_report->stats)
+            out << QString::fromStdString(s.markerLabel) << ',' << QString::fromStdString(s.method) << ',' << s.gapFrames << ','
+                << s.gapMs << ',' << s.gaps << ',' << s.failures << ',' << s.meanMm << ',' << s.rmseMm << ',' << s.medianMm << ','
+                << s.p95Mm << ',' << s.maxMm << ',' << s.edgeJumpMm << '\n';
+        written << QFileInfo(csv).fileName();
+    }
+    const QModelIndex cur = m_table->currentIndex();
+    const int row = cur.isValid() ? cur.row() : 0;
+    const QString marker = safeName(m_model->headerData(row, Qt::Vertical).toString());
+    const QString errBase = dir.filePath(QStringLiteral("%1_%2_error_vs_length").arg(baseName(), marker));
+    if (m_errorPlot->savePng(errBase + QStringLiteral(".png"), 900, 600))
+        written << QFileInfo(errBase + QStringLiteral(".png")).fileName();
+    if (m_errorPlot->savePdf(errBase + QStringLiteral(".pdf"), 900, 600))
+        written << QFileInfo(errBase + QStringLiteral(".pdf")).fileName();
+    if (cur.isValid()) {
+        const QString method = safeName(m_model->headerData(cur.column(), Qt::Horizontal).toString());
+        const QString gapBase = dir.filePath(QStringLiteral("%1_%2_%3_gap%4").arg(baseName(), marker, method).arg(m_gapIndex->value()));
+        if (m_gapPlot->savePng(gapBase + QStringLiteral(".png"), 900, 700))
+            written << QFileInfo(gapBase + QStringLiteral(".png")).fileName();
+        if (m_gapPlot->savePdf(gapBase + QStringLiteral(".pdf"), 900, 700))
+            written << QFileInfo(gapBase + QStringLiteral(".pdf")).fileName();
+    }
+    return written;
+}
+
+} // namespace trajfill::ui

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <trajfill/eval/evaluation.h>
+
+#include <QDialog>
+#include <QFutureWatcher>
+
+#include <atomic>
+#include <memory>
+
+class QComboBox;
+class QCustomPlot;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableView;
+
+namespace trajfill::ui {
+
+class Document;
+class EvalTableModel;
+
+/// Evaluation mode: punch test gaps of chosen lengths into complete stretches of chosen markers,
+/// fill them with chosen methods (core evaluateFillMethods, on a worker thread with progress and
+/// cancel) and show the paper's Table 1 (markers x methods), error against gap length per method,
+/// and any punched gap with the truth (green) and the fill (red). Works on a snapshot: the
+/// document is never touched.
+class EvaluationWindow : public QDialog
+{
+    Q_OBJECT
+public:
+    EvaluationWindow(Document* document, QWidget* parent = nullptr);
+    ~EvaluationWindow() override;
+
+    /// Configure without the form (tests, screenshots). Empty lists keep the form's choice.
+    void configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths, int gaps,
+                   int seed, const std::vector<std::string>& methods);
+    EvalConfig config() const;
+    /// Start the evaluation on a worker; finished() follows.
+    void run();
+    void cancel();
+    bool isRunning() const;
+
+    EvalTableModel* model() const { return m_model; }
+    const EvalReport* report() const { return m_report.get(); }
+    QString status() const;
+    /// Show punched gap `k` of the marker row / method column of the table.
+    void showGap(int row, int column, int k);
+    /// Show the table for this gap length (one of the evaluated lengths) and select a cell.
+    void selectCell(std::int64_t gapLength, int row, int column);
+    int errorGraphCount() const;
+    /// Write <trial>_evaluation.csv and the figures (PNG and PDF) into a folder; the file names.
+    QStringList exportTo(const QString& folder);
+
+signals:
+    void finished(bool ok);
+
+private:
+    void onFinished();
+    void refreshPlots();
+    void onCellChanged();
+    QString baseName() const;
+
+    Document* m_document;
+    EvalTableModel* m_model;
+    QListWidget* m_markers;
+    QListWidget* m_methods;
+    QLineEdit* m_lengths;
+    QSpinBox* m_gaps;
+    QSpinBox* m_seed;
+    QPushButton* m_run;
+    QPushButton* m_cancel;
+    QProgressBar* m_progress;
+    QLabel* m_status;
+    QComboBox* m_length;
+    QComboBox* m_statistic;
+    QTableView* m_table;
+    QCustomPlot* m_errorPlot;
+    QCustomPlot* m_gapPlot;
+    QSpinBox* m_gapIndex;
+    QLabel* m_gapLabel;
+
+    struct Job
+    {
+        std::shared_ptr<const Trial> trial;
+        EvalConfig config;
+        std::atomic<bool> cancel { false };
+        std::atomic<int> permille { 0 };
+        std::optional<Result<EvalReport>> result;
+    };
+    std::shared_ptr<Job> m_job;
+    QFutureWatcher<void> m_watcher;
+    std::shared_ptr<const EvalReport> m_report;
+};
+
+} // namespace trajfill::ui
