@@ -383,3 +383,13 @@ TEST(C3dWriter, TrimmedInt16FileReencodesAnalog)
     EXPECT_EQ(o.trial.analog.labels, t.analog.labels);
     EXPECT_DOUBLE_EQ(o.trial.analog.rate, t.analog.rate);
 }
+
+TEST(C3dWriter, TrialWithNoFramesWritesAndReadsCleanly)
+{
+    const Trial t = makeHelix(0, 2);
+    const auto o = readBack(writeOk(t));
+    EXPECT_EQ(o.trial.markers.size(), 2u);
+    EXPECT_EQ(o.trial.frameCount(), 0u);
+    for (const auto& w : o.warnings)
+        EXPECT_EQ(w.find("frames"), std::string::npos) << w;
+}

@@ -299,7 +299,7 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     storeU16(header.data() + 2, clampU16(static_cast<std::int64_t>(nMarkers)));
     storeU16(header.data() + 4, clampU16(static_cast<std::int64_t>(nc * spf)));
     storeU16(header.data() + 6, clampU16(first));
-    storeU16(header.data() + 8, clampU16(nFrames == 0 ? first : last));
+    storeU16(header.data() + 8, clampU16(nFrames == 0 ? std::max<std::int64_t>(0, first - 1) : last));
     storeF32(header.data() + 12, scale);
     storeU16(header.data() + 16, static_cast<std::uint16_t>(dataStart));
     storeU16(header.data() + 18, clampU16(static_cast<std::int64_t>(spf)));
