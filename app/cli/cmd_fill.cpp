@@ -299,6 +299,33 @@ std::optional<double> errorAt(const EvalReport& r, std::size_t marker, std::size
 void addFillCommands(CLI::App& app, Context& ctx)
 {
     {
+        auto* cmd = app.add_subcommand("methods", "List the fill methods with their parameters");
+        cmd->callback([&ctx] {
+            std::ostream& out = *ctx.out;
+            for (const auto& m : builtinFillMethods().methods()) {
+                out << m->id() << "  " << m->displayName() << "\n    " << m->description() << "\n";
+                for (const auto& p : m->parameters()) {
+                    out << "    --param " << p.key << "=";
+                    switch (p.kind) {
+                    case ParamSpec::Kind::Int: out << "N (" << fmt(p.min, 0) << ".." << fmt(p.max, 0) << ")"; break;
+                    case ParamSpec::Kind::Double: out << "X (" << p.min << ".." << p.max << ")"; break;
+                    case ParamSpec::Kind::Bool: out << "true|false"; break;
+                    case ParamSpec::Kind::Choice: {
+                        std::string c;
+                        for (const auto& ch : p.choices)
+                            c += (c.empty() ? "" : "|") + ch;
+                        out << c;
+                        break;
+                    }
+                    case ParamSpec::Kind::Marker: out << "LABEL|auto"; break;
+                    case ParamSpec::Kind::MarkerList: out << "LABEL,LABEL,..."; break;
+                    }
+                    out << "  default " << (p.defaultValue.empty() ? "(automatic)" : p.defaultValue) << ": " << p.help << "\n";
+                }
+            }
+        });
+    }
+    {
         auto* cmd = app.add_subcommand("fill", "Fill the gaps of a trial with one method and write the result");
         struct Opts
         {
@@ -310,7 +337,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
         auto o = std::make_shared<Opts>();
         cmd->add_option("IN", o->in, "input trial")->required();
         cmd->add_option("OUT", o->out, "output file; its extension chooses the format (.c3d, .trc, .txt, .csv)")->required();
-        cmd->add_option("--method", o->method, "fill method id (see 'trajfill-cli fill --list-methods' or docs)")->required();
+        cmd->add_option("--method", o->method, "fill method id (list them with 'trajfill-cli methods')")->required();
         cmd->add_option("--max-gap", o->maxGap, "leave gaps longer than this many frames missing (0 = no limit)")
             ->check(CLI::NonNegativeNumber);
         cmd->add_option("--markers", o->markers, "only these markers, comma-separated (default: all)");

@@ -4,6 +4,7 @@
 #include "cli.h"
 
 #include <trajfill/eval/evaluation.h>
+#include <trajfill/fill/fill_method.h>
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
@@ -288,4 +289,15 @@ TEST_F(CliTest, EvaluateOnASharedCmuWalkWithSubjectPrefixes)
     EXPECT_NE(r.out.find("120 Hz"), std::string::npos);
     EXPECT_NE(r.out.find("Gap 10 frames (83 ms)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("liu:LANK"), std::string::npos);
+}
+
+TEST_F(CliTest, MethodsListsEveryMethodWithItsParameters)
+{
+    const CliRun r = runCli({ "methods" });
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const auto& id : builtinFillMethods().ids())
+        EXPECT_NE(("\n" + r.out).find("\n" + id + "  "), std::string::npos) << id;
+    EXPECT_NE(r.out.find("--param degree=N (1..9)  default 5"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--param split=average|more-before|more-after"), std::string::npos);
+    EXPECT_NE(r.out.find("--param donor=LABEL|auto  default auto"), std::string::npos);
 }

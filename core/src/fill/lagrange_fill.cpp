@@ -52,10 +52,12 @@ public:
         if (m_id != "polynomial") {
             p.push_back({ "stride", "Node stride", ParamSpec::Kind::Int, "1", 1, 20, {},
                           "Frames between consecutive nodes on each side of the gap." });
-            p.push_back({ "split", "Odd node count", ParamSpec::Kind::Choice, "average", 0, 0,
-                          { "average", "more-before", "more-after" },
-                          "With an odd node count: average both asymmetric node sets, or put the extra node "
-                          "before or after the gap." });
+            // An even fixed degree has an odd node count; a fixed odd degree splits evenly and has no choice.
+            if (m_fixedDegree == 0 || m_fixedDegree % 2 == 0)
+                p.push_back({ "split", "Odd node count", ParamSpec::Kind::Choice, "average", 0, 0,
+                              { "average", "more-before", "more-after" },
+                              "With an odd node count: average both asymmetric node sets, or put the extra node "
+                              "before or after the gap." });
         }
         return p;
     }
