@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -466,6 +467,7 @@ ReadOutcome Reader::run()
         mk.description = mi < descriptions.size() ? descriptions[mi] : std::string();
     }
     std::atomic<bool> cancelled { false };
+    const bool intelFloat = isFloat && proc == Processor::Intel && std::endian::native == std::endian::little;
     auto decodeMarkers = [&](std::size_t mBegin, std::size_t mEnd, bool reportProgress) {
         for (std::size_t m = mBegin; m < mEnd; ++m) {
             Trajectory& t = trial.markers[m].traj;
@@ -499,8 +501,21 @@ ReadOutcome Reader::run()
                     std::int32_t w;
                     bool missing;
                     if (isFloat) {
-                        const float fx = loadF32(p, proc), fy = loadF32(p + 4, proc), fz = loadF32(p + 8, proc);
-                        const float fw = loadF32(p + 12, proc);
+                        float fx, fy, fz, fw;
+                        if (intelFloat) {
+                            // The common case: the four words are already IEEE little-endian.
+                            float q[4];
+                            std::memcpy(q, p, sizeof q);
+                            fx = q[0];
+                            fy = q[1];
+                            fz = q[2];
+                            fw = q[3];
+                        } else {
+                            fx = loadF32(p, proc);
+                            fy = loadF32(p + 4, proc);
+                            fz = loadF32(p + 8, proc);
+                            fw = loadF32(p + 12, proc);
+                        }
                         x = fx;
                         y = fy;
                         z = fz;
