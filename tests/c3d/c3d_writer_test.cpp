@@ -393,3 +393,25 @@ TEST(C3dWriter, TrialWithNoFramesWritesAndReadsCleanly)
     for (const auto& w : o.warnings)
         EXPECT_EQ(w.find("frames"), std::string::npos) << w;
 }
+
+TEST(C3dWriter, PointFramesStoredAsFloatIsKeptAndRead)
+{
+    // Some writers store POINT:FRAMES as a float; it must read (and stay a float on write).
+    Trial t = readFile("pc_real.c3d");
+    auto* frames = const_cast<C3dMeta::Item*>(findItem(*t.c3d, "POINT", "FRAMES"));
+    ASSERT_NE(frames, nullptr);
+    frames->type = 4;
+    frames->dims.clear();
+    frames->data.resize(4);
+    const float n = 89.0f;
+    std::memcpy(frames->data.data(), &n, 4);
+    auto bytes = writeOk(t);
+    bytes[8] = std::byte { 0xFF }; // and a header that is no help: last frame 65535
+    bytes[9] = std::byte { 0xFF };
+    const auto o = readBack(bytes);
+    EXPECT_EQ(o.trial.frameCount(), 89u);
+    EXPECT_TRUE(o.warnings.empty()) << o.warnings.front(); // a saturated header is no disagreement
+    const auto* back = param(o.trial, "POINT", "FRAMES");
+    ASSERT_NE(back, nullptr);
+    EXPECT_EQ(back->type, 4);
+}

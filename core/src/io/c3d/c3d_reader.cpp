@@ -386,10 +386,11 @@ ReadOutcome Reader::run()
         candidates.emplace_back("POINT:LONG_FRAMES", *pLong);
     if (!headerSaturated && nHeader > 0)
         candidates.insert(candidates.begin(), { "the header", nHeader });
-    else if (nHeader > 0)
-        candidates.emplace_back("the header", nHeader);
     if (pFrames && *pFrames > 0)
         candidates.emplace_back("POINT:FRAMES", *pFrames);
+    // A header at its 16-bit limit is the last resort.
+    if (headerSaturated && nHeader > 0)
+        candidates.emplace_back("the header", nHeader);
     std::int64_t frames = 0;
     std::string chosenFrom;
     if (!candidates.empty()) {
