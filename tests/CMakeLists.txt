@@ -11,6 +11,9 @@ target_compile_definitions(trajfill_test_support INTERFACE
   TRAJFILL_SAMPLES_DIR="${TRAJFILL_SAMPLES_DIR}")
 
 foreach(area model c3d text fill cli corpus ui bench fuzz)
+  if(area STREQUAL "ui" AND NOT TRAJFILL_BUILD_UI)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
