@@ -197,7 +197,11 @@ MainWindow::MainWindow(QWidget* parent)
     onTrialReset();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The document dies with the window; no signal of it may reach half-destroyed views.
+    m_document->blockSignals(true);
+}
 
 QAction* MainWindow::action(const QString& name) const
 {

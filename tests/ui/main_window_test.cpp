@@ -160,6 +160,46 @@ private slots:
         QCOMPARE(w.fillController()->gap(), (FrameRange { 100, 104 }));
     }
 
+    void clickingAGapBandSelectsIt()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Trial t = test::makeHelix(300, 1);
+        test::punch(t, 0, 60, 80);
+        test::punch(t, 0, 200, 230);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        QTest::qWait(20);
+        QWidget* plot = w.tracePlot()->plotWidget();
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, w.tracePlot()->pixelOf(215, 1));
+        QVERIFY(w.fillController()->hasGap());
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 200, 230 }));
+        QVERIFY(w.fillController()->preview());
+        QCOMPARE(w.tracePlot()->cursorFrame(), std::int64_t(200)); // the cursor moves to the gap start
+        // A click on measured samples selects nothing new.
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, w.tracePlot()->pixelOf(120, 0));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 200, 230 }));
+        QCOMPARE(w.tracePlot()->cursorFrame(), std::int64_t(120));
+    }
+
+    void settingsRemembered()
+    {
+        {
+            MainWindow w;
+            w.setInteractive(false);
+            w.setMethod(QStringLiteral("cubic-spline"));
+            w.setMaxGap(42);
+            w.close();
+        }
+        MainWindow w2;
+        QCOMPARE(w2.fillController()->methodId(), QStringLiteral("cubic-spline"));
+        QVERIFY(w2.action(QStringLiteral("actionApply")));
+        w2.setMethod(QStringLiteral("linear"));
+        w2.close();
+    }
+
     void refusalShownWherePreviewWouldBe()
     {
         MainWindow w;

@@ -434,6 +434,18 @@ double TracePlotWidget::measureReplotMs(int count)
     return static_cast<double>(timer.nsecsElapsed()) / 1e6 / std::max(1, count);
 }
 
+QWidget* TracePlotWidget::plotWidget() const
+{
+    return m_plot;
+}
+
+QPoint TracePlotWidget::pixelOf(std::int64_t index, int axis) const
+{
+    QCPAxisRect* rect = m_rects[static_cast<std::size_t>(std::clamp(axis, 0, 2))];
+    const double x = rect->axis(QCPAxis::atBottom)->coordToPixel(keyOf(index));
+    return QPoint(static_cast<int>(std::lround(x)), rect->rect().center().y());
+}
+
 int TracePlotWidget::gapBandCount() const
 {
     return static_cast<int>(m_bands.size());

@@ -70,8 +70,13 @@ public:
     std::pair<double, double> visibleFrames() const;
 
     QCustomPlot* plot() const { return m_plot; }
+    /// The plot as a plain widget (for code that does not include qcustomplot.h).
+    QWidget* plotWidget() const;
     /// Mean wall time of `count` immediate full replots, in ms (for --measure).
     double measureReplotMs(int count = 5);
+    /// Where frame `index` (0-based) of coordinate `axis` (0 x, 1 y, 2 z) is drawn, in the
+    /// plot widget's pixels, at mid height of that plot (for tests that click).
+    QPoint pixelOf(std::int64_t index, int axis) const;
     int gapBandCount() const;
     int previewPointCount() const;
     int overlayGraphCount() const { return static_cast<int>(m_overlayGraphs.size()); }
