@@ -28,8 +28,14 @@ void resizeLarge(std::vector<T>& v, std::size_t n)
             const auto p = reinterpret_cast<std::uintptr_t>(v.data());
             const std::uintptr_t b = (p + kPage - 1) & ~(kPage - 1);
             const std::uintptr_t e = (p + bytes) & ~(kPage - 1);
-            if (e > b)
+            if (e > b) {
+#if defined(MADV_HUGEPAGE)
+                // Transparent huge pages (2 MiB) where the kernel offers them on request: 512 times
+                // fewer faults and page-table entries for the big coordinate arrays.
+                (void)::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#endif
                 (void)::madvise(reinterpret_cast<void*>(b), e - b, MADV_POPULATE_WRITE);
+            }
         }
 #endif
     }
