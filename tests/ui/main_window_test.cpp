@@ -345,6 +345,9 @@ private slots:
         const int lbhd = w.document()->trial().findMarker("LBHD");
         QVERIFY(lbhd >= 0);
         QCOMPARE(w.markerModel()->summary(lbhd).gapCount, std::size_t(0));
+        // Its 10 gait events (PROVENANCE.md) are drawn as lines on each of the three plots.
+        QCOMPARE(w.document()->trial().events.size(), std::size_t(10));
+        QCOMPARE(w.tracePlot()->eventLineCount(), 30);
     }
 
     void brokenFileGivesPlainError()

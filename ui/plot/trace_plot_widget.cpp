@@ -217,6 +217,7 @@ void TracePlotWidget::setMarker(int marker)
 
 void TracePlotWidget::rebuildAll()
 {
+    rebuildEvents();
     rebuildStrip();
     rebuildTraces();
     rebuildBands();
@@ -444,6 +445,64 @@ QPoint TracePlotWidget::pixelOf(std::int64_t index, int axis) const
     QCPAxisRect* rect = m_rects[static_cast<std::size_t>(std::clamp(axis, 0, 2))];
     const double x = rect->axis(QCPAxis::atBottom)->coordToPixel(keyOf(index));
     return QPoint(static_cast<int>(std::lround(x)), rect->rect().center().y());
+}
+
+void TracePlotWidget::rebuildEvents()
+{
+    for (auto* item : m_eventItems)
+        m_plot->removeItem(item);
+    m_eventItems.clear();
+    if (!m_document->hasTrial())
+        return;
+    const Trial& t = m_document->trial();
+    if (t.frameRate <= 0)
+        return;
+    for (const Event& e : t.events) {
+        // C3D event times count from the file's frame 1.
+        const double key = e.time * t.frameRate + 1.0;
+        if (key < static_cast<double>(t.firstFrame) || key > static_cast<double>(t.firstFrame + static_cast<std::int64_t>(t.frameCount())))
+            continue;
+        const bool left = !e.context.empty() && (e.context[0] == 'L' || e.context[0] == 'l');
+        const QColor color = left ? QColor(150, 40, 150) : QColor(40, 110, 150);
+        for (QCPAxisRect* rect : m_rects) {
+            auto* line = new QCPItemStraightLine(m_plot);
+            line->setClipAxisRect(rect);
+            for (QCPItemPosition* p : { line->point1, line->point2 }) {
+                p->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+                p->setAxisRect(rect);
+                p->setTypeY(QCPItemPosition::ptAxisRectRatio);
+            }
+            line->point1->setCoords(key, 0.0);
+            line->point2->setCoords(key, 1.0);
+            line->setPen(QPen(color, 1, Qt::DashDotLine));
+            line->setLayer(QStringLiteral("background"));
+            line->setSelectable(false);
+            m_eventItems.push_back(line);
+        }
+        // A short tag on the top plot: "L Foot Strike" -> "LFS".
+        QString tag = QString::fromStdString(e.context.substr(0, 1));
+        for (const QString& word : QString::fromStdString(e.label).split(QLatin1Char(' '), Qt::SkipEmptyParts))
+            tag += word.at(0).toUpper();
+        auto* text = new QCPItemText(m_plot);
+        text->setClipAxisRect(m_rects[0]);
+        text->position->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
+        text->position->setAxisRect(m_rects[0]);
+        text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        text->position->setCoords(key, 0.0);
+        text->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
+        text->setText(tag);
+        text->setColor(color);
+        text->setFont(QFont(font().family(), 7));
+        m_eventItems.push_back(text);
+    }
+}
+
+int TracePlotWidget::eventLineCount() const
+{
+    int n = 0;
+    for (auto* item : m_eventItems)
+        n += qobject_cast<QCPItemStraightLine*>(item) ? 1 : 0;
+    return n;
 }
 
 int TracePlotWidget::gapBandCount() const

@@ -18,6 +18,7 @@ class QCPColorMap;
 class QCPItemRect;
 class QCPItemStraightLine;
 class QCPItemText;
+class QCPAbstractItem;
 class QCPRange;
 class QMouseEvent;
 
@@ -78,6 +79,7 @@ public:
     /// plot widget's pixels, at mid height of that plot (for tests that click).
     QPoint pixelOf(std::int64_t index, int axis) const;
     int gapBandCount() const;
+    int eventLineCount() const;
     int previewPointCount() const;
     int overlayGraphCount() const { return static_cast<int>(m_overlayGraphs.size()); }
     int contextPointCount() const;
@@ -96,6 +98,7 @@ private:
     void rebuildBands();
     void rebuildStrip();
     void rebuildPreview();
+    void rebuildEvents();
     void onRangeChanged(const QCPRange& range);
     void onMousePress(QMouseEvent* event);
     void onMouseRelease(QMouseEvent* event);
@@ -117,6 +120,7 @@ private:
     std::vector<QCPGraph*> m_overlayGraphs;
     std::vector<QCPItemRect*> m_bands;
     std::vector<QCPItemRect*> m_selectionBands;
+    std::vector<QCPAbstractItem*> m_eventItems;
     QCPColorMap* m_strip = nullptr;
     QCPItemText* m_message = nullptr;
     std::vector<double> m_stripValues;
