@@ -17,6 +17,7 @@
 #include <QFontMetrics>
 #include <QImage>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -184,6 +185,23 @@ private slots:
         QCOMPARE(w.tracePlot()->cursorFrame(), std::int64_t(120));
     }
 
+    void dropOpensTheFile()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        QSignalSpy spy(&w, &MainWindow::loadFinished);
+        QMimeData mime;
+        mime.setUrls({ QUrl::fromLocalFile(samplePath("561xxa01_anonym.C3D")) });
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&w, &drop);
+        QVERIFY(spy.wait(30000));
+        QVERIFY2(spy.first().at(0).toBool(), qPrintable(spy.first().at(1).toString()));
+        QCOMPARE(QFileInfo(w.document()->path()).fileName(), QStringLiteral("561xxa01_anonym.C3D"));
+    }
+
     void settingsRemembered()
     {
         {
@@ -348,6 +366,11 @@ private slots:
         // Its 10 gait events (PROVENANCE.md) are drawn as lines on each of the three plots.
         QCOMPARE(w.document()->trial().events.size(), std::size_t(10));
         QCOMPARE(w.tracePlot()->eventLineCount(), 30);
+        // Plug-in Gait model outputs stand apart from the measured markers.
+        const int lkneeAngles = w.document()->trial().findMarker("LKneeAngles");
+        if (lkneeAngles >= 0)
+            QVERIFY(w.markerModel()->index(lkneeAngles, 0).data(Qt::FontRole).value<QFont>().italic());
+        QVERIFY(!w.markerModel()->index(lbhd, 0).data(Qt::FontRole).value<QFont>().italic());
     }
 
     void brokenFileGivesPlainError()

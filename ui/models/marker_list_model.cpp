@@ -3,6 +3,8 @@
 
 #include "document.h"
 
+#include <trajfill/fill/donors.h>
+
 #include <QBrush>
 #include <QColor>
 #include <QFont>
@@ -21,6 +23,7 @@ MarkerListModel::Row MarkerListModel::computeRow(std::size_t marker) const
     const Trial& t = m_document->trial();
     Row r;
     r.summary = summarizeGaps(t.markers[marker].traj, marker);
+    r.modelOutput = isModelOutput(t, marker);
     const std::string& label = t.markers[marker].label;
     for (const auto& rec : t.fills)
         if (rec.marker == label)
@@ -99,15 +102,18 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
     case MarkerIndexRole:
         return index.row();
     case Qt::ForegroundRole:
+        if (r.modelOutput)
+            return QBrush(QColor(110, 110, 140));
         if (s.neverSeen)
             return QBrush(QColor(128, 128, 128));
         if (hasGaps)
             return QBrush(QColor(176, 0, 0));
         break;
     case Qt::FontRole:
-        if (hasGaps) {
+        if (hasGaps || r.modelOutput) {
             QFont f;
-            f.setBold(true);
+            f.setBold(hasGaps && !r.modelOutput);
+            f.setItalic(r.modelOutput);
             return f;
         }
         break;
@@ -116,6 +122,8 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
             return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
         break;
     case Qt::ToolTipRole:
+        if (r.modelOutput)
+            return tr("A model output (computed point), not a measured marker; never used as a donor");
         if (s.neverSeen)
             return tr("Missing in every frame");
         if (hasGaps)

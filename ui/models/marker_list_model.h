@@ -36,6 +36,7 @@ private:
     {
         GapSummary summary;
         std::size_t filledSamples = 0;
+        bool modelOutput = false; ///< a computed point (angle, bone, centre of mass), not a marker
     };
     void reset();
     void refreshRow(int marker);
