@@ -8,7 +8,6 @@
 #include "io/text/text_common.h"
 
 #include <cmath>
-#include <new>
 
 namespace trajfill {
 
@@ -92,9 +91,10 @@ Layout headerLayout(const std::vector<std::string_view>& cells)
     return L;
 }
 
-class CsvFormat final : public TrialFormat
+class CsvFormat final : public TextFormat
 {
 public:
+    CsvFormat() : TextFormat("CSV") { }
     std::string id() const override { return "csv"; }
     std::string displayName() const override { return "Numeric CSV (x, y, z columns)"; }
     std::vector<std::string> extensions() const override { return { "csv", "txt" }; }
@@ -142,29 +142,16 @@ public:
         return width % 3 == 0 ? 50 : 10;
     }
 
-    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
-                             const ReadOptions& options) const override
-    {
-        try {
-            return parse(bytes, options);
-        } catch (const ParseError& e) {
-            return toError(e, name);
-        } catch (const std::bad_alloc&) {
-            return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this CSV file");
-        }
-    }
-
     Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const override;
 
 private:
-    ReadOutcome parse(std::span<const std::byte> bytes, const ReadOptions& options) const;
+    void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+               std::vector<std::string>& warnings) const override;
 };
 
-ReadOutcome CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options) const
+void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+                      std::vector<std::string>& warnings) const
 {
-    ReadOutcome outcome;
-    Trial& trial = outcome.trial;
-    auto& warnings = outcome.warnings;
     LineReader lr(bytes);
     Progress progress(options, bytes.size());
     std::vector<std::string_view> cells;
@@ -182,9 +169,7 @@ ReadOutcome CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions
     bool pendingFirstRow = false;
     if (!allNumeric(cells)) {
         L = headerLayout(cells);
-        std::size_t used = cells.size();
-        while (used > L.firstCoord && trim(cells[used - 1]).empty())
-            --used;
+        const std::size_t used = usedCells(cells, L.firstCoord);
         const std::size_t nc = used - L.firstCoord;
         if (nc == 0 || nc % 3 != 0)
             fail(ErrorCode::Malformed, firstLineNo, "the header names " + std::to_string(nc)
@@ -222,29 +207,22 @@ ReadOutcome CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions
     const std::size_t budget = sampleBudget(bytes.size());
     if (n > budget)
         fail(ErrorCode::Malformed, firstLineNo, "too many columns for the size of the file");
-    for (const auto& nm : L.names) {
-        Marker m;
-        m.label = nm;
-        trial.markers.push_back(std::move(m));
-    }
+    for (const auto& nm : L.names)
+        addMarker(trial.markers, nm);
 
     std::size_t rows = 0;
     std::optional<std::int64_t> firstFrame;
     double firstTime = 0, lastTime = 0;
     bool timeOk = L.timeCol >= 0;
     auto addRow = [&](std::int64_t ln) {
-        std::size_t used = cells.size();
-        while (used > columns && trim(cells[used - 1]).empty())
-            --used;
+        const std::size_t used = usedCells(cells, columns);
         if (used > columns)
             fail(ErrorCode::Malformed, ln, "this row has " + std::to_string(used) + " columns; the first row has "
                                                + std::to_string(columns));
-        if (n > budget / (rows + 1))
-            fail(ErrorCode::Malformed, ln, "more frames and markers than the size of the file can hold");
+        checkRowBudget(n, rows, budget, ln, "markers");
         for (std::size_t c = 0; c < used; ++c)
             if (!isNumericCell(cells[c]))
-                fail(ErrorCode::Malformed, ln, "column " + std::to_string(c + 1) + " ('"
-                                                   + std::string(trim(cells[c]).substr(0, 40)) + "') is not a number");
+                failNotNumber(ln, "column", c, cells[c]);
         if (L.frameCol >= 0 && rows == 0 && static_cast<std::size_t>(L.frameCol) < used) {
             const auto f = parseInteger(cells[static_cast<std::size_t>(L.frameCol)]);
             if (f)
@@ -260,24 +238,11 @@ ReadOutcome CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions
                 lastTime = *t;
             }
         }
+        // Every cell was checked above; the cells past `used` are blank, so missing.
         for (std::size_t k = 0; k < n; ++k) {
-            Trajectory& t = trial.markers[k].traj;
             double v[3] = { 0, 0, 0 };
-            bool ok = true;
-            for (std::size_t a = 0; a < 3; ++a) {
-                const std::size_t c = L.firstCoord + 3 * k + a;
-                if (c >= used || isMissingCell(cells[c])) {
-                    ok = false;
-                    continue;
-                }
-                v[a] = *parseNumber(cells[c]);
-            }
-            if (ok && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
-                ok = false;
-            t.x.push_back(ok ? v[0] : 0.0);
-            t.y.push_back(ok ? v[1] : 0.0);
-            t.z.push_back(ok ? v[2] : 0.0);
-            t.valid.push_back(ok ? 1 : 0);
+            const bool ok = readPoint(cells, L.firstCoord + 3 * k, ln, "column", false, v);
+            appendSample(trial.markers[k].traj, v, ok);
         }
         ++rows;
     };
@@ -309,7 +274,6 @@ ReadOutcome CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions
     trial.source.format = "csv";
     trial.source.detail = std::string(sep == ',' ? "comma" : sep == ';' ? "semicolon" : sep == '\t' ? "tab" : "space")
         + "-separated" + (L.header ? ", with header" : ", no header");
-    return outcome;
 }
 
 Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const
@@ -335,15 +299,14 @@ Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     }
     s += '\n';
     const char* missing = options.missing == MissingStyle::Zero ? "NaN" : "";
-    for (std::size_t i = 0; i < frames; ++i) {
+    const Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         const std::int64_t frame = trial.firstFrame + static_cast<std::int64_t>(i);
         appendInteger(s, frame);
         s += S;
         appendShortest(s, static_cast<double>(frame - 1) / rate);
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
-            const bool ok = i < t.frameCount() && t.valid[i] && std::isfinite(t.x[i]) && std::isfinite(t.y[i])
-                && std::isfinite(t.z[i]);
+            const bool ok = writableSample(t, i);
             for (int a = 0; a < 3; ++a) {
                 s += S;
                 if (ok)
@@ -352,10 +315,9 @@ Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
                     s += missing;
             }
         }
-        s += '\n';
-        if (options.progress && (i & 0xFFFF) == 0xFFFF && !options.progress(static_cast<double>(i) / static_cast<double>(frames)))
-            return makeError(ErrorCode::Cancelled, "writing was cancelled");
-    }
+    });
+    if (!rows.ok())
+        return rows;
     appendBytes(out, s);
     return Ok {};
 }

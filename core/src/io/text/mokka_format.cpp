@@ -11,7 +11,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <new>
 
 namespace trajfill {
 
@@ -53,9 +52,7 @@ std::size_t axesTriplets(std::string_view line, std::string_view sep, std::vecto
     if (sep.empty())
         return 0;
     splitOn(line, sep, cells);
-    std::size_t n = cells.size();
-    while (n > 1 && trim(cells[n - 1]).empty())
-        --n;
+    const std::size_t n = usedCells(cells, 1);
     if (n < 4 || !trim(cells[0]).empty() || (n - 1) % 3 != 0)
         return 0;
     static const char* axes[3] = { "X", "Y", "Z" };
@@ -181,9 +178,10 @@ std::vector<std::string> pointNames(std::string_view line, std::string_view sep,
     return names;
 }
 
-class MokkaFormat final : public TrialFormat
+class MokkaFormat final : public TextFormat
 {
 public:
+    MokkaFormat() : TextFormat("text") { }
     std::string id() const override { return "mokka"; }
     std::string displayName() const override { return "Mokka ASCII / text"; }
     std::vector<std::string> extensions() const override { return { "txt", "csv" }; }
@@ -212,29 +210,16 @@ public:
         return 0;
     }
 
-    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
-                             const ReadOptions& options) const override
-    {
-        try {
-            return parse(bytes, options);
-        } catch (const ParseError& e) {
-            return toError(e, name);
-        } catch (const std::bad_alloc&) {
-            return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this text file");
-        }
-    }
-
     Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const override;
 
 private:
-    ReadOutcome parse(std::span<const std::byte> bytes, const ReadOptions& options) const;
+    void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+               std::vector<std::string>& warnings) const override;
 };
 
-ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options) const
+void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+                        std::vector<std::string>& warnings) const
 {
-    ReadOutcome outcome;
-    Trial& trial = outcome.trial;
-    auto& warnings = outcome.warnings;
     Progress progress(options, bytes.size());
 
     std::vector<std::string_view> lines;
@@ -336,11 +321,8 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
     if (n > budget)
         fail(ErrorCode::Malformed, lineNo(block->axesLine), "too many points for the size of the file");
     const auto names = pointNames(lines[block->timeLine], sep, n, cells);
-    for (std::size_t k = 0; k < n; ++k) {
-        Marker m;
-        m.label = names[k].empty() ? "Unlabel#" + std::to_string(k + 1) : names[k];
-        trial.markers.push_back(std::move(m));
-    }
+    for (std::size_t k = 0; k < n; ++k)
+        addMarker(trial.markers, names[k].empty() ? unlabeledName(k) : names[k]);
     if (block->unitsLine != std::string_view::npos) {
         splitOn(lines[block->unitsLine], sep, cells);
         if (cells.size() > 1 && !trim(cells[1]).empty())
@@ -356,45 +338,22 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
         splitOn(lines[i], sep, cells);
         const auto time = parseNumber(cells[0]);
         if (!time)
-            fail(ErrorCode::Malformed, lineNo(i), "expected a time in the first cell, found '"
-                                                      + std::string(trim(cells[0]).substr(0, 40)) + "'");
-        if (n > budget / (rows + 1))
-            fail(ErrorCode::Malformed, lineNo(i), "more frames and points than the size of the file can hold");
-        std::size_t used = cells.size();
-        while (used > 1 && trim(cells[used - 1]).empty())
-            --used;
+            fail(ErrorCode::Malformed, lineNo(i), "expected a time in the first cell, found '" + excerpt(cells[0]) + "'");
+        checkRowBudget(n, rows, budget, lineNo(i), "points");
+        const std::size_t used = usedCells(cells, 1);
         if (used > 1 + 3 * n)
             fail(ErrorCode::Malformed, lineNo(i), "this row has " + std::to_string(used) + " cells; the point block has "
                                                       + std::to_string(n) + " points (" + std::to_string(1 + 3 * n) + " cells)");
         for (std::size_t k = 0; k < n; ++k) {
-            Trajectory& t = trial.markers[k].traj;
             double v[3] = { 0, 0, 0 };
-            bool ok = true, empty = false;
-            for (std::size_t a = 0; a < 3; ++a) {
-                const std::size_t c = 1 + 3 * k + a;
-                if (c >= cells.size() || isMissingCell(cells[c])) {
-                    ok = false;
-                    empty = true;
-                    continue;
-                }
-                const auto num = parseNumber(cells[c]);
-                if (!num)
-                    fail(ErrorCode::Malformed, lineNo(i), "cell " + std::to_string(c + 1) + " ('"
-                                                              + std::string(trim(cells[c]).substr(0, 40)) + "') is not a number");
-                v[a] = *num;
-            }
+            bool ok = readPoint(cells, 1 + 3 * k, lineNo(i), "cell", false, v);
             if (ok && v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0) {
                 ok = false; // Mokka writes a missing sample as 0,0,0
                 ++zeroMissing;
-            } else if (!ok && empty) {
-                ++emptyMissing;
+            } else if (!ok) {
+                ++emptyMissing; // an absent or empty cell
             }
-            if (ok && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
-                ok = false;
-            t.x.push_back(ok ? v[0] : 0.0);
-            t.y.push_back(ok ? v[1] : 0.0);
-            t.z.push_back(ok ? v[2] : 0.0);
-            t.valid.push_back(ok ? 1 : 0);
+            appendSample(trial.markers[k].traj, v, ok);
         }
         if (rows == 0)
             firstTime = *time;
@@ -471,10 +430,7 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
         // Analog block: Time S label..., s S unit..., rows.
         AnalogData& an = trial.analog;
         splitOn(lines[start], sep, cells);
-        std::size_t channels = cells.size();
-        while (channels > 1 && trim(cells[channels - 1]).empty())
-            --channels;
-        channels -= 1;
+        const std::size_t channels = usedCells(cells, 1) - 1;
         for (std::size_t c = 0; c < channels; ++c)
             an.labels.emplace_back(trim(cells[1 + c]));
         i = start + 1;
@@ -496,7 +452,7 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
             const auto t = parseNumber(cells[0]);
             if (!t)
                 fail(ErrorCode::Malformed, lineNo(i), "expected a time in the first cell of the analog row, found '"
-                                                          + std::string(trim(cells[0]).substr(0, 40)) + "'");
+                                                          + excerpt(cells[0]) + "'");
             if (channels > budget / (samples + 1))
                 fail(ErrorCode::Malformed, lineNo(i), "more analog samples than the size of the file can hold");
             for (std::size_t c = 0; c < channels; ++c) {
@@ -504,9 +460,7 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
                 if (1 + c < cells.size() && !isMissingCell(cells[1 + c])) {
                     const auto num = parseNumber(cells[1 + c]);
                     if (!num)
-                        fail(ErrorCode::Malformed, lineNo(i), "analog cell " + std::to_string(c + 2) + " ('"
-                                                                  + std::string(trim(cells[1 + c]).substr(0, 40))
-                                                                  + "') is not a number");
+                        failNotNumber(lineNo(i), "analog cell", 1 + c, cells[1 + c]);
                     v = static_cast<float>(*num);
                 }
                 an.channels[c].push_back(v);
@@ -536,7 +490,6 @@ ReadOutcome MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptio
         trial.source.detail += ", missing as 0,0,0";
     if (emptyMissing)
         trial.source.detail += ", missing as empty cells";
-    return outcome;
 }
 
 Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const
@@ -616,13 +569,11 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
     for (std::size_t m = 0; m < nm; ++m)
         s += S + "X" + S + "Y" + S + "Z";
     s += '\n';
-    for (std::size_t i = 0; i < frames; ++i) {
+    const Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         num(static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / rate);
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
-            const bool ok = i < t.frameCount() && t.valid[i] && std::isfinite(t.x[i]) && std::isfinite(t.y[i])
-                && std::isfinite(t.z[i]);
-            if (ok) {
+            if (writableSample(t, i)) {
                 s += S;
                 num(t.x[i]);
                 s += S;
@@ -635,10 +586,9 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
                 s += S + S + S;
             }
         }
-        s += '\n';
-        if (options.progress && (i & 0xFFFF) == 0xFFFF && !options.progress(static_cast<double>(i) / static_cast<double>(frames)))
-            return makeError(ErrorCode::Cancelled, "writing was cancelled");
-    }
+    });
+    if (!rows.ok())
+        return rows;
     s += '\n';
 
     // 4. Analog channels.

@@ -8,7 +8,6 @@
 #include "io/text/text_common.h"
 
 #include <cmath>
-#include <new>
 
 namespace trajfill {
 
@@ -33,9 +32,10 @@ std::string_view otherSection(std::string_view line)
     return {};
 }
 
-class NexusCsvFormat final : public TrialFormat
+class NexusCsvFormat final : public TextFormat
 {
 public:
+    NexusCsvFormat() : TextFormat("CSV") { }
     std::string id() const override { return "nexus-csv"; }
     std::string displayName() const override { return "Vicon Nexus CSV"; }
     std::vector<std::string> extensions() const override { return { "csv" }; }
@@ -59,27 +59,14 @@ public:
         return 0;
     }
 
-    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
-                             const ReadOptions& options) const override
-    {
-        try {
-            return parse(bytes, options);
-        } catch (const ParseError& e) {
-            return toError(e, name);
-        } catch (const std::bad_alloc&) {
-            return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this CSV file");
-        }
-    }
-
 private:
-    ReadOutcome parse(std::span<const std::byte> bytes, const ReadOptions& options) const;
+    void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+               std::vector<std::string>& warnings) const override;
 };
 
-ReadOutcome NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options) const
+void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+                           std::vector<std::string>& warnings) const
 {
-    ReadOutcome outcome;
-    Trial& trial = outcome.trial;
-    auto& warnings = outcome.warnings;
     LineReader lr(bytes);
     Progress progress(options, bytes.size());
     std::vector<std::string_view> cells;
@@ -113,7 +100,7 @@ ReadOutcome NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOp
     const auto rate = parseNumber(cells[0]);
     if (!rate || !std::isfinite(*rate) || *rate <= 0)
         fail(ErrorCode::Malformed, lr.lineNumber(), "expected the frame rate (e.g. 100,Hz) after TRAJECTORIES, found '"
-                                                        + std::string(trim(*rateLine).substr(0, 40)) + "'");
+                                                        + excerpt(*rateLine) + "'");
 
     const auto namesLine = lr.next();
     if (!namesLine)
@@ -134,9 +121,7 @@ ReadOutcome NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOp
         }
     if (offset == 0 || offset > 2 || offset >= cells.size())
         fail(ErrorCode::Malformed, axesLineNo, "expected 'Field #,X,Y,Z,...' or 'Frame,Sub Frame,X,Y,Z,...'");
-    std::size_t used = cells.size();
-    while (used > offset && trim(cells[used - 1]).empty())
-        --used;
+    const std::size_t used = usedCells(cells, offset);
     if ((used - offset) % 3 != 0)
         fail(ErrorCode::Malformed, axesLineNo, "the X,Y,Z columns do not come in threes ("
                                                    + std::to_string(used - offset) + " coordinate columns)");
@@ -144,7 +129,7 @@ ReadOutcome NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOp
     for (std::size_t c = offset; c < used; ++c)
         if (!equalsNoCase(trim(cells[c]), axes[(c - offset) % 3]))
             fail(ErrorCode::Malformed, axesLineNo, "column " + std::to_string(c + 1) + " should be " + axes[(c - offset) % 3]
-                                                       + ", found '" + std::string(trim(cells[c]).substr(0, 40)) + "'");
+                                                       + ", found '" + excerpt(cells[c]) + "'");
     const std::size_t n = (used - offset) / 3;
     const std::size_t budget = sampleBudget(bytes.size());
 
@@ -152,13 +137,12 @@ ReadOutcome NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOp
     std::size_t unnamed = 0;
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t c = offset + 3 * k;
-        Marker m;
-        m.label = c < cells.size() ? std::string(trim(cells[c])) : std::string();
-        if (m.label.empty()) {
-            m.label = "Unlabel#" + std::to_string(k + 1);
+        std::string label = c < cells.size() ? std::string(trim(cells[c])) : std::string();
+        if (label.empty()) {
+            label = unlabeledName(k);
             ++unnamed;
         }
-        trial.markers.push_back(std::move(m));
+        addMarker(trial.markers, std::move(label));
     }
     if (unnamed)
         warnings.push_back("Nexus CSV line " + std::to_string(namesLineNo) + ": " + std::to_string(unnamed)
@@ -188,38 +172,17 @@ ReadOutcome NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOp
             if (!otherSection(*line).empty())
                 break;
             fail(ErrorCode::Malformed, ln, "expected a frame number in the first cell, found '"
-                                               + std::string(trim(cells[0]).substr(0, 40)) + "'");
+                                               + excerpt(cells[0]) + "'");
         }
-        if (n > budget / (rows + 1))
-            fail(ErrorCode::Malformed, ln, "more frames and markers than the size of the file can hold");
-        std::size_t usedCells = cells.size();
-        while (usedCells > offset && trim(cells[usedCells - 1]).empty())
-            --usedCells;
-        if (usedCells > offset + 3 * n)
-            fail(ErrorCode::Malformed, ln, "this row has " + std::to_string(usedCells) + " cells; the header has "
+        checkRowBudget(n, rows, budget, ln, "markers");
+        const std::size_t rowCells = usedCells(cells, offset);
+        if (rowCells > offset + 3 * n)
+            fail(ErrorCode::Malformed, ln, "this row has " + std::to_string(rowCells) + " cells; the header has "
                                                + std::to_string(offset + 3 * n));
         for (std::size_t k = 0; k < n; ++k) {
-            Trajectory& t = trial.markers[k].traj;
             double v[3] = { 0, 0, 0 };
-            bool ok = true;
-            for (std::size_t a = 0; a < 3; ++a) {
-                const std::size_t c = offset + 3 * k + a;
-                if (c >= cells.size() || isMissingCell(cells[c])) {
-                    ok = false;
-                    continue;
-                }
-                const auto num = parseNumber(cells[c]);
-                if (!num)
-                    fail(ErrorCode::Malformed, ln, "cell " + std::to_string(c + 1) + " ('"
-                                                       + std::string(trim(cells[c]).substr(0, 40)) + "') is not a number");
-                v[a] = *num;
-            }
-            if (ok && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
-                ok = false;
-            t.x.push_back(ok ? v[0] : 0.0);
-            t.y.push_back(ok ? v[1] : 0.0);
-            t.z.push_back(ok ? v[2] : 0.0);
-            t.valid.push_back(ok ? 1 : 0);
+            const bool ok = readPoint(cells, offset + 3 * k, ln, "cell", false, v);
+            appendSample(trial.markers[k].traj, v, ok);
         }
         if (rows == 0)
             firstFrame = *frame;
@@ -243,7 +206,6 @@ ReadOutcome NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOp
     trial.setFrameCountHint(rows);
     trial.source.format = "nexus-csv";
     trial.source.detail = offset == 2 ? "Nexus 2 layout (Frame, Sub Frame)" : "Nexus 1 layout (Field #)";
-    return outcome;
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 
 namespace trajfill::text {
 
@@ -21,6 +22,20 @@ Error toError(const ParseError& e, const std::string& name)
     if (e.line > 0)
         err.line = e.line;
     return err;
+}
+
+Result<ReadOutcome> TextFormat::read(std::span<const std::byte> bytes, const std::string& name,
+                                     const ReadOptions& options) const
+{
+    try {
+        ReadOutcome outcome;
+        parse(bytes, options, outcome.trial, outcome.warnings);
+        return outcome;
+    } catch (const ParseError& e) {
+        return toError(e, name);
+    } catch (const std::bad_alloc&) {
+        return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this " + m_kind + " file");
+    }
 }
 
 LineReader::LineReader(std::span<const std::byte> bytes)
@@ -195,6 +210,85 @@ bool isMissingCell(std::string_view s)
     if (s[0] == '-' || s[0] == '+')
         s.remove_prefix(1);
     return equalsNoCase(s, "nan");
+}
+
+std::string excerpt(std::string_view cell)
+{
+    return std::string(trim(cell).substr(0, 40));
+}
+
+void failNotNumber(std::int64_t line, std::string_view what, std::size_t index, std::string_view cell)
+{
+    fail(ErrorCode::Malformed, line, std::string(what) + " " + std::to_string(index + 1) + " ('" + excerpt(cell)
+                                         + "') is not a number");
+}
+
+std::size_t usedCells(const std::vector<std::string_view>& cells, std::size_t keep)
+{
+    std::size_t used = cells.size();
+    while (used > keep && trim(cells[used - 1]).empty())
+        --used;
+    return used;
+}
+
+void checkRowBudget(std::size_t perRow, std::size_t rows, std::size_t budget, std::int64_t line, std::string_view what)
+{
+    if (perRow > budget / (rows + 1))
+        fail(ErrorCode::Malformed, line, "more frames and " + std::string(what) + " than the size of the file can hold");
+}
+
+bool readPoint(const std::vector<std::string_view>& cells, std::size_t first, std::int64_t line, std::string_view what,
+               bool stopAtMissing, double v[3])
+{
+    bool ok = true;
+    for (std::size_t a = 0; a < 3; ++a) {
+        const std::size_t c = first + a;
+        if (c >= cells.size() || isMissingCell(cells[c])) {
+            ok = false;
+            if (stopAtMissing)
+                break;
+            continue;
+        }
+        const auto num = parseNumber(cells[c]);
+        if (!num)
+            failNotNumber(line, what, c, cells[c]);
+        v[a] = *num;
+    }
+    return ok;
+}
+
+bool appendSample(Trajectory& t, const double v[3], bool ok)
+{
+    if (ok && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+        ok = false;
+    t.x.push_back(ok ? v[0] : 0.0);
+    t.y.push_back(ok ? v[1] : 0.0);
+    t.z.push_back(ok ? v[2] : 0.0);
+    t.valid.push_back(ok ? 1 : 0);
+    return ok;
+}
+
+void addMarker(std::vector<Marker>& markers, std::string label)
+{
+    Marker m;
+    m.label = std::move(label);
+    markers.push_back(std::move(m));
+}
+
+std::string unlabeledName(std::size_t index)
+{
+    return "Unlabel#" + std::to_string(index + 1);
+}
+
+bool writableSample(const Trajectory& t, std::size_t i)
+{
+    return i < t.frameCount() && t.valid[i] && std::isfinite(t.x[i]) && std::isfinite(t.y[i]) && std::isfinite(t.z[i]);
+}
+
+bool writeCancelled(const WriteOptions& options, std::size_t frame, std::size_t frames)
+{
+    return options.progress && (frame & 0xFFFF) == 0xFFFF
+        && !options.progress(static_cast<double>(frame) / static_cast<double>(frames));
 }
 
 void appendFixedShortest(std::string& out, double v)

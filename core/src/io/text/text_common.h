@@ -29,6 +29,25 @@ struct ParseError
 /// Turn a ParseError into an Error naming the file.
 Error toError(const ParseError& e, const std::string& name);
 
+/// A text reader: read() runs parse() and turns a ParseError, or running out of memory, into an
+/// Error naming the file.
+class TextFormat : public TrialFormat
+{
+public:
+    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
+                             const ReadOptions& options) const final;
+
+protected:
+    /// `kind` names the file in the out-of-memory message: "not enough memory to hold this <kind> file".
+    explicit TextFormat(const char* kind) : m_kind(kind) { }
+    /// Fill the trial and the warnings, or throw ParseError.
+    virtual void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+                       std::vector<std::string>& warnings) const = 0;
+
+private:
+    const char* m_kind;
+};
+
 /// Iterates the lines of a text held in memory. Accepts LF, CRLF and lone CR line ends and
 /// skips a UTF-8 byte order mark. Lines are views without their line end.
 class LineReader
@@ -82,6 +101,47 @@ std::optional<double> parseNumber(std::string_view s);
 std::optional<std::int64_t> parseInteger(std::string_view s);
 /// True for "", "nan" (any case, optionally signed).
 bool isMissingCell(std::string_view s);
+
+/// A cell as quoted in a message: trimmed, at most 40 characters.
+std::string excerpt(std::string_view cell);
+/// Fails with "<what> <index + 1> ('<cell>') is not a number" at this line.
+[[noreturn]] void failNotNumber(std::int64_t line, std::string_view what, std::size_t index, std::string_view cell);
+/// The number of cells once blank cells at the end are dropped, never fewer than `keep`.
+std::size_t usedCells(const std::vector<std::string_view>& cells, std::size_t keep);
+/// Fails ("more frames and <what> than the size of the file can hold") when one more row of
+/// `perRow` samples after `rows` rows would exceed the budget.
+void checkRowBudget(std::size_t perRow, std::size_t rows, std::size_t budget, std::int64_t line, std::string_view what);
+
+/// Reads x, y, z from cells first .. first + 2 into v. False when one of them is absent or a
+/// missing cell; fails, naming the cell "<what> N", when one is not a number. With stopAtMissing
+/// the cells after a missing one are not looked at.
+bool readPoint(const std::vector<std::string_view>& cells, std::size_t first, std::int64_t line, std::string_view what,
+               bool stopAtMissing, double v[3]);
+/// Appends one frame: the point when `ok` and finite, else a missing sample. Returns whether it is valid.
+bool appendSample(Trajectory& t, const double v[3], bool ok);
+/// Appends a marker with this label and no samples.
+void addMarker(std::vector<Marker>& markers, std::string label);
+/// "Unlabel#<index + 1>", the name of a marker a file does not name.
+std::string unlabeledName(std::size_t index);
+
+/// Writers: true when frame i of the trajectory is present and finite.
+bool writableSample(const Trajectory& t, std::size_t i);
+/// Writers: asks WriteOptions::progress every 65536 frames; true when it says to stop.
+bool writeCancelled(const WriteOptions& options, std::size_t frame, std::size_t frames);
+
+/// Writers: row(i) appends frame i to s for each frame, each row then ended by a line end;
+/// fails with Cancelled when WriteOptions::progress says to stop.
+template <class Row>
+Status writeRows(std::string& s, std::size_t frames, const WriteOptions& options, Row&& row)
+{
+    for (std::size_t i = 0; i < frames; ++i) {
+        row(i);
+        s += '\n';
+        if (writeCancelled(options, i, frames))
+            return makeError(ErrorCode::Cancelled, "writing was cancelled");
+    }
+    return Ok {};
+}
 
 /// Shortest text that reads back to exactly this double, in fixed notation (no exponent).
 void appendFixedShortest(std::string& out, double v);

@@ -9,7 +9,6 @@
 #include <charconv>
 #include <cmath>
 #include <map>
-#include <new>
 
 namespace trajfill {
 
@@ -17,9 +16,10 @@ namespace {
 
 using namespace text;
 
-class TrcFormat final : public TrialFormat
+class TrcFormat final : public TextFormat
 {
 public:
+    TrcFormat() : TextFormat("TRC") { }
     std::string id() const override { return "trc"; }
     std::string displayName() const override { return "TRC (OpenSim / Motion Analysis)"; }
     std::vector<std::string> extensions() const override { return { "trc" }; }
@@ -37,29 +37,16 @@ public:
         return 0;
     }
 
-    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
-                             const ReadOptions& options) const override
-    {
-        try {
-            return parse(bytes, options);
-        } catch (const ParseError& e) {
-            return toError(e, name);
-        } catch (const std::bad_alloc&) {
-            return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this TRC file");
-        }
-    }
-
     Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const override;
 
 private:
-    ReadOutcome parse(std::span<const std::byte> bytes, const ReadOptions& options) const;
+    void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+               std::vector<std::string>& warnings) const override;
 };
 
-ReadOutcome TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options) const
+void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
+                      std::vector<std::string>& warnings) const
 {
-    ReadOutcome outcome;
-    Trial& trial = outcome.trial;
-    auto& warnings = outcome.warnings;
     LineReader lr(bytes);
     Progress progress(options, bytes.size());
 
@@ -147,11 +134,8 @@ ReadOutcome TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions
         fail(ErrorCode::Truncated, namesLineNo, std::string("the file ends after the marker names; ") + layout);
     }
 
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        Marker m;
-        m.label = names[i].empty() ? "Unlabel#" + std::to_string(i + 1) : names[i];
-        trial.markers.push_back(std::move(m));
-    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+        addMarker(trial.markers, names[i].empty() ? unlabeledName(i) : names[i]);
     const std::size_t namedCount = names.size();
 
     std::size_t rows = 0;
@@ -159,8 +143,6 @@ ReadOutcome TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions
     double firstTime = 0.0, lastTime = 0.0;
     bool frameJumpWarned = false;
     bool blankInside = false;
-    std::size_t missing = 0;
-    std::int64_t lastDataLine = 0;
     while (auto row = lr.next()) {
         const std::int64_t ln = lr.lineNumber();
         progress.update(lr.position(), ln);
@@ -182,53 +164,26 @@ ReadOutcome TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions
                                                + std::to_string(fields.size()) + " field");
         const auto frameNo = parseInteger(fields[0]);
         if (!frameNo)
-            fail(ErrorCode::Malformed, ln, "the frame number '" + std::string(trim(fields[0]).substr(0, 40))
-                                               + "' is not a whole number");
+            fail(ErrorCode::Malformed, ln, "the frame number '" + excerpt(fields[0]) + "' is not a whole number");
         const auto time = parseNumber(fields[1]);
         if (!time)
-            fail(ErrorCode::Malformed, ln, "the time '" + std::string(trim(fields[1]).substr(0, 40)) + "' is not a number");
-        std::size_t coords = fields.size() - 2;
-        while (coords > 0 && trim(fields[2 + coords - 1]).empty())
-            --coords;
+            fail(ErrorCode::Malformed, ln, "the time '" + excerpt(fields[1]) + "' is not a number");
+        const std::size_t coords = usedCells(fields, 2) - 2;
         const std::size_t triplets = (coords + 2) / 3;
         if (triplets > trial.markers.size()) {
             if (triplets > budget / (rows + 1))
                 fail(ErrorCode::Malformed, ln, "this row holds " + std::to_string(triplets)
                                                    + " coordinate triplets, too many for the size of the file");
             for (std::size_t m = trial.markers.size(); m < triplets; ++m) {
-                Marker mk;
-                mk.label = "Unlabel#" + std::to_string(m + 1);
-                mk.traj.resize(rows);
-                trial.markers.push_back(std::move(mk));
+                addMarker(trial.markers, unlabeledName(m));
+                trial.markers.back().traj.resize(rows);
             }
         }
-        if (trial.markers.size() > budget / (rows + 1))
-            fail(ErrorCode::Malformed, ln, "more frames and markers than the size of the file can hold");
+        checkRowBudget(trial.markers.size(), rows, budget, ln, "markers");
         for (std::size_t m = 0; m < trial.markers.size(); ++m) {
-            Trajectory& t = trial.markers[m].traj;
             double v[3] = { 0.0, 0.0, 0.0 };
-            bool ok = m < triplets;
-            for (std::size_t k = 0; ok && k < 3; ++k) {
-                const std::size_t fi = 2 + 3 * m + k;
-                if (fi >= fields.size() || isMissingCell(fields[fi])) {
-                    ok = false;
-                    break;
-                }
-                const auto n = parseNumber(fields[fi]);
-                if (!n)
-                    fail(ErrorCode::Malformed, ln, "field " + std::to_string(fi + 1) + " ('"
-                                                       + std::string(trim(fields[fi]).substr(0, 40))
-                                                       + "') is not a number");
-                v[k] = *n;
-            }
-            if (ok && !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
-                ok = false;
-            t.x.push_back(ok ? v[0] : 0.0);
-            t.y.push_back(ok ? v[1] : 0.0);
-            t.z.push_back(ok ? v[2] : 0.0);
-            t.valid.push_back(ok ? 1 : 0);
-            if (!ok)
-                ++missing;
+            const bool ok = m < triplets && readPoint(fields, 2 + 3 * m, ln, "field", true, v);
+            appendSample(trial.markers[m].traj, v, ok);
         }
         if (rows == 0) {
             firstFrameNo = *frameNo;
@@ -241,11 +196,8 @@ ReadOutcome TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions
         }
         lastFrameNo = *frameNo;
         lastTime = *time;
-        lastDataLine = ln;
         ++rows;
     }
-    (void)lastDataLine;
-    (void)missing;
 
     if (trial.markers.size() > namedCount)
         warnings.push_back("TRC: rows hold up to " + std::to_string(trial.markers.size())
@@ -289,7 +241,6 @@ ReadOutcome TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions
     trial.setFrameCountHint(rows);
     trial.source.format = "trc";
     trial.source.detail = std::string(tabs ? "tab" : "space") + "-separated, " + std::to_string(namedCount) + " named markers";
-    return outcome;
 }
 
 /// A label as a TRC field: no tabs or line ends inside, never empty.
@@ -358,16 +309,14 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     s += "\n\n";
 
     const bool floatOrigin = trial.c3d.has_value();
-    for (std::size_t i = 0; i < frames; ++i) {
+    const Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         appendInteger(s, trial.firstFrame + static_cast<std::int64_t>(i));
         s += '\t';
         appendFixedShortest(s, static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
         s += '\t';
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
-            const bool ok = i < t.frameCount() && t.valid[i] && std::isfinite(t.x[i]) && std::isfinite(t.y[i])
-                && std::isfinite(t.z[i]);
-            if (ok) {
+            if (writableSample(t, i)) {
                 appendCoordinate(s, t.x[i], floatOrigin);
                 s += '\t';
                 appendCoordinate(s, t.y[i], floatOrigin);
@@ -378,10 +327,9 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
                 s += "\t\t\t";
             }
         }
-        s += '\n';
-        if (options.progress && (i & 0xFFFF) == 0xFFFF && !options.progress(static_cast<double>(i) / static_cast<double>(frames)))
-            return makeError(ErrorCode::Cancelled, "writing was cancelled");
-    }
+    });
+    if (!rows.ok())
+        return rows;
     appendBytes(out, s);
     return Ok {};
 }
