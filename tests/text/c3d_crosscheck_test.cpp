@@ -114,15 +114,10 @@ TEST(TextC3dCrossCheck, GappyTrialWithSpacedLabelsThroughEveryTextWriter)
     auto trc = readAs("trc", writeAs("trc", c3d));
     ASSERT_TRUE(trc.ok()) << trc.error().describe();
     expectSameSamples(c3d, trc->trial, 0, false, "c3d -> trc");
-    for (const char* sep : { ",", "\t", " " }) {
-        for (MissingStyle ms : { MissingStyle::Empty, MissingStyle::Zero }) {
-            WriteOptions o;
-            o.separator = sep;
-            o.missing = ms;
-            auto mk = readAs("mokka", writeAs("mokka", c3d, o));
-            ASSERT_TRUE(mk.ok()) << mk.error().describe();
-            expectSameSamples(c3d, mk->trial, 6, true, std::string("c3d -> mokka '") + sep + "'");
-        }
+    for (const WriteOptions& o : separatorAndMissingStyles({ ",", "\t", " " })) {
+        auto mk = readAs("mokka", writeAs("mokka", c3d, o));
+        ASSERT_TRUE(mk.ok()) << mk.error().describe();
+        expectSameSamples(c3d, mk->trial, 6, true, "c3d -> mokka '" + o.separator + "'");
     }
     auto csv = readAs("csv", writeAs("csv", c3d));
     ASSERT_TRUE(csv.ok()) << csv.error().describe();

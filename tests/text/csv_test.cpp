@@ -13,8 +13,7 @@ TEST(CsvReader, GaitRawMatchesProvenance)
 {
     // PROVENANCE (mogapfill): header-less, 13 markers, 142 rows, 303 NaN cells (all in whole triplets: 101 samples).
     auto r = readTrialFile(textFixture("gait-raw.csv"));
-    ASSERT_TRUE(r.ok()) << r.error().describe();
-    EXPECT_EQ(r->trial.source.format, "csv");
+    ASSERT_TRUE(readBy(r, "csv"));
     const Trial& t = r->trial;
     ASSERT_EQ(t.markers.size(), 13u);
     EXPECT_EQ(t.markers[0].label, "M1");
@@ -30,12 +29,9 @@ TEST(CsvReader, GaitRawMatchesProvenance)
 TEST(CsvReader, HeaderWithFrameTimeAndSemicolons)
 {
     auto r = readTrialFile(textFixture("csv_header_semicolon.csv"));
-    ASSERT_TRUE(r.ok()) << r.error().describe();
-    EXPECT_EQ(r->trial.source.format, "csv");
+    ASSERT_TRUE(readBy(r, "csv"));
     const Trial& t = r->trial;
-    ASSERT_EQ(t.markers.size(), 2u);
-    EXPECT_EQ(t.markers[0].label, "LASI");
-    EXPECT_EQ(t.markers[1].label, "RASI");
+    ASSERT_TRUE(hasLabels(t, { "LASI", "RASI" }));
     EXPECT_EQ(t.firstFrame, 5);
     EXPECT_DOUBLE_EQ(t.frameRate, 50.0);
     EXPECT_FALSE(t.markers[1].traj.isValid(1)); // empty cells

@@ -10,12 +10,9 @@ using namespace trajfill::test;
 TEST(MokkaReader, FormatsDocExampleWithHeaderEventsAndZeroGaps)
 {
     auto r = readTrialFile(textFixture("mokka_comma.txt"));
-    ASSERT_TRUE(r.ok()) << r.error().describe();
-    EXPECT_EQ(r->trial.source.format, "mokka");
+    ASSERT_TRUE(readBy(r, "mokka"));
     const Trial& t = r->trial;
-    ASSERT_EQ(t.markers.size(), 2u);
-    EXPECT_EQ(t.markers[0].label, "LBHD");
-    EXPECT_EQ(t.markers[1].label, "LANK");
+    ASSERT_TRUE(hasLabels(t, { "LBHD", "LANK" }));
     EXPECT_EQ(t.frameCount(), 3u);
     EXPECT_DOUBLE_EQ(t.frameRate, 100.0);
     EXPECT_EQ(t.firstFrame, 1);
@@ -41,8 +38,7 @@ TEST(MokkaReader, FormatsDocExampleWithHeaderEventsAndZeroGaps)
 TEST(MokkaReader, SemicolonNoHeaderCrlfEmptyCellGaps)
 {
     auto r = readTrialFile(textFixture("mokka_semicolon_noheader.txt"));
-    ASSERT_TRUE(r.ok()) << r.error().describe();
-    EXPECT_EQ(r->trial.source.format, "mokka");
+    ASSERT_TRUE(readBy(r, "mokka"));
     const Trial& t = r->trial;
     ASSERT_EQ(t.markers.size(), 3u);
     EXPECT_EQ(t.markers[1].label, "LWRA");
@@ -63,9 +59,7 @@ TEST(MokkaReader, TabWithNamesContainingSpacesAndAnalogBlock)
     auto r = readTrialFile(textFixture("mokka_tab_analog.txt"));
     ASSERT_TRUE(r.ok()) << r.error().describe();
     const Trial& t = r->trial;
-    ASSERT_EQ(t.markers.size(), 2u);
-    EXPECT_EQ(t.markers[0].label, "r asis");
-    EXPECT_EQ(t.markers[1].label, "l asis");
+    ASSERT_TRUE(hasLabels(t, { "r asis", "l asis" }));
     EXPECT_EQ(t.units, "m");
     EXPECT_DOUBLE_EQ(t.frameRate, 50.0);
     EXPECT_EQ(t.firstFrame, 5);
@@ -85,9 +79,7 @@ TEST(MokkaReader, AnySeparatorString)
     auto r = readTrialFile(textFixture("mokka_other_separator.txt"));
     ASSERT_TRUE(r.ok()) << r.error().describe();
     const Trial& t = r->trial;
-    ASSERT_EQ(t.markers.size(), 2u);
-    EXPECT_EQ(t.markers[0].label, "M1");
-    EXPECT_EQ(t.markers[1].label, "M2");
+    ASSERT_TRUE(hasLabels(t, { "M1", "M2" }));
     EXPECT_DOUBLE_EQ(t.frameRate, 25.0);
     EXPECT_EQ(t.firstFrame, 1);
     EXPECT_FALSE(t.markers[1].traj.isValid(1));

@@ -10,14 +10,10 @@ using namespace trajfill::test;
 TEST(NexusCsvReader, Nexus2LayoutWithDevicesSectionSubjectPrefixAndUnits)
 {
     auto r = readTrialFile(textFixture("nexus2_devices.csv"));
-    ASSERT_TRUE(r.ok()) << r.error().describe();
-    EXPECT_EQ(r->trial.source.format, "nexus-csv");
+    ASSERT_TRUE(readBy(r, "nexus-csv"));
     const Trial& t = r->trial;
-    ASSERT_EQ(t.markers.size(), 3u);
     // Labels are kept as Nexus wrote them, subject prefix included (as in Nexus' own C3D labels).
-    EXPECT_EQ(t.markers[0].label, "Pat:LASI");
-    EXPECT_EQ(t.markers[1].label, "Pat:RASI");
-    EXPECT_EQ(t.markers[2].label, "*5");
+    ASSERT_TRUE(hasLabels(t, { "Pat:LASI", "Pat:RASI", "*5" }));
     EXPECT_EQ(t.frameCount(), 3u);
     EXPECT_EQ(t.firstFrame, 20);
     EXPECT_DOUBLE_EQ(t.frameRate, 100.0);
@@ -67,9 +63,8 @@ TEST(NexusCsvReader, SampleStaticMatchesItsC3dTwinFacts)
     // PROVENANCE (pycgm-sampledata): 141 labels, 275 rows, 100 Hz, 0 empty cells.
     // facts-ezc3d.json for Sample_Static.c3d: first frame 1, frame 0 of LFHD = 174.5749, 324.513, 1728.944.
     auto r = readTrialFile(sharedData("pycgm-sampledata/Sample_Static.csv"));
-    ASSERT_TRUE(r.ok()) << r.error().describe();
+    ASSERT_TRUE(readBy(r, "nexus-csv"));
     const Trial& t = r->trial;
-    EXPECT_EQ(r->trial.source.format, "nexus-csv");
     EXPECT_EQ(t.markers.size(), 141u);
     EXPECT_EQ(t.frameCount(), 275u);
     EXPECT_DOUBLE_EQ(t.frameRate, 100.0);

@@ -74,22 +74,17 @@ TEST(TextRoundTrip, MokkaEachSeparatorBothMissingStyles)
     e.label = "Foot Off";
     e.time = 1.5;
     t.events.push_back(e);
-    for (const char* sep : { ",", ";", "\t", " ", "|", "::" }) {
-        for (MissingStyle ms : { MissingStyle::Empty, MissingStyle::Zero }) {
-            WriteOptions o;
-            o.separator = sep;
-            o.missing = ms;
-            const std::string what = std::string("mokka sep '") + sep + (ms == MissingStyle::Zero ? "' zero" : "' empty");
-            const std::string s = writeAs("mokka", t, o);
-            auto r = readAs("mokka", s);
-            ASSERT_TRUE(r.ok()) << what << ": " << r.error().describe();
-            // 6 significant digits: relative error below 5e-6.
-            expectSameTrial(t, r->trial, 5e-6, what);
-            ASSERT_EQ(r->trial.events.size(), 1u) << what;
-            EXPECT_EQ(r->trial.events[0].context, "Right") << what;
-            EXPECT_EQ(r->trial.events[0].label, "Foot Off") << what;
-            EXPECT_DOUBLE_EQ(r->trial.events[0].time, 1.5) << what;
-        }
+    for (const WriteOptions& o : separatorAndMissingStyles({ ",", ";", "\t", " ", "|", "::" })) {
+        const std::string what = "mokka sep '" + o.separator + (o.missing == MissingStyle::Zero ? "' zero" : "' empty");
+        const std::string s = writeAs("mokka", t, o);
+        auto r = readAs("mokka", s);
+        ASSERT_TRUE(r.ok()) << what << ": " << r.error().describe();
+        // 6 significant digits: relative error below 5e-6.
+        expectSameTrial(t, r->trial, 5e-6, what);
+        ASSERT_EQ(r->trial.events.size(), 1u) << what;
+        EXPECT_EQ(r->trial.events[0].context, "Right") << what;
+        EXPECT_EQ(r->trial.events[0].label, "Foot Off") << what;
+        EXPECT_DOUBLE_EQ(r->trial.events[0].time, 1.5) << what;
     }
 }
 
@@ -133,15 +128,10 @@ TEST(TextRoundTrip, MokkaAnalogBlock)
 TEST(TextRoundTrip, CsvIsExactForEachSeparatorAndMissingStyle)
 {
     const Trial t = awkwardTrial();
-    for (const char* sep : { ",", ";", "\t" }) {
-        for (MissingStyle ms : { MissingStyle::Empty, MissingStyle::Zero }) {
-            WriteOptions o;
-            o.separator = sep;
-            o.missing = ms;
-            auto r = readAs("csv", writeAs("csv", t, o));
-            ASSERT_TRUE(r.ok()) << r.error().describe();
-            expectSameTrial(t, r->trial, 0.0, std::string("csv sep '") + sep + "'");
-        }
+    for (const WriteOptions& o : separatorAndMissingStyles({ ",", ";", "\t" })) {
+        auto r = readAs("csv", writeAs("csv", t, o));
+        ASSERT_TRUE(r.ok()) << r.error().describe();
+        expectSameTrial(t, r->trial, 0.0, "csv sep '" + o.separator + "'");
     }
 }
 
@@ -193,21 +183,8 @@ TEST(TextProgress, EveryReaderReportsProgressAndHonoursCancel)
     inputs.emplace_back("nexus-csv", nexus + "\n" + inputs.back().second.substr(inputs.back().second.find('\n') + 1));
     for (const auto& [id, text] : inputs) {
         ASSERT_GT(text.size(), 2u << 20) << id;
-        int calls = 0;
-        ReadOptions ro;
-        ro.progress = [&](double f) {
-            EXPECT_GE(f, 0.0);
-            EXPECT_LE(f, 1.0);
-            ++calls;
-            return true;
-        };
-        auto r = format(id).read(asBytes(text), "big", ro);
-        ASSERT_TRUE(r.ok()) << id << ": " << r.error().describe();
+        auto r = readWithProgressThenCancel(id, text, "big");
+        ASSERT_TRUE(r.ok()) << id;
         EXPECT_EQ(r->trial.frameCount(), 30000u) << id;
-        EXPECT_GE(calls, 2) << id;
-        ro.progress = [](double) { return false; };
-        auto c = format(id).read(asBytes(text), "big", ro);
-        ASSERT_FALSE(c.ok()) << id;
-        EXPECT_EQ(c.error().code, ErrorCode::Cancelled) << id;
     }
 }

@@ -81,6 +81,68 @@ inline std::size_t missingSamples(const Trial& t, std::size_t markers = static_c
     return n;
 }
 
+/// A read that worked and was done by reader `id`.
+inline ::testing::AssertionResult readBy(const Result<ReadOutcome>& r, const std::string& id)
+{
+    if (!r.ok())
+        return ::testing::AssertionFailure() << r.error().describe();
+    if (r->trial.source.format != id)
+        return ::testing::AssertionFailure() << "read as " << r->trial.source.format << ", not " << id;
+    return ::testing::AssertionSuccess();
+}
+
+/// The trial has exactly these markers, in this order.
+inline ::testing::AssertionResult hasLabels(const Trial& t, const std::vector<std::string>& labels)
+{
+    if (t.markers.size() != labels.size())
+        return ::testing::AssertionFailure() << t.markers.size() << " markers, expected " << labels.size();
+    for (std::size_t m = 0; m < labels.size(); ++m)
+        if (t.markers[m].label != labels[m])
+            return ::testing::AssertionFailure() << "marker " << m << " is '" << t.markers[m].label << "', expected '"
+                                                 << labels[m] << "'";
+    return ::testing::AssertionSuccess();
+}
+
+/// Write options for each of these separators, each with both missing-sample styles.
+inline std::vector<WriteOptions> separatorAndMissingStyles(const std::vector<const char*>& separators)
+{
+    std::vector<WriteOptions> all;
+    for (const char* sep : separators) {
+        for (MissingStyle ms : { MissingStyle::Empty, MissingStyle::Zero }) {
+            WriteOptions o;
+            o.separator = sep;
+            o.missing = ms;
+            all.push_back(std::move(o));
+        }
+    }
+    return all;
+}
+
+/// Reads text with reader `id` twice: with a progress callback, which must be called at least
+/// twice with fractions in [0, 1], and with one that cancels, which must end the read with
+/// Cancelled. Returns the first read.
+inline Result<ReadOutcome> readWithProgressThenCancel(const std::string& id, const std::string& text, const std::string& name)
+{
+    int calls = 0;
+    ReadOptions ro;
+    ro.progress = [&](double f) {
+        EXPECT_GE(f, 0.0);
+        EXPECT_LE(f, 1.0);
+        ++calls;
+        return true;
+    };
+    auto r = format(id).read(asBytes(text), name, ro);
+    EXPECT_TRUE(r.ok()) << id << ": " << (r.ok() ? std::string() : r.error().describe());
+    EXPECT_GE(calls, 2) << id;
+    ro.progress = [](double) { return false; };
+    auto c = format(id).read(asBytes(text), name, ro);
+    EXPECT_FALSE(c.ok()) << id;
+    if (!c.ok()) {
+        EXPECT_EQ(c.error().code, ErrorCode::Cancelled) << id;
+    }
+    return r;
+}
+
 inline bool hasWarningWith(const ReadOutcome& o, const std::string& needle)
 {
     return std::any_of(o.warnings.begin(), o.warnings.end(), [&](const std::string& w) { return w.find(needle) != std::string::npos; });

@@ -26,9 +26,8 @@ TEST(TrcReader, Res16bitsMatchesProvenance)
 {
     // PROVENANCE: 44 labels (hdr NumMarkers=44), 100 rows, 100 Hz, 2 markers with gaps, 5 missing samples, CRLF.
     auto r = readFixture("Res16bits.trc");
-    ASSERT_TRUE(r.ok()) << r.error().describe();
+    ASSERT_TRUE(readBy(r, "trc"));
     const Trial& t = r->trial;
-    EXPECT_EQ(r->trial.source.format, "trc");
     EXPECT_EQ(t.markers.size(), 44u);
     EXPECT_EQ(t.frameCount(), 100u);
     EXPECT_DOUBLE_EQ(t.frameRate, 100.0);
@@ -93,9 +92,7 @@ TEST(TrcReader, SpaceSeparatedCrlfWithNaNAndMetres)
     auto r = readFixture("trc_space_crlf.trc");
     ASSERT_TRUE(r.ok()) << r.error().describe();
     const Trial& t = r->trial;
-    ASSERT_EQ(t.markers.size(), 2u);
-    EXPECT_EQ(t.markers[0].label, "A");
-    EXPECT_EQ(t.markers[1].label, "B");
+    ASSERT_TRUE(hasLabels(t, { "A", "B" }));
     EXPECT_EQ(t.frameCount(), 4u);
     EXPECT_DOUBLE_EQ(t.frameRate, 50.0);
     EXPECT_EQ(t.units, "m");
@@ -111,10 +108,7 @@ TEST(TrcReader, HeaderDisagreementsFrameOffsetNegativeTimeAndExtraTriplets)
     ASSERT_TRUE(r.ok()) << r.error().describe();
     const Trial& t = r->trial;
     // Two named markers plus one unnamed triplet in the second row.
-    ASSERT_EQ(t.markers.size(), 3u);
-    EXPECT_EQ(t.markers[0].label, "LASI");
-    EXPECT_EQ(t.markers[1].label, "RASI");
-    EXPECT_EQ(t.markers[2].label, "Unlabel#3");
+    ASSERT_TRUE(hasLabels(t, { "LASI", "RASI", "Unlabel#3" }));
     EXPECT_EQ(t.frameCount(), 4u);
     EXPECT_EQ(t.firstFrame, 10);
     EXPECT_DOUBLE_EQ(t.frameRate, 120.0);
@@ -175,21 +169,7 @@ TEST(TrcReader, ProgressIsReportedAndCanCancel)
     Trial big = makeHelix(40000, 10);
     const std::string text = writeAs("trc", big);
     ASSERT_GT(text.size(), 2u << 20);
-    int calls = 0;
-    ReadOptions ro;
-    ro.progress = [&](double f) {
-        EXPECT_GE(f, 0.0);
-        EXPECT_LE(f, 1.0);
-        ++calls;
-        return true;
-    };
-    auto r = format("trc").read(asBytes(text), "big.trc", ro);
-    ASSERT_TRUE(r.ok());
-    EXPECT_GE(calls, 2);
-    ro.progress = [](double) { return false; };
-    auto c = format("trc").read(asBytes(text), "big.trc", ro);
-    ASSERT_FALSE(c.ok());
-    EXPECT_EQ(c.error().code, ErrorCode::Cancelled);
+    EXPECT_TRUE(readWithProgressThenCancel("trc", text, "big.trc").ok());
 }
 
 TEST(TrcWriter, WritesOpenSimHeaderAndEmptyFieldsForMissing)
