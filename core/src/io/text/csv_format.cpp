@@ -94,11 +94,7 @@ Layout headerLayout(const std::vector<std::string_view>& cells)
 class CsvFormat final : public TextFormat
 {
 public:
-    CsvFormat() : TextFormat("CSV") { }
-    std::string id() const override { return "csv"; }
-    std::string displayName() const override { return "Numeric CSV (x, y, z columns)"; }
-    std::vector<std::string> extensions() const override { return { "csv", "txt" }; }
-    bool canWrite() const override { return true; }
+    CsvFormat() : TextFormat({ "csv", "Numeric CSV (x, y, z columns)", { "csv", "txt" }, "CSV", true }) { }
 
     int sniff(std::span<const std::byte> head) const override
     {

@@ -181,11 +181,7 @@ std::vector<std::string> pointNames(std::string_view line, std::string_view sep,
 class MokkaFormat final : public TextFormat
 {
 public:
-    MokkaFormat() : TextFormat("text") { }
-    std::string id() const override { return "mokka"; }
-    std::string displayName() const override { return "Mokka ASCII / text"; }
-    std::vector<std::string> extensions() const override { return { "txt", "csv" }; }
-    bool canWrite() const override { return true; }
+    MokkaFormat() : TextFormat({ "mokka", "Mokka ASCII / text", { "txt", "csv" }, "text", true }) { }
 
     int sniff(std::span<const std::byte> head) const override
     {

@@ -35,10 +35,7 @@ std::string_view otherSection(std::string_view line)
 class NexusCsvFormat final : public TextFormat
 {
 public:
-    NexusCsvFormat() : TextFormat("CSV") { }
-    std::string id() const override { return "nexus-csv"; }
-    std::string displayName() const override { return "Vicon Nexus CSV"; }
-    std::vector<std::string> extensions() const override { return { "csv" }; }
+    NexusCsvFormat() : TextFormat({ "nexus-csv", "Vicon Nexus CSV", { "csv" }, "CSV", false }) { }
 
     int sniff(std::span<const std::byte> head) const override
     {

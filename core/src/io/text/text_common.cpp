@@ -34,7 +34,7 @@ Result<ReadOutcome> TextFormat::read(std::span<const std::byte> bytes, const std
     } catch (const ParseError& e) {
         return toError(e, name);
     } catch (const std::bad_alloc&) {
-        return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this " + m_kind + " file");
+        return makeError(ErrorCode::Unsupported, name + ": not enough memory to hold this " + m_info.kind + " file");
     }
 }
 

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace trajfill::text {
@@ -29,23 +30,37 @@ struct ParseError
 /// Turn a ParseError into an Error naming the file.
 Error toError(const ParseError& e, const std::string& name);
 
-/// A text reader: read() runs parse() and turns a ParseError, or running out of memory, into an
-/// Error naming the file.
+/// What a text format says of itself.
+struct TextFormatInfo
+{
+    const char* id;
+    const char* displayName;
+    std::vector<std::string> extensions;
+    /// Names the file in the out-of-memory message: "not enough memory to hold this <kind> file".
+    const char* kind;
+    bool canWrite;
+};
+
+/// A text format: id, name, extensions and canWrite from its TextFormatInfo; read() runs parse()
+/// and turns a ParseError, or running out of memory, into an Error naming the file.
 class TextFormat : public TrialFormat
 {
 public:
+    std::string id() const final { return m_info.id; }
+    std::string displayName() const final { return m_info.displayName; }
+    std::vector<std::string> extensions() const final { return m_info.extensions; }
+    bool canWrite() const final { return m_info.canWrite; }
     Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
                              const ReadOptions& options) const final;
 
 protected:
-    /// `kind` names the file in the out-of-memory message: "not enough memory to hold this <kind> file".
-    explicit TextFormat(const char* kind) : m_kind(kind) { }
+    explicit TextFormat(TextFormatInfo info) : m_info(std::move(info)) { }
     /// Fill the trial and the warnings, or throw ParseError.
     virtual void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
                        std::vector<std::string>& warnings) const = 0;
 
 private:
-    const char* m_kind;
+    TextFormatInfo m_info;
 };
 
 /// Iterates the lines of a text held in memory. Accepts LF, CRLF and lone CR line ends and

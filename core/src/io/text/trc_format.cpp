@@ -19,11 +19,7 @@ using namespace text;
 class TrcFormat final : public TextFormat
 {
 public:
-    TrcFormat() : TextFormat("TRC") { }
-    std::string id() const override { return "trc"; }
-    std::string displayName() const override { return "TRC (OpenSim / Motion Analysis)"; }
-    std::vector<std::string> extensions() const override { return { "trc" }; }
-    bool canWrite() const override { return true; }
+    TrcFormat() : TextFormat({ "trc", "TRC (OpenSim / Motion Analysis)", { "trc" }, "TRC", true }) { }
 
     int sniff(std::span<const std::byte> head) const override
     {
