@@ -29,10 +29,7 @@ Trial readC3d(const std::string& path)
 void expectSameSamples(const Trial& a, const Trial& b, int digits, bool mokkaZeros, const std::string& what,
                        double absTol = 0.0)
 {
-    ASSERT_EQ(a.markers.size(), b.markers.size()) << what;
-    ASSERT_EQ(a.frameCount(), b.frameCount()) << what;
-    EXPECT_DOUBLE_EQ(a.frameRate, b.frameRate) << what;
-    EXPECT_EQ(a.firstFrame, b.firstFrame) << what;
+    ASSERT_NO_FATAL_FAILURE(expectSameLayout(a, b, what));
     const double rel = digits == 0 ? 0.0 : 0.5 * std::pow(10.0, 1 - digits);
     std::size_t compared = 0;
     for (std::size_t m = 0; m < a.markers.size(); ++m) {

@@ -31,10 +31,7 @@ Trial awkwardTrial()
 
 void expectSameTrial(const Trial& a, const Trial& b, double relTol, const std::string& what)
 {
-    ASSERT_EQ(a.markers.size(), b.markers.size()) << what;
-    ASSERT_EQ(a.frameCount(), b.frameCount()) << what;
-    EXPECT_DOUBLE_EQ(a.frameRate, b.frameRate) << what;
-    EXPECT_EQ(a.firstFrame, b.firstFrame) << what;
+    ASSERT_NO_FATAL_FAILURE(expectSameLayout(a, b, what));
     for (std::size_t m = 0; m < a.markers.size(); ++m) {
         EXPECT_EQ(a.markers[m].label, b.markers[m].label) << what;
         const Trajectory& p = a.markers[m].traj;

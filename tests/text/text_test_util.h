@@ -103,6 +103,15 @@ inline ::testing::AssertionResult hasLabels(const Trial& t, const std::vector<st
     return ::testing::AssertionSuccess();
 }
 
+/// Same number of markers and frames (fatal failures), same frame rate and first frame.
+inline void expectSameLayout(const Trial& a, const Trial& b, const std::string& what)
+{
+    ASSERT_EQ(a.markers.size(), b.markers.size()) << what;
+    ASSERT_EQ(a.frameCount(), b.frameCount()) << what;
+    EXPECT_DOUBLE_EQ(a.frameRate, b.frameRate) << what;
+    EXPECT_EQ(a.firstFrame, b.firstFrame) << what;
+}
+
 /// Write options for each of these separators, each with both missing-sample styles.
 inline std::vector<WriteOptions> separatorAndMissingStyles(const std::vector<const char*>& separators)
 {
