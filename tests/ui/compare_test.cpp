@@ -91,6 +91,22 @@ private slots:
         QCOMPARE(w.tracePlot()->overlayGraphCount(), 0);
     }
 
+    void largeTrialsCompareOffTheGuiThread()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.document()->setTrial(walkLike(), QStringLiteral("synthetic"));
+        w.compareView()->setAsyncThreshold(0);
+        w.showCompare(true);
+        w.selectGap(0, { 240, 260 });
+        QVERIFY(w.compareView()->isComputing());
+        QCOMPARE(w.compareView()->model()->rowCount(), 0);
+        QTRY_VERIFY_WITH_TIMEOUT(!w.compareView()->isComputing(), 60000);
+        QCOMPARE(w.compareView()->model()->rowCount(), static_cast<int>(builtinFillMethods().methods().size()));
+        QVERIFY(!w.compareView()->overlays().empty());
+        QCOMPARE(w.tracePlot()->overlayGraphCount(), 3 * static_cast<int>(w.compareView()->overlays().size()));
+    }
+
     void applyingARowEqualsApplyingThatMethod()
     {
         MainWindow w;

@@ -16,6 +16,9 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <memory>
 
 namespace trajfill::ui {
 
@@ -118,9 +121,92 @@ int CompareView::selectedRow() const
     return i.isValid() ? i.row() : -1;
 }
 
-void CompareView::refresh()
+namespace {
+
+struct Computed
 {
     std::vector<CompareModel::Row> rows;
+    std::vector<TracePlotWidget::Overlay> overlays;
+    QString info;
+};
+
+/// Every method's fill of the gap plus its punched-gap error on the same marker (pure: runs on a
+/// worker for large trials).
+Computed computeComparison(const Trial& t, std::size_t marker, FrameRange gap, int count, std::uint64_t seed)
+{
+    Computed out;
+    const auto& methods = builtinFillMethods().methods();
+    EvalConfig cfg;
+    cfg.markers = { marker };
+    cfg.gapLengths = { gap.size() };
+    cfg.gapsPerLength = count;
+    cfg.seed = seed;
+    cfg.keepGapDetails = false;
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+        const FillMethod& fm = *methods[i];
+        CompareModel::Row row;
+        row.id = QString::fromStdString(fm.id());
+        row.name = QString::fromStdString(fm.displayName());
+        row.color = methodColor(i);
+        FillRequest req;
+        req.trial = &t;
+        req.marker = marker;
+        req.gap = gap;
+        Result<FillOutcome> r = fm.fill(req);
+        if (r.ok()) {
+            row.fills = true;
+            TracePlotWidget::Overlay o;
+            o.name = row.id; // short: the legend runs in one line under the plots
+            o.color = row.color;
+            o.range = r->patch.range;
+            o.x = r->patch.x;
+            o.y = r->patch.y;
+            o.z = r->patch.z;
+            out.overlays.push_back(std::move(o));
+        } else {
+            row.refusal = QString::fromStdString(r.error().message);
+        }
+        EvalMethod em;
+        em.id = fm.id();
+        cfg.methods.push_back(em);
+        out.rows.push_back(std::move(row));
+    }
+    Result<EvalReport> report = evaluateFillMethods(t, cfg);
+    out.info = CompareView::tr("%1, %2 frames: fills of every method; errors from %3 test gaps of the same length (seed %4).")
+                   .arg(QString::fromStdString(t.markers[marker].label))
+                   .arg(gap.size())
+                   .arg(cfg.gapsPerLength)
+                   .arg(cfg.seed);
+    if (report.ok()) {
+        for (std::size_t i = 0; i < out.rows.size(); ++i) {
+            const EvalStats* s = report->find(marker, i, gap.size());
+            if (!s || s->gaps == 0) {
+                out.rows[i].evalNote = CompareView::tr("no complete stretch long enough for test gaps");
+                continue;
+            }
+            out.rows[i].evaluated = true;
+            out.rows[i].meanMm = s->meanMm;
+            out.rows[i].maxMm = s->maxMm;
+            out.rows[i].edgeJumpMm = s->edgeJumpMm;
+            out.rows[i].gaps = s->gaps;
+            out.rows[i].failures = s->failures;
+            if (s->failures > 0)
+                out.rows[i].evalNote = CompareView::tr("refused %1 of %2 test gaps").arg(s->failures).arg(s->gaps);
+        }
+        if (!report->warnings.empty())
+            out.info += QLatin1Char(' ') + QString::fromStdString(report->warnings.front());
+    } else {
+        out.info += QLatin1Char(' ') + CompareView::tr("Evaluation failed: %1").arg(QString::fromStdString(report.error().message));
+    }
+    return out;
+}
+
+} // namespace
+
+void CompareView::refresh()
+{
+    ++m_generation;
+    m_computing = false;
     m_overlays.clear();
     const Trial& t = m_document->trial();
     const bool ok = m_active && m_document->hasTrial() && m_marker >= 0
@@ -137,77 +223,43 @@ void CompareView::refresh()
         return;
     }
     const auto marker = static_cast<std::size_t>(m_marker);
-    const auto& methods = builtinFillMethods().methods();
-    EvalConfig cfg;
-    cfg.markers = { marker };
-    cfg.gapLengths = { m_gap.size() };
-    cfg.gapsPerLength = m_count->value();
-    cfg.seed = static_cast<std::uint64_t>(m_seed->value());
-    cfg.keepGapDetails = false;
-    for (std::size_t i = 0; i < methods.size(); ++i) {
-        const FillMethod& fm = *methods[i];
-        CompareModel::Row row;
-        row.id = QString::fromStdString(fm.id());
-        row.name = QString::fromStdString(fm.displayName());
-        row.color = methodColor(i);
-        FillRequest req;
-        req.trial = &t;
-        req.marker = marker;
-        req.gap = m_gap;
-        Result<FillOutcome> r = fm.fill(req);
-        if (r.ok()) {
-            row.fills = true;
-            TracePlotWidget::Overlay o;
-            o.name = row.id; // short: the legend runs in one line under the plots
-            o.color = row.color;
-            o.range = r->patch.range;
-            o.x = r->patch.x;
-            o.y = r->patch.y;
-            o.z = r->patch.z;
-            m_overlays.push_back(std::move(o));
-        } else {
-            row.refusal = QString::fromStdString(r.error().message);
-        }
-        EvalMethod em;
-        em.id = fm.id();
-        cfg.methods.push_back(em);
-        rows.push_back(std::move(row));
+    const FrameRange gap = m_gap;
+    const int count = m_count->value();
+    const auto seed = static_cast<std::uint64_t>(m_seed->value());
+    auto show = [this](Computed c) {
+        m_computing = false;
+        m_info->setText(c.info);
+        m_overlays = std::move(c.overlays);
+        m_model->setRows(std::move(c.rows));
+        m_table->resizeColumnsToContents();
+        const int best = m_model->bestRow();
+        if (best >= 0)
+            m_table->selectionModel()->setCurrentIndex(m_model->index(best, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        m_apply->setEnabled(m_model->rowCount() > 0);
+        emit overlaysChanged();
+    };
+    if (t.frameCount() * t.markers.size() <= m_asyncThreshold) {
+        show(computeComparison(t, marker, gap, count, seed));
+        return;
     }
-    Result<EvalReport> report = evaluateFillMethods(t, cfg);
-    QString info = tr("%1, %2 frames: fills of every method; errors from %3 test gaps of the same length (seed %4).")
-                       .arg(QString::fromStdString(t.markers[marker].label))
-                       .arg(m_gap.size())
-                       .arg(cfg.gapsPerLength)
-                       .arg(cfg.seed);
-    if (report.ok()) {
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            const EvalStats* s = report->find(marker, i, m_gap.size());
-            if (!s || s->gaps == 0) {
-                rows[i].evalNote = tr("no complete stretch long enough for test gaps");
-                continue;
-            }
-            rows[i].evaluated = true;
-            rows[i].meanMm = s->meanMm;
-            rows[i].maxMm = s->maxMm;
-            rows[i].edgeJumpMm = s->edgeJumpMm;
-            rows[i].gaps = s->gaps;
-            rows[i].failures = s->failures;
-            if (s->failures > 0)
-                rows[i].evalNote = tr("refused %1 of %2 test gaps").arg(s->failures).arg(s->gaps);
-        }
-        if (!report->warnings.empty())
-            info += QLatin1Char(' ') + QString::fromStdString(report->warnings.front());
-    } else {
-        info += QLatin1Char(' ') + tr("Evaluation failed: %1").arg(QString::fromStdString(report.error().message));
-    }
-    m_info->setText(info);
-    m_model->setRows(std::move(rows));
-    m_table->resizeColumnsToContents();
-    const int best = m_model->bestRow();
-    if (best >= 0)
-        m_table->selectionModel()->setCurrentIndex(m_model->index(best, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
-    m_apply->setEnabled(m_model->rowCount() > 0);
+    // Large trial: compute on a worker from a snapshot; a newer request makes this one stale.
+    m_info->setText(tr("Comparing every method on this gap..."));
+    m_model->setRows({});
+    m_apply->setEnabled(false);
     emit overlaysChanged();
+    m_computing = true;
+    const quint64 generation = m_generation;
+    std::shared_ptr<const Trial> snap = m_document->snapshot();
+    auto* watcher = new QFutureWatcher<std::shared_ptr<Computed>>(this);
+    connect(watcher, &QFutureWatcher<std::shared_ptr<Computed>>::finished, this, [this, watcher, generation, show] {
+        auto result = watcher->result();
+        watcher->deleteLater();
+        if (generation == m_generation && result)
+            show(std::move(*result));
+    });
+    watcher->setFuture(QtConcurrent::run([snap, marker, gap, count, seed] {
+        return std::make_shared<Computed>(computeComparison(*snap, marker, gap, count, seed));
+    }));
 }
 
 } // namespace trajfill::ui

@@ -5,6 +5,7 @@
 
 #include <trajfill/model/frame_range.h>
 
+#include <QFutureWatcher>
 #include <QWidget>
 
 #include <vector>
@@ -42,6 +43,10 @@ public:
     int selectedRow() const;
     void setTestGapCount(int n);
     void setSeed(int seed);
+    /// Trials with more samples (frames x markers) than this compare on a worker thread.
+    void setAsyncThreshold(std::size_t samples) { m_asyncThreshold = samples; }
+    /// True while a comparison runs on a worker.
+    bool isComputing() const { return m_computing; }
 
 signals:
     void overlaysChanged();
@@ -58,6 +63,9 @@ private:
     QSpinBox* m_seed;
     QPushButton* m_apply;
     bool m_active = false;
+    quint64 m_generation = 0;
+    bool m_computing = false;
+    std::size_t m_asyncThreshold = 250000;
     int m_marker = -1;
     FrameRange m_gap;
     std::vector<TracePlotWidget::Overlay> m_overlays;
