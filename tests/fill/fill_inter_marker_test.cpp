@@ -163,6 +163,50 @@ TEST(PcaFill, ReconstructsLowRankMovement)
     EXPECT_GT(maxError(*lin, truth, 3), 10 * maxError(*r, truth, 3) + 1.0);
 }
 
+TEST(PcaFill, EdgeCorrectionMeetsTheMeasuredDataAtBothEdges)
+{
+    // Low-rank movement as above, but the target also carries a slow movement of its own that no
+    // other marker shares: the reconstruction misses it and, uncorrected, steps at the gap edges.
+    const Trial truth = test::makeTrial(300, { "A", "B", "C", "D", "E", "F", "G", "H" }, [](std::size_t m, std::size_t i) {
+        const double t = static_cast<double>(i) * 0.04;
+        const double s1 = std::sin(t), s2 = std::cos(2.3 * t + 0.4);
+        const double k = static_cast<double>(m);
+        const double own = m == 3 ? 8.0 * std::sin(0.5 * t) : 0.0;
+        return std::array<double, 3> { 100 * k + (20 + 5 * k) * s1 + (3 * k - 8) * s2 + own,
+                                       50 * k - (10 + 2 * k) * s1 + (15 - k) * s2 - own,
+                                       900 + 7 * k + (4 * k) * s1 + 12 * s2 };
+    });
+    Trial t = truth;
+    const FrameRange gap { 120, 130 };
+    test::punch(t, 3, gap.begin, gap.end);
+    ParamValues off;
+    off.set("edge-correction", "false");
+    auto plain = fillWith("pca", t, 3, gap, off);
+    auto corrected = fillWith("pca", t, 3, gap);
+    ASSERT_TRUE(plain) << plain.error().message;
+    ASSERT_TRUE(corrected) << corrected.error().message;
+    const auto& tr = truth.markers[3].traj;
+    // Error at the first and last gap frame (the evaluation's edge jump).
+    auto edgeError = [&](const FillOutcome& o) {
+        const std::size_t last = o.patch.x.size() - 1;
+        const auto f0 = static_cast<std::size_t>(gap.begin), f1 = static_cast<std::size_t>(gap.end - 1);
+        return 0.5 * (std::hypot(o.patch.x[0] - tr.x[f0], o.patch.y[0] - tr.y[f0], o.patch.z[0] - tr.z[f0])
+                      + std::hypot(o.patch.x[last] - tr.x[f1], o.patch.y[last] - tr.y[f1], o.patch.z[last] - tr.z[f1]));
+    };
+    EXPECT_GT(edgeError(*plain), 1.0) << plain->note;
+    EXPECT_LT(edgeError(*corrected), 0.05 * edgeError(*plain)) << corrected->note;
+    EXPECT_LT(maxError(*corrected, truth, 3), maxError(*plain, truth, 3));
+    // The corrected fill continues the measured data: the step from the last measured frame to the
+    // first filled one is the true movement's step (about 0.3 mm/frame here), not the uncorrected offset.
+    const auto b = static_cast<std::size_t>(gap.begin - 1);
+    const double stepTrue = std::hypot(tr.x[b + 1] - tr.x[b], tr.y[b + 1] - tr.y[b], tr.z[b + 1] - tr.z[b]);
+    const double stepFill = std::hypot(corrected->patch.x[0] - tr.x[b], corrected->patch.y[0] - tr.y[b],
+                                       corrected->patch.z[0] - tr.z[b]);
+    EXPECT_NEAR(stepFill, stepTrue, 0.05);
+    EXPECT_NE(corrected->note.find("edge-corrected"), std::string::npos) << corrected->note;
+    EXPECT_EQ(plain->note.find("edge-corrected"), std::string::npos) << plain->note;
+}
+
 TEST(PcaFill, RefusesWithoutDonors)
 {
     Trial t = test::makeHelix(100, 2);

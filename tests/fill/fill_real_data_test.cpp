@@ -203,6 +203,34 @@ TEST(FillRealData, EliteGaitWithRealGapsEveryMethodKeepsTheContract)
     }
 }
 
+TEST(FillRealData, PigWalkPcaEdgeCorrectionHelpsShortGaps)
+{
+    bool skipped = false;
+    auto t = loadOrSkip(kPig, skipped);
+    if (skipped)
+        GTEST_SKIP() << "C3D reading is not built yet";
+    ASSERT_TRUE(t);
+    EvalConfig c;
+    c.markers = markersOf(*t, { "LBHD", "LWRA", "LANK" });
+    c.gapLengths = { 5, 10 };
+    c.gapsPerLength = 50;
+    c.seed = 1;
+    ParamValues off;
+    off.set("edge-correction", "false");
+    c.methods = { { "pca", off, "pca-plain" }, { "pca", {}, "" } };
+    auto r = evaluateFillMethods(*t, c);
+    ASSERT_TRUE(r) << r.error().message;
+    for (const auto m : c.markers)
+        for (std::int64_t len : { 5, 10 }) {
+            const EvalStats* plain = r->find(m, 0, len);
+            const EvalStats* corrected = r->find(m, 1, len);
+            ASSERT_TRUE(plain && corrected);
+            EXPECT_EQ(plain->failures + corrected->failures, 0);
+            EXPECT_LT(corrected->meanMm, plain->meanMm) << t->markers[m].label << " " << len;
+            EXPECT_LT(corrected->edgeJumpMm, 0.5 * plain->edgeJumpMm) << t->markers[m].label << " " << len;
+        }
+}
+
 TEST(FillRealData, EliteGaitPunchedGapsAvoidRealHoles)
 {
     bool skipped = false;

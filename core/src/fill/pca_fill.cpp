@@ -12,6 +12,11 @@
 //  4. Principal axes of N and N0 (eigenvectors of the covariance); k = the smallest count reaching
 //     the cumulative singular-value fraction in either; T = V_N0' V_N.
 //  5. Gap frames: X0 (target zeroed) -> X0 V_N0 T V_N', weights and z-scores undone, mean added back.
+//  6. Continuity correction (Tits et al. 2018, on by default, `edge-correction`): the nearest
+//     training frames before and after the gap (t0, t1) are reconstructed the same way; the
+//     per-coordinate offsets measured(t) - reconstructed(t) there are blended linearly across the
+//     gap and added, so the fill meets the measured data at both edges. With one side only, its
+//     offset is added unchanged.
 #include "fill/fill_util.h"
 #include "fill/methods.h"
 
@@ -81,7 +86,10 @@ public:
                  { "distal-threshold", "Distal threshold", ParamSpec::Kind::Double, "0.5", 0, 10, {},
                    "Gapped markers farther than this times the mean distance are left out." },
                  { "min-cum-sv", "Cumulative singular values", ParamSpec::Kind::Double, "0.99", 0.5, 1, {},
-                   "Fraction of the singular-value sum the kept components reach." } };
+                   "Fraction of the singular-value sum the kept components reach." },
+                 { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
+                   "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
+                   "2018); off = Gloersen & Federolf's reconstruction unchanged." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 0, 0, 3 }; }
 
@@ -95,6 +103,7 @@ public:
         const double targetWeight = req.params.number("target-weight", 0.02);
         const double distal = req.params.number("distal-threshold", 0.5);
         const double minCum = req.params.number("min-cum-sv", 0.99);
+        const bool edgeCorrection = req.params.flag("edge-correction", true);
         if (!(sigma > 0) || !(targetWeight > 0) || !(distal >= 0) || !(minCum > 0 && minCum <= 1))
             return makeError(ErrorCode::InvalidArgument, "weight-scale and target-weight must be > 0, "
                                                          "min-cum-sv in (0, 1]");
@@ -162,15 +171,32 @@ public:
                                  + std::to_string(donors.size()) + " donors are all seen; there are "
                                  + std::to_string(train.size()));
 
-        // Rows: training frames, then gap frames. Column block 0 is the target.
+        // Edge frames for the continuity correction: the nearest training frames either side.
+        std::int64_t edgeBefore = -1, edgeAfter = -1;
+        if (edgeCorrection) {
+            const auto it = std::lower_bound(train.begin(), train.end(), req.gap.begin);
+            if (it != train.begin())
+                edgeBefore = *(it - 1);
+            if (it != train.end())
+                edgeAfter = *it;
+        }
+        // Rows: training frames, gap frames, then the edge frames (t0, t1) if any. Column block 0
+        // is the target.
         const auto nTrain = static_cast<Eigen::Index>(train.size());
         const auto nGap = static_cast<Eigen::Index>(req.gap.size());
+        const Eigen::Index nEdge = (edgeBefore >= 0 ? 1 : 0) + (edgeAfter >= 0 ? 1 : 0);
         // Per-thread work matrices: repeated fills of the same shape (an evaluation) reuse them
         // instead of mapping fresh pages for every gap.
         thread_local Eigen::MatrixXd x, nn;
-        x.resize(nTrain + nGap, static_cast<Eigen::Index>(cols));
-        Eigen::MatrixXd mean(nTrain + nGap, 3);
-        auto frameOf = [&](Eigen::Index r) { return r < nTrain ? train[static_cast<std::size_t>(r)] : req.gap.begin + (r - nTrain); };
+        x.resize(nTrain + nGap + nEdge, static_cast<Eigen::Index>(cols));
+        Eigen::MatrixXd mean(x.rows(), 3);
+        auto frameOf = [&](Eigen::Index r) {
+            if (r < nTrain)
+                return train[static_cast<std::size_t>(r)];
+            if (r < nTrain + nGap)
+                return req.gap.begin + (r - nTrain);
+            return (r == nTrain + nGap && edgeBefore >= 0) ? edgeBefore : edgeAfter;
+        };
         for (Eigen::Index r = 0; r < x.rows(); ++r) {
             const std::int64_t f = frameOf(r);
             Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -232,27 +258,63 @@ public:
         const Eigen::Index k = std::max(kN, kN0);
         const Eigen::MatrixXd vNk = vN.leftCols(k), vN0k = vN0.leftCols(k);
         const Eigen::MatrixXd t = vN0k.transpose() * vNk;
-        Eigen::MatrixXd x0 = ((x.bottomRows(nGap).rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
+        Eigen::MatrixXd x0 = ((x.bottomRows(nGap + nEdge).rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
         const Eigen::MatrixXd rec = x0 * vN0k * t * vNk.transpose();
 
         const auto len = static_cast<std::size_t>(nGap);
+        auto position = [&](Eigen::Index r, int d) { return rec(r, d) / w(d) * sd(d) + mu(d) + mean(nTrain + r, d); };
         std::vector<double> out[3];
         for (int d = 0; d < 3; ++d) {
             out[d].resize(len);
             for (Eigen::Index r = 0; r < nGap; ++r)
-                out[d][static_cast<std::size_t>(r)] = rec(r, d) / w(d) * sd(d) + mu(d) + mean(nTrain + r, d);
+                out[d][static_cast<std::size_t>(r)] = position(r, d);
+        }
+        if (nEdge > 0) {
+            // offset(t) = (1 - s) o0 + s o1, s = (t - t0) / (t1 - t0); o = measured - reconstructed.
+            Eigen::Index r = nGap;
+            double o0[3] = { 0, 0, 0 }, o1[3] = { 0, 0, 0 };
+            if (edgeBefore >= 0) {
+                const Vec3 p = at(target, edgeBefore);
+                for (int d = 0; d < 3; ++d)
+                    o0[d] = p[static_cast<std::size_t>(d)] - position(r, d);
+                ++r;
+            }
+            if (edgeAfter >= 0) {
+                const Vec3 p = at(target, edgeAfter);
+                for (int d = 0; d < 3; ++d)
+                    o1[d] = p[static_cast<std::size_t>(d)] - position(r, d);
+            }
+            if (edgeBefore < 0)
+                std::copy(o1, o1 + 3, o0);
+            if (edgeAfter < 0)
+                std::copy(o0, o0 + 3, o1);
+            for (std::size_t i = 0; i < len; ++i) {
+                const std::int64_t f = req.gap.begin + static_cast<std::int64_t>(i);
+                const double s = (edgeBefore >= 0 && edgeAfter >= 0)
+                    ? static_cast<double>(f - edgeBefore) / static_cast<double>(edgeAfter - edgeBefore)
+                    : 0.0;
+                for (int d = 0; d < 3; ++d)
+                    out[d][i] += (1.0 - s) * o0[d] + s * o1[d];
+            }
         }
         if (!allFinite(out[0]) || !allFinite(out[1]) || !allFinite(out[2]))
             return makeError(ErrorCode::Refused, "the reconstruction is not finite");
         std::vector<std::int64_t> context;
-        if (req.gap.begin > 0 && target.isValid(req.gap.begin - 1))
-            context.push_back(req.gap.begin - 1);
-        if (req.gap.end < frames && target.isValid(req.gap.end))
-            context.push_back(req.gap.end);
+        if (edgeCorrection) {
+            if (edgeBefore >= 0)
+                context.push_back(edgeBefore);
+            if (edgeAfter >= 0)
+                context.push_back(edgeAfter);
+        } else {
+            if (req.gap.begin > 0 && target.isValid(req.gap.begin - 1))
+                context.push_back(req.gap.begin - 1);
+            if (req.gap.end < frames && target.isValid(req.gap.end))
+                context.push_back(req.gap.end);
+        }
         FillOutcome o = makeOutcome(req, std::move(out[0]), std::move(out[1]), std::move(out[2]), context, id());
         o.donors = donors;
         o.note = std::to_string(donors.size()) + " markers, " + std::to_string(k) + " components, "
-            + std::to_string(train.size()) + " training frames";
+            + std::to_string(train.size()) + " training frames" + (nEdge > 0 ? ", edge-corrected" : "");
         return o;
     }
 };
