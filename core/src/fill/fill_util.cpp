@@ -116,7 +116,10 @@ DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std:
         if (!a.isValid(f) || !b.isValid(f))
             continue;
         const auto i = static_cast<std::size_t>(f);
-        const double d = std::hypot(a.x[i] - b.x[i], a.y[i] - b.y[i], a.z[i] - b.z[i]);
+        // sqrt of the sum of squares, not std::hypot: marker coordinates cannot overflow, and the
+        // three-argument hypot's scaling made this loop a fifth of a PCA fill's time.
+        const double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i], dz = a.z[i] - b.z[i];
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
         sum += d;
         sum2 += d * d;
         ++s.count;

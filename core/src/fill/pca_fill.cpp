@@ -42,29 +42,33 @@ double unitScale(const std::string& units)
 }
 
 /// Eigen-decomposition of a covariance (of the weighted, z-scored data: its singular values are
-/// the square roots of the eigenvalues); returns axes sorted by decreasing singular value and the
-/// number needed to reach `fraction` of the singular-value sum.
-Eigen::MatrixXd principalAxes(const Eigen::MatrixXd& cov, double fraction, int& needed)
+/// the square roots of the eigenvalues) by `es` (kept per thread so repeated fills of the same size
+/// reuse its storage); returns the number of axes needed to reach `fraction` of the singular-value
+/// sum. The axes, by decreasing singular value, are es.eigenvectors() read from the last column.
+int componentsNeeded(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& es, const Eigen::MatrixXd& cov, double fraction)
 {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
+    es.compute(cov);
     const Eigen::Index n = cov.cols();
-    Eigen::MatrixXd v(n, n);
-    Eigen::VectorXd sv(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        v.col(i) = es.eigenvectors().col(n - 1 - i);
-        sv(i) = std::sqrt(std::max(0.0, es.eigenvalues()(n - 1 - i)));
-    }
-    const double total = sv.sum();
+    const auto& ev = es.eigenvalues();
+    double total = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i)
+        total += std::sqrt(std::max(0.0, ev(n - 1 - i)));
     double acc = 0.0;
-    needed = static_cast<int>(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-        acc += sv(i);
-        if (total <= 0.0 || acc >= fraction * total) {
-            needed = static_cast<int>(i + 1);
-            break;
-        }
+        acc += std::sqrt(std::max(0.0, ev(n - 1 - i)));
+        if (total <= 0.0 || acc >= fraction * total)
+            return static_cast<int>(i + 1);
     }
-    return v;
+    return static_cast<int>(n);
+}
+
+/// The first k principal axes (decreasing singular value) of a computed decomposition.
+void leadingAxes(const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& es, Eigen::Index k, Eigen::MatrixXd& out)
+{
+    const Eigen::Index n = es.eigenvectors().cols();
+    out.resize(n, k);
+    for (Eigen::Index i = 0; i < k; ++i)
+        out.col(i) = es.eigenvectors().col(n - 1 - i);
 }
 
 class PcaFill final : public FillMethod
@@ -238,11 +242,11 @@ public:
         nn.resize(nTrain, static_cast<Eigen::Index>(cols));
         nn = ((trainRows.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
         const double inv = 1.0 / std::max<double>(1.0, static_cast<double>(nTrain - 1));
-        Eigen::MatrixXd cov(nn.cols(), nn.cols());
-        cov.setZero();
+        thread_local Eigen::MatrixXd cov, cov0;
+        cov.setZero(nn.cols(), nn.cols());
         cov.selfadjointView<Eigen::Lower>().rankUpdate(nn.transpose(), inv);
         cov.triangularView<Eigen::StrictlyUpper>() = cov.transpose();
-        Eigen::MatrixXd cov0 = cov;
+        cov0 = cov;
         const Eigen::Vector3d c0 = (-mu.head<3>().array() / sd.head<3>().array() * w.head<3>().array()).matrix().transpose();
         const Eigen::RowVectorXd colSum = nn.colwise().sum();
         for (int j = 0; j < 3; ++j) {
@@ -252,14 +256,17 @@ public:
                 cov0(k, j) = v;
             }
         }
-        int kN = 0, kN0 = 0;
-        const Eigen::MatrixXd vN = principalAxes(cov, minCum, kN);
-        const Eigen::MatrixXd vN0 = principalAxes(cov0, minCum, kN0);
+        thread_local Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> esN, esN0;
+        const int kN = componentsNeeded(esN, cov, minCum);
+        const int kN0 = componentsNeeded(esN0, cov0, minCum);
         const Eigen::Index k = std::max(kN, kN0);
-        const Eigen::MatrixXd vNk = vN.leftCols(k), vN0k = vN0.leftCols(k);
+        thread_local Eigen::MatrixXd vNk, vN0k;
+        leadingAxes(esN, k, vNk);
+        leadingAxes(esN0, k, vN0k);
         const Eigen::MatrixXd t = vN0k.transpose() * vNk;
         Eigen::MatrixXd x0 = ((x.bottomRows(nGap + nEdge).rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
-        const Eigen::MatrixXd rec = x0 * vN0k * t * vNk.transpose();
+        // Only the target's three columns of X0 V_N0 T V_N' are needed.
+        const Eigen::MatrixXd rec = (x0 * vN0k) * (t * vNk.topRows<3>().transpose());
 
         const auto len = static_cast<std::size_t>(nGap);
         auto position = [&](Eigen::Index r, int d) { return rec(r, d) / w(d) * sd(d) + mu(d) + mean(nTrain + r, d); };
