@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <limits>
 
 namespace trajfill {
@@ -182,7 +183,14 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
             std::vector<double> jumpSum(methods.size(), 0.0);
             std::vector<int> failures(methods.size(), 0), filled(methods.size(), 0);
             std::vector<std::string> firstRefusal(methods.size());
+            // Starts are drawn with replacement, so a start can repeat; its fills are the same
+            // (same trial, same gap, deterministic methods) and are computed once.
+            std::map<std::int64_t, std::vector<Result<FillOutcome>>> earlier;
             for (const FrameRange& r : ranges) {
+                const auto seen = earlier.find(r.begin);
+                std::vector<Result<FillOutcome>>* results = nullptr;
+                if (seen == earlier.end())
+                    results = &earlier.emplace(r.begin, std::vector<Result<FillOutcome>> {}).first->second;
                 PunchedGapResult pg;
                 pg.marker = m;
                 pg.range = r;
@@ -201,7 +209,9 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                 for (std::size_t k = 0; k < methods.size(); ++k) {
                     MethodGapResult mr;
                     FillRequest req { &work, m, r, config.methods[k].params };
-                    auto res = methods[k]->fill(req);
+                    if (results)
+                        results->push_back(methods[k]->fill(req));
+                    const Result<FillOutcome>& res = results ? results->back() : seen->second[k];
                     bool good = res.ok() && res->patch.range == r && res->patch.x.size() == n;
                     if (good) {
                         const auto& p = res->patch;
