@@ -25,6 +25,8 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -46,9 +48,12 @@
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
 #include <QStackedWidget>
+#include <QScrollBar>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTableView>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -155,6 +160,13 @@ MainWindow::MainWindow(QWidget* parent)
     buildDocks();
     buildActions();
 
+    m_warningsButton = new QToolButton(this);
+    m_warningsButton->setObjectName(QStringLiteral("readerWarningsButton"));
+    m_warningsButton->setAutoRaise(true);
+    m_warningsButton->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_warningsButton->setVisible(false);
+    connect(m_warningsButton, &QToolButton::clicked, this, &MainWindow::showReaderWarnings);
+    statusBar()->addPermanentWidget(m_warningsButton);
     m_cursorLabel = new QLabel(this);
     m_cursorLabel->setMinimumWidth(260);
     statusBar()->addPermanentWidget(m_cursorLabel);
@@ -431,6 +443,9 @@ void MainWindow::buildActions()
     fill->addSeparator();
     fill->addAction(make(QStringLiteral("actionEvaluate"), tr("&Evaluate Methods..."), { QKeySequence(QStringLiteral("Ctrl+Shift+E")) },
                          [this] { openEvaluation(); }));
+    auto* warnings = make(QStringLiteral("actionReaderWarnings"), tr("Reader &Warnings..."), {}, [this] { showReaderWarnings(); });
+    warnings->setEnabled(false);
+    view->addAction(warnings);
     view->addSeparator();
     for (auto* dock : findChildren<QDockWidget*>())
         view->addAction(dock->toggleViewAction());
@@ -521,6 +536,67 @@ void MainWindow::report(const QString& message, bool error)
         QMessageBox::warning(this, tr("TrajFill"), message);
 }
 
+void MainWindow::updateWarnings()
+{
+    if (QAction* a = action(QStringLiteral("actionReaderWarnings")))
+        a->setEnabled(!m_warnings.isEmpty());
+    if (!m_warningsButton)
+        return;
+    m_warningsButton->setVisible(!m_warnings.isEmpty());
+    m_warningsButton->setText(m_warnings.size() == 1 ? tr("1 reader warning") : tr("%1 reader warnings").arg(m_warnings.size()));
+    m_warningsButton->setToolTip(m_warnings.join(QLatin1Char('\n')));
+}
+
+QDialog* MainWindow::showReaderWarnings()
+{
+    if (m_warnings.isEmpty())
+        return nullptr;
+    if (auto* old = findChild<QDialog*>(QStringLiteral("readerWarningsDialog")))
+        old->close();
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName(QStringLiteral("readerWarningsDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Reader warnings - %1").arg(m_document->displayName()));
+    auto* l = new QVBoxLayout(dialog);
+    l->addWidget(new QLabel(tr("Reading %1 gave %2 warning(s):").arg(m_document->displayName()).arg(m_warnings.size()), dialog));
+    auto* text = new QPlainTextEdit(dialog);
+    text->setObjectName(QStringLiteral("readerWarningsText"));
+    text->setReadOnly(true);
+    text->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+    QStringList lines;
+    for (int i = 0; i < m_warnings.size(); ++i)
+        lines << QStringLiteral("%1. %2").arg(i + 1).arg(m_warnings[i]);
+    text->setPlainText(lines.join(QLatin1Char('\n')));
+    l->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+    connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
+    l->addWidget(buttons);
+    dialog->resize(720, 360);
+    dialog->show();
+    return dialog;
+}
+
+void MainWindow::fitListDocks()
+{
+    // Widen the left docks so every column of the marker list and the gap table shows
+    // (never narrower than now, at most 40 % of the window).
+    auto* dock = findChild<QDockWidget*>(QStringLiteral("markersDock"));
+    if (!dock || !dock->isVisible())
+        return;
+    auto contentWidth = [](QTableView* v) {
+        int w = 0;
+        for (int c = 0; c < v->model()->columnCount(); ++c)
+            w += std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
+        return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
+    };
+    const int margins = 8 + 2 * dock->style()->pixelMetric(QStyle::PM_DockWidgetFrameWidth) + 8;
+    const int need = std::max(contentWidth(m_markerView), contentWidth(m_gapView)) + margins;
+    const int cap = std::max(250, width() * 2 / 5);
+    const int target = std::min(need, cap);
+    if (dock->width() < target)
+        resizeDocks({ dock }, { target }, Qt::Horizontal);
+}
+
 QString MainWindow::findSampleTrial()
 {
     QStringList dirs;
@@ -531,7 +607,8 @@ QString MainWindow::findSampleTrial()
     dirs << QStringLiteral(TRAJFILL_SAMPLES_DIR);
 #endif
     for (const QString& d : dirs) {
-        const QString preferred = QDir(d).filePath(QStringLiteral("561xxa01_anonym.C3D"));
+        // The default trial has real interior gaps (see resources/samples/PROVENANCE.md).
+        const QString preferred = QDir(d).filePath(QStringLiteral("walkingOptiTrack.c3d"));
         if (QFileInfo::exists(preferred))
             return QDir::cleanPath(preferred);
     }
@@ -619,13 +696,21 @@ void MainWindow::onLoadFinished()
                       .arg(t.frameRate)
                       .arg(findGaps(t).size())
                       .arg(r.milliseconds, 0, 'f', 0);
-    if (!warnings.empty()) {
-        msg += warnings.size() == 1 ? tr(" 1 warning:") : tr(" %1 warnings:").arg(warnings.size());
-        for (const auto& w : warnings)
-            msg += QStringLiteral("\n") + QString::fromStdString(w);
+    for (const auto& w : warnings)
+        m_warnings << QString::fromStdString(w);
+    if (!m_warnings.isEmpty()) {
+        // The status bar shows the first line only: it names the first warning; the rest are
+        // one click away (the status bar button or View > Reader Warnings).
+        QString first = m_warnings.front().simplified();
+        if (first.size() > 140)
+            first = first.left(139) + QChar(0x2026);
+        msg += m_warnings.size() == 1 ? tr(" 1 warning: %1").arg(first)
+                                      : tr(" %1 warnings, the first: %2 (View > Reader Warnings lists all)").arg(m_warnings.size()).arg(first);
+        for (const QString& w : m_warnings)
+            msg += QStringLiteral("\n") + w;
     }
+    updateWarnings();
     report(msg);
-    statusBar()->setToolTip(msg);
     emit loadFinished(true, msg);
 }
 
@@ -752,6 +837,8 @@ void MainWindow::onTrialReset()
     m_stack->setCurrentIndex(has ? 1 : 0);
     m_currentMarker = -1;
     m_summary->clear();
+    m_warnings.clear();
+    updateWarnings();
     m_plot->setMessage({});
     for (const QString& name : { QStringLiteral("actionSave"), QStringLiteral("actionSaveAs"), QStringLiteral("actionExport"),
                                  QStringLiteral("actionFillMarker"), QStringLiteral("actionFillSelected"),
@@ -765,6 +852,7 @@ void MainWindow::onTrialReset()
     // Start on the first marker with a gap (or the first marker).
     const auto gaps = findGaps(m_document->trial());
     selectMarker(gaps.empty() ? 0 : static_cast<int>(gaps.front().marker));
+    fitListDocks();
     m_plot->fitView();
     updateMaxGapLabel();
     updateTitle();
@@ -834,8 +922,10 @@ void MainWindow::selectGap(std::size_t marker, FrameRange range)
     }
     m_selecting = false;
     m_plot->setSelectedGap(range);
+    // Zoom when the gap is out of view or lost in a view much wider than the gap with its context.
     const auto [lo, hi] = m_plot->visibleFrames();
-    if (static_cast<double>(range.begin) < lo || static_cast<double>(range.end) > hi || (hi - lo) > 15.0 * static_cast<double>(std::max<std::int64_t>(range.size(), 5)))
+    const auto [zlo, zhi] = m_plot->gapZoomRange(range);
+    if (static_cast<double>(range.begin) < lo || static_cast<double>(range.end) > hi || (hi - lo) > 3.0 * (zhi - zlo))
         m_plot->zoomToFrames(range);
     m_plot->setCursorFrame(range.begin);
     m_fill->setGap(marker, range);

@@ -13,6 +13,7 @@
 class QAction;
 class QCheckBox;
 class QComboBox;
+class QDialog;
 class QLabel;
 class QLineEdit;
 class QMenu;
@@ -23,6 +24,7 @@ class QSortFilterProxyModel;
 class QSpinBox;
 class QStackedWidget;
 class QTableView;
+class QToolButton;
 
 namespace trajfill::ui {
 
@@ -89,6 +91,10 @@ public:
     QString batchSummary() const;
     int currentMarker() const { return m_currentMarker; }
     QAction* action(const QString& name) const;
+    /// Every warning the reader gave for the open file (empty for documents set directly).
+    QStringList readerWarnings() const { return m_warnings; }
+    /// List all reader warnings in a non-modal dialog (nullptr when there are none).
+    QDialog* showReaderWarnings();
 
 signals:
     void loadFinished(bool ok, const QString& message);
@@ -109,6 +115,8 @@ private:
     void updateRecentMenu();
     void addRecent(const QString& path);
     void report(const QString& message, bool error = false);
+    void updateWarnings();
+    void fitListDocks();
 
     void onLoadFinished();
     void onMarkerSelected();
@@ -150,11 +158,13 @@ private:
     QLabel* m_maxGapMs = nullptr;
     QPlainTextEdit* m_summary = nullptr;
     QLabel* m_cursorLabel = nullptr;
+    QToolButton* m_warningsButton = nullptr;
     QLabel* m_sampleLabel = nullptr;
     QMenu* m_recentMenu = nullptr;
     QProgressDialog* m_progress = nullptr;
 
     QStringList m_recent;
+    QStringList m_warnings;
     QString m_lastFolder;
     QString m_lastMessage;
     QString m_pendingPath;

@@ -14,10 +14,15 @@
 #include <trajfill/model/compare.h>
 
 #include <QAction>
+#include <QDialog>
+#include <QHeaderView>
 #include <QFontMetrics>
 #include <QImage>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
+#include <QScrollBar>
+#include <QStatusBar>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -107,7 +112,7 @@ private slots:
         w.action(QStringLiteral("actionZoomGap"))->trigger();
         const auto [zlo, zhi] = w.tracePlot()->visibleFrames();
         QVERIFY(zlo <= 150 && zhi >= 180);
-        QVERIFY(zhi - zlo < 100); // zoomed to the gap
+        QVERIFY(zhi - zlo < 300); // zoomed to the gap with 1 s (100 frames) of context each side
 
         // The grab shows the green measured curve and the red preview.
         QTest::qWait(50);
@@ -134,6 +139,125 @@ private slots:
         QVERIFY(test::sameBits(std::vector<double>(w.document()->trial().markers[1].traj.x.begin() + 150,
                                                    w.document()->trial().markers[1].traj.x.begin() + 180),
                                preview.x));
+    }
+
+    void gapZoomShowsContext()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Trial t = test::makeHelix(3000, 1); // 100 Hz
+        test::punch(t, 0, 30, 35);
+        test::punch(t, 0, 1000, 1001);
+        test::punch(t, 0, 2000, 2060);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        TracePlotWidget* plot = w.tracePlot();
+        // A 1-frame gap: 1 s (100 frames) each side, not a handful of frames.
+        w.selectGap(0, { 1000, 1001 });
+        auto [lo, hi] = plot->visibleFrames();
+        QVERIFY2(lo <= 1000 - 100 && hi >= 1000 + 100, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+        QVERIFY(hi - lo < 400);
+        // Double-click in the gap table and Z zoom the same way.
+        plot->fitView();
+        const int row = w.gapModel()->findRow(0, { 1000, 1001 });
+        QVERIFY(row >= 0);
+        auto* proxy = qobject_cast<QSortFilterProxyModel*>(w.gapView()->model());
+        QVERIFY(proxy);
+        const QModelIndex pi = proxy->mapFromSource(w.gapModel()->index(row, 0));
+        QVERIFY(pi.isValid());
+        emit w.gapView()->doubleClicked(pi);
+        std::tie(lo, hi) = plot->visibleFrames();
+        QVERIFY2(lo <= 900 && hi >= 1100 && hi - lo < 400, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+        // A 60-frame gap: 3 x 60 = 180 frames each side (more than 1 s).
+        w.selectGap(0, { 2000, 2060 });
+        w.action(QStringLiteral("actionZoomGap"))->trigger();
+        std::tie(lo, hi) = plot->visibleFrames();
+        QVERIFY2(lo <= 2000 - 180 && hi >= 2059 + 180 && hi - lo < 600, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+        // Near the trial start the context is clamped to the trial.
+        w.selectGap(0, { 30, 35 });
+        w.action(QStringLiteral("actionZoomGap"))->trigger();
+        std::tie(lo, hi) = plot->visibleFrames();
+        QVERIFY2(lo >= -0.51 && lo <= 0 && hi >= 134, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+    }
+
+    void isolatedSamplesAreDots()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Trial t = test::makeHelix(1000, 1);
+        test::punch(t, 0, 500, 510);
+        test::punch(t, 0, 511, 520); // frame 510 is measured, alone between two gaps
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        TracePlotWidget* plot = w.tracePlot();
+        QCOMPARE(plot->isolatedSampleCount(), 1);
+        plot->fitView();
+        QVERIFY(!plot->sampleDotsShown()); // the whole trial: lines only
+        w.selectGap(0, { 500, 510 });
+        const auto [lo, hi] = plot->visibleFrames();
+        QVERIFY(hi - lo < TracePlotWidget::kDotsBelowFrames);
+        QVERIFY(plot->sampleDotsShown()); // zoomed in: every measured sample is a dot
+        // Filling one neighbouring gap leaves the sample joined by the fill's dashes, still drawn.
+        QVERIFY(w.applyPreview());
+        QCOMPARE(plot->isolatedSampleCount(), 1);
+        plot->fitView();
+        QVERIFY(!plot->sampleDotsShown());
+    }
+
+    void readerWarningsListed()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1500, 950);
+        w.show();
+        QString msg;
+        QVERIFY2(load(w, samplePath("561xxa01_anonym.C3D"), &msg), qPrintable(msg));
+        const QStringList warnings = w.readerWarnings();
+        if (warnings.isEmpty())
+            QSKIP("the reader gives no warning for this sample in this build");
+        // The status bar names the first warning instead of ending in "warnings:".
+        const QString status = w.statusBar()->currentMessage();
+        QVERIFY2(!status.trimmed().endsWith(QLatin1Char(':')), qPrintable(status));
+        QVERIFY2(status.contains(warnings.front().simplified().left(40)), qPrintable(status));
+        QAction* a = w.action(QStringLiteral("actionReaderWarnings"));
+        QVERIFY(a && a->isEnabled());
+        QDialog* dialog = w.showReaderWarnings();
+        QVERIFY(dialog);
+        auto* text = dialog->findChild<QPlainTextEdit*>(QStringLiteral("readerWarningsText"));
+        QVERIFY(text);
+        for (const QString& warning : warnings)
+            QVERIFY2(text->toPlainText().contains(warning), qPrintable(warning));
+        dialog->close();
+        // A trial without reader warnings clears them.
+        w.document()->setTrial(test::makeHelix(50, 1), QStringLiteral("synthetic"));
+        QVERIFY(w.readerWarnings().isEmpty());
+        QVERIFY(!a->isEnabled());
+        QVERIFY(!w.showReaderWarnings());
+    }
+
+    void markerListColumnsAllShow()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1500, 950);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QString msg;
+        QVERIFY2(load(w, samplePath("561xxa01_anonym.C3D"), &msg), qPrintable(msg));
+        QTest::qWait(50);
+        QTableView* v = w.markerView();
+        const int last = v->model()->columnCount() - 1;
+        QVERIFY(last >= 4);
+        // Every column, the last ("Filled") included, fits in the view at its content width.
+        QCOMPARE(v->horizontalScrollBar()->maximum(), 0);
+        for (int c = 0; c <= last; ++c)
+            QVERIFY2(v->columnWidth(c) >= std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c)) - 1,
+                     qPrintable(QStringLiteral("column %1: %2 < %3").arg(c).arg(v->columnWidth(c)).arg(v->horizontalHeader()->sectionSizeHint(c))));
+        QVERIFY(v->columnViewportPosition(last) + v->horizontalHeader()->sectionSizeHint(last) <= v->viewport()->width());
     }
 
     void nextAndPreviousGapAcrossMarkers()

@@ -142,6 +142,11 @@ void TracePlotWidget::buildLayout()
         m_preview[i] = m_plot->addGraph(bottom, left);
         m_preview[i]->setPen(QPen(kPreview, 2.2));
         m_preview[i]->setName(tr("preview"));
+        // Measured samples without a measured neighbour: a line cannot show them, a dot does.
+        m_isolated[i] = m_plot->addGraph(bottom, left);
+        m_isolated[i]->setLineStyle(QCPGraph::lsNone);
+        m_isolated[i]->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, kMeasured, 5));
+        m_isolated[i]->setName(tr("measured"));
         m_context[i] = m_plot->addGraph(bottom, left);
         m_context[i]->setLineStyle(QCPGraph::lsNone);
         m_context[i]->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(0, 0, 0), 1.4), QBrush(QColor(255, 255, 255)), 7));
@@ -234,6 +239,7 @@ void TracePlotWidget::rebuildTraces()
         if (!ok) {
             m_real[i]->data()->clear();
             m_filled[i]->data()->clear();
+            m_isolated[i]->data()->clear();
             continue;
         }
         const Marker& mk = t.markers[static_cast<std::size_t>(m_marker)];
@@ -269,6 +275,17 @@ void TracePlotWidget::rebuildTraces()
         m_real[i]->setPen(QPen(kMeasured, big ? 1.0 : 1.6));
         m_real[i]->setAntialiased(!big);
         m_filled[i]->setAntialiased(!big);
+        QVector<QCPGraphData> isolated;
+        for (std::size_t f = 0; f < n; ++f) {
+            const auto k = static_cast<qsizetype>(f);
+            if (std::isnan(real[k].value))
+                continue;
+            const bool before = f > 0 && !std::isnan(real[k - 1].value);
+            const bool after = f + 1 < n && !std::isnan(real[k + 1].value);
+            if (!before && !after)
+                isolated.append(real[k]);
+        }
+        m_isolated[i]->data()->set(isolated, true);
         m_real[i]->data()->set(real, true);
         m_filled[i]->data()->set(fill, true);
     }
@@ -497,6 +514,23 @@ void TracePlotWidget::rebuildEvents()
     }
 }
 
+void TracePlotWidget::updateSampleDots(double visibleFrames)
+{
+    // Zoomed in, every measured sample is a dot on the line, so single samples and the exact
+    // sampling show; zoomed out, dots would only blur the curve.
+    const bool dots = visibleFrames < kDotsBelowFrames;
+    if (dots == m_sampleDots)
+        return;
+    m_sampleDots = dots;
+    for (QCPGraph* g : m_real)
+        g->setScatterStyle(dots ? QCPScatterStyle(QCPScatterStyle::ssDisc, kMeasured, 3.5) : QCPScatterStyle());
+}
+
+int TracePlotWidget::isolatedSampleCount() const
+{
+    return m_isolated[0]->dataCount();
+}
+
 int TracePlotWidget::eventLineCount() const
 {
     int n = 0;
@@ -573,14 +607,32 @@ void TracePlotWidget::onRangeChanged(const QCPRange& range)
     const double rate = t.frameRate > 0 ? t.frameRate : 1.0;
     const double first = static_cast<double>(t.firstFrame);
     m_stripRect->axis(QCPAxis::atTop)->setRange((range.lower - first) / rate, (range.upper - first) / rate);
+    updateSampleDots(range.size());
     m_syncing = false;
+}
+
+std::pair<double, double> TracePlotWidget::gapZoomRange(FrameRange range) const
+{
+    // The gap plus at least max(3 x its length, 1 s of frames) each side, so the shape of the
+    // trajectory around it shows; clamped to the trial.
+    const Trial& t = m_document->trial();
+    const double len = std::max<double>(1.0, static_cast<double>(range.size()));
+    const double second = t.frameRate > 0 ? t.frameRate : 100.0;
+    const double margin = std::max(3.0 * len, second);
+    double lo = keyOf(range.begin) - 0.5 - margin;
+    double hi = keyOf(range.end) - 0.5 + margin;
+    const std::size_t n = m_document->hasTrial() ? t.frameCount() : 0;
+    if (n > 0) {
+        lo = std::max(lo, keyOf(0) - 0.5);
+        hi = std::min(hi, keyOf(static_cast<std::int64_t>(n) - 1) + 0.5);
+    }
+    return { lo, hi };
 }
 
 void TracePlotWidget::zoomToFrames(FrameRange range)
 {
-    const double len = std::max<double>(10.0, static_cast<double>(range.size()));
-    const double margin = std::max(5.0, len * 0.75);
-    m_rects[0]->axis(QCPAxis::atBottom)->setRange(keyOf(range.begin) - margin, keyOf(range.end) + margin);
+    const auto [lo, hi] = gapZoomRange(range);
+    m_rects[0]->axis(QCPAxis::atBottom)->setRange(lo, hi);
     rescaleY();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }

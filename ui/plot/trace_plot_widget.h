@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 class QCustomPlot;
@@ -64,8 +65,17 @@ public:
     void setCursorFrame(std::int64_t index);
     std::int64_t cursorFrame() const { return m_cursor; }
 
-    /// Show frames [range) with a margin of a quarter of its length each side.
+    /// Show frames [range) with context each side: max(3 x its length, 1 s of frames),
+    /// clamped to the trial.
     void zoomToFrames(FrameRange range);
+    /// The key range (file frame numbers) zoomToFrames(range) shows.
+    std::pair<double, double> gapZoomRange(FrameRange range) const;
+    /// Below this many visible frames, every measured sample is also drawn as a dot.
+    static constexpr double kDotsBelowFrames = 400.0;
+    /// True while measured samples are drawn as dots (zoomed in below kDotsBelowFrames).
+    bool sampleDotsShown() const { return m_sampleDots; }
+    /// Measured samples of the x trace with no measured neighbour (always drawn as dots).
+    int isolatedSampleCount() const;
     void fitView();
     /// The visible range as 0-based frame indexes.
     std::pair<double, double> visibleFrames() const;
@@ -104,6 +114,7 @@ private:
     void onMouseRelease(QMouseEvent* event);
     void onMouseMove(QMouseEvent* event);
     void rescaleY();
+    void updateSampleDots(double visibleFrames);
     double keyOf(std::int64_t index) const;
     std::int64_t indexAt(double key) const;
     QCPItemRect* addBand(QCPAxisRect* rect, FrameRange range, const QColor& color);
@@ -116,6 +127,7 @@ private:
     std::array<QCPGraph*, 3> m_filled {};
     std::array<QCPGraph*, 3> m_preview {};
     std::array<QCPGraph*, 3> m_context {};
+    std::array<QCPGraph*, 3> m_isolated {};
     std::array<QCPItemStraightLine*, 3> m_cursorLines {};
     std::vector<QCPGraph*> m_overlayGraphs;
     std::vector<QCPItemRect*> m_bands;
@@ -130,6 +142,7 @@ private:
     FrameRange m_selected;
     bool m_hasSelection = false;
     bool m_syncing = false;
+    bool m_sampleDots = false;
     QPoint m_pressPos;
 
     // The preview as drawn (a copy: the controller may drop its outcome at any time).
