@@ -2,9 +2,10 @@
 // The TrajFill editor.
 //   trajfill [FILE]                          open FILE (or offer the bundled sample)
 //   trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate] [--punch LABEL:FIRST:COUNT]
-//            [--size WxH] [FILE]
+//            [--gap LABEL:N] [--size WxH] [FILE]
 //                                            open FILE (default: the sample), select the first
-//                                            gap, preview it, save the window as a PNG, quit
+//                                            interior gap (or the N-th gap of LABEL), preview it,
+//                                            save the window as a PNG, quit
 //   trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]             print load time, window build time and preview
 //                                            latency for each FILE (default: the sample);
 //                                            --synthetic N first writes a 40-marker N-frame C3D
@@ -136,6 +137,7 @@ int main(int argc, char** argv)
     bool measureMode = false;
     bool evaluate = false;
     QString punch;
+    QString gapChoice;
     long long synthetic = 0;
     QString method;
     QSize size(1500, 950);
@@ -150,6 +152,8 @@ int main(int argc, char** argv)
             evaluate = true;
         } else if (a == QLatin1String("--punch") && i + 1 < args.size()) {
             punch = args[++i];
+        } else if (a == QLatin1String("--gap") && i + 1 < args.size()) {
+            gapChoice = args[++i];
         } else if (a == QLatin1String("--compare")) {
             compare = true;
         } else if (a == QLatin1String("--synthetic") && i + 1 < args.size()) {
@@ -162,7 +166,7 @@ int main(int argc, char** argv)
                 size = QSize(wh[0].toInt(), wh[1].toInt());
         } else if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
             std::printf("usage: trajfill [FILE]\n       trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate]\n"
-                        "                [--punch LABEL:FIRST:COUNT] [--size WxH] [FILE]\n"
+                        "                [--punch LABEL:FIRST:COUNT] [--gap LABEL:N] [--size WxH] [FILE]\n"
                         "       trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]\n");
             return 0;
         } else {
@@ -212,6 +216,27 @@ int main(int argc, char** argv)
                     t.markers[static_cast<std::size_t>(m)].traj.clear(f);
                 w.document()->setTrial(std::move(t), w.document()->path());
                 w.selectGap(static_cast<std::size_t>(m), { first, first + p[2].toLongLong() });
+            } else if (!gapChoice.isEmpty()) {
+                // LABEL:N: the N-th gap (1-based, in frame order) of marker LABEL.
+                const int colon = static_cast<int>(gapChoice.lastIndexOf(QLatin1Char(':')));
+                const QString label = colon > 0 ? gapChoice.left(colon) : gapChoice;
+                const long long n = colon > 0 ? gapChoice.mid(colon + 1).toLongLong() : 1;
+                const trajfill::Trial& t = w.document()->trial();
+                const int m = t.findMarker(label.toStdString());
+                if (m < 0) {
+                    std::fprintf(stderr, "--gap: no marker %s\n", qPrintable(label));
+                    QApplication::exit(1);
+                    return;
+                }
+                const auto gaps = trajfill::findGaps(t.markers[static_cast<std::size_t>(m)].traj, static_cast<std::size_t>(m));
+                if (n < 1 || static_cast<std::size_t>(n) > gaps.size()) {
+                    std::fprintf(stderr, "--gap: %s has %zu gaps, not %lld\n", qPrintable(label), gaps.size(), n);
+                    QApplication::exit(1);
+                    return;
+                }
+                const trajfill::Gap& g = gaps[static_cast<std::size_t>(n - 1)];
+                w.selectGap(g.marker, g.range);
+                w.tracePlot()->zoomToFrames(g.range);
             } else {
                 w.selectFirstGap();
             }

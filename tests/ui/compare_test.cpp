@@ -14,9 +14,11 @@
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/fill_method.h>
 
+#include <QHeaderView>
 #include <QPushButton>
-#include <QTemporaryDir>
+#include <QScrollBar>
 #include <QTableView>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -198,6 +200,37 @@ private slots:
         QCOMPARE(doc.undoStack()->count(), 0);
         QVERIFY(test::sameTrajectory(doc.trial().markers[0].traj, before.markers[0].traj));
         QVERIFY(test::sameTrajectory(doc.trial().markers[1].traj, before.markers[1].traj));
+    }
+
+    void evaluationLayout()
+    {
+        Document doc;
+        doc.setTrial(walkLike(), QStringLiteral("walk.c3d"));
+        EvaluationWindow ev(&doc);
+        ev.resize(1500, 950);
+        ev.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&ev));
+        ev.configure({ "RBHD", "LFHD" }, { 5, 12 }, 4, 1, { "linear", "cubic-spline", "lagrange5" });
+        QSignalSpy done(&ev, &EvaluationWindow::finished);
+        ev.run();
+        QVERIFY(done.wait(60000));
+        QVERIFY(done.first().at(0).toBool());
+        ev.selectCell(12, 0, 0);
+        QTest::qWait(50);
+        // The table is as tall as its header and rows, no empty area below them.
+        QTableView* table = ev.table();
+        const int rows = table->verticalHeader()->length();
+        const int natural = rows + table->horizontalHeader()->height() + 2 * table->frameWidth();
+        QVERIFY2(table->height() >= natural && table->height() <= natural + table->horizontalScrollBar()->sizeHint().height(),
+                 qPrintable(QStringLiteral("%1 vs %2").arg(table->height()).arg(natural)));
+        // The error plot and the gap viewer share the space below side by side, the viewer wider.
+        QWidget* err = ev.errorPlotWidget();
+        QWidget* gap = ev.gapPlotWidget();
+        QVERIFY(err->mapTo(&ev, QPoint(0, 0)).x() + err->width() <= gap->mapTo(&ev, QPoint(0, 0)).x());
+        QVERIFY2(gap->width() > err->width(), qPrintable(QStringLiteral("%1 vs %2").arg(gap->width()).arg(err->width())));
+        QVERIFY(err->width() >= 350);
+        QVERIFY2(gap->height() >= ev.height() / 2, qPrintable(QStringLiteral("%1 of %2").arg(gap->height()).arg(ev.height())));
+        QVERIFY(ev.legendBesideData());
     }
 
     void evaluationCancels()

@@ -19,6 +19,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QProgressBar>
+#include <QScrollBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
@@ -156,28 +157,53 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     gapBar->addWidget(m_gapIndex);
     gapBar->addWidget(m_gapLabel, 1);
     gl->addLayout(gapBar);
-    gl->addWidget(m_gapPlot);
+    gl->addWidget(m_gapPlot, 1);
     m_gapPlot->setMinimumSize(400, 300);
     m_errorPlot->setMinimumSize(300, 300);
 
+    // The table takes its natural height (header + rows); below it the error plot and the
+    // punched-gap viewer share the rest side by side, the viewer wider.
+    m_table->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    tableBox->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Maximum);
     auto* plots = new QSplitter(Qt::Horizontal, this);
+    plots->setObjectName(QStringLiteral("evaluationPlots"));
+    plots->setChildrenCollapsible(false);
     plots->addWidget(m_errorPlot);
     plots->addWidget(gapBox);
-    plots->setStretchFactor(1, 2);
-    auto* right = new QSplitter(Qt::Vertical, this);
-    right->addWidget(tableBox);
-    right->addWidget(plots);
-    right->setStretchFactor(1, 2);
+    plots->setStretchFactor(0, 2);
+    plots->setStretchFactor(1, 3);
+    plots->setSizes({ 400, 600 });
+    auto* right = new QVBoxLayout;
+    right->setContentsMargins(0, 0, 0, 0);
+    right->addWidget(tableBox, 0);
+    right->addWidget(plots, 1);
     auto* main = new QHBoxLayout(this);
     main->addWidget(leftWidget);
-    main->addWidget(right, 1);
+    main->addLayout(right, 1);
+    fitTableHeight();
+    connect(m_model, &QAbstractItemModel::modelReset, this, &EvaluationWindow::fitTableHeight);
+    connect(m_model, &QAbstractItemModel::layoutChanged, this, &EvaluationWindow::fitTableHeight);
+    connect(m_model, &QAbstractItemModel::rowsInserted, this, &EvaluationWindow::fitTableHeight);
+    connect(m_model, &QAbstractItemModel::rowsRemoved, this, &EvaluationWindow::fitTableHeight);
 
     // Error plot: one graph per method, error against gap length.
     m_errorPlot->xAxis->setLabel(tr("gap length (frames)"));
     m_errorPlot->yAxis->setLabel(tr("mean error (mm)"));
-    m_errorPlot->legend->setVisible(true);
-    m_errorPlot->legend->setFont(QFont(font().family(), 8));
-    m_errorPlot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    // The legend sits right of the axis rect, at the top, so it never covers a curve.
+    QCPLegend* legend = m_errorPlot->legend;
+    legend->setVisible(true);
+    legend->setFont(QFont(font().family(), 8));
+    legend->setBorderPen(Qt::NoPen);
+    legend->setRowSpacing(0);
+    m_errorPlot->axisRect()->insetLayout()->take(legend);
+    auto* side = new QCPLayoutGrid;
+    m_errorPlot->plotLayout()->addElement(0, 1, side);
+    m_errorPlot->plotLayout()->setColumnStretchFactor(1, 0.001);
+    side->setMargins(QMargins(0, 6, 6, 0));
+    side->addElement(0, 0, legend);
+    side->addElement(1, 0, new QCPLayoutElement(m_errorPlot));
+    side->setRowStretchFactor(0, 0.001);
+    legend->setLayer(QStringLiteral("legend"));
     // Gap plot: x, y, z stacked.
     m_gapPlot->plotLayout()->clear();
     for (int c = 0; c < 3; ++c) {
@@ -345,6 +371,43 @@ void EvaluationWindow::onFinished()
         m_table->setCurrentIndex(m_model->index(0, 0));
     refreshPlots();
     emit finished(true);
+}
+
+void EvaluationWindow::fitTableHeight()
+{
+    // Natural height for up to kRows rows; more markers scroll.
+    constexpr int kRows = 12;
+    const int rows = m_model->rowCount();
+    m_table->setVerticalScrollBarPolicy(rows > kRows ? Qt::ScrollBarAsNeeded : Qt::ScrollBarAlwaysOff);
+    int h = 2 * m_table->frameWidth() + m_table->horizontalHeader()->sizeHint().height();
+    for (int r = 0; r < std::min(rows, kRows); ++r)
+        h += m_table->verticalHeader()->sectionSize(r) > 0 ? m_table->verticalHeader()->sectionSize(r) : m_table->verticalHeader()->defaultSectionSize();
+    if (m_table->horizontalHeader()->length() + m_table->verticalHeader()->sizeHint().width() + 2 * m_table->frameWidth() > m_table->width())
+        h += m_table->horizontalScrollBar()->sizeHint().height();
+    m_table->setFixedHeight(h);
+}
+
+void EvaluationWindow::resizeEvent(QResizeEvent* event)
+{
+    QDialog::resizeEvent(event);
+    fitTableHeight(); // a narrower table may need its horizontal scroll bar
+}
+
+bool EvaluationWindow::legendBesideData() const
+{
+    const QRect plotArea = m_errorPlot->axisRect()->outerRect();
+    const QRect legend = m_errorPlot->legend->outerRect();
+    return m_errorPlot->legend->visible() && !legend.isEmpty() && !plotArea.intersects(legend);
+}
+
+QWidget* EvaluationWindow::errorPlotWidget() const
+{
+    return m_errorPlot;
+}
+
+QWidget* EvaluationWindow::gapPlotWidget() const
+{
+    return m_gapPlot;
 }
 
 int EvaluationWindow::errorGraphCount() const

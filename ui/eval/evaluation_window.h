@@ -53,15 +53,24 @@ public:
     /// Show the table for this gap length (one of the evaluated lengths) and select a cell.
     void selectCell(std::int64_t gapLength, int row, int column);
     int errorGraphCount() const;
+    QTableView* table() const { return m_table; }
+    QWidget* errorPlotWidget() const;
+    QWidget* gapPlotWidget() const;
+    /// True when the error plot's legend is laid out beside the data, not over it.
+    bool legendBesideData() const;
     /// Write <trial>_evaluation.csv and the figures (PNG and PDF) into a folder; the file names.
     QStringList exportTo(const QString& folder);
 
 signals:
     void finished(bool ok);
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     void onFinished();
     void refreshPlots();
+    void fitTableHeight();
     void onCellChanged();
     QString baseName() const;
 
