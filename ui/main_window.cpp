@@ -589,7 +589,7 @@ void MainWindow::fitListDocks()
             w += std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
         return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
     };
-    const int margins = 8 + 2 * dock->style()->pixelMetric(QStyle::PM_DockWidgetFrameWidth) + 8;
+    const int margins = 8 + 2 * dock->style()->pixelMetric(QStyle::PM_DockWidgetFrameWidth) + 16;
     const int need = std::max(contentWidth(m_markerView), contentWidth(m_gapView)) + margins;
     const int cap = std::max(250, width() * 2 / 5);
     const int target = std::min(need, cap);
@@ -884,6 +884,7 @@ void MainWindow::onMarkerSelected()
     if (!m_allGaps->isChecked())
         m_gapModel->setMarker(std::max(0, marker));
     m_gapView->resizeColumnsToContents();
+    fitListDocks();
     if (!m_selecting && m_fill->hasGap() && static_cast<int>(m_fill->gapMarker()) != marker)
         m_fill->clearGap();
     m_compare->setGap(marker, {});

@@ -186,7 +186,7 @@ private slots:
     {
         MainWindow w;
         w.setInteractive(false);
-        w.resize(1300, 850);
+        w.resize(1900, 850); // a wide plot: 210 frames in view get at least 3 pixels each
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         Trial t = test::makeHelix(1000, 1);
@@ -247,8 +247,11 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QString msg;
-        QVERIFY2(load(w, samplePath("561xxa01_anonym.C3D"), &msg), qPrintable(msg));
+        QVERIFY2(load(w, samplePath("walkingOptiTrack.c3d"), &msg), qPrintable(msg));
         QTest::qWait(50);
+        w.selectGap(6, { 873, 923 }); // as in docs/screenshots/editor.png
+        QTest::qWait(50);
+        QCOMPARE(w.gapView()->horizontalScrollBar()->maximum(), 0);
         QTableView* v = w.markerView();
         const int last = v->model()->columnCount() - 1;
         QVERIFY(last >= 4);

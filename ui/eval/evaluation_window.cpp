@@ -133,6 +133,7 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     m_statistic->addItem(tr("RMSE mm"), static_cast<int>(EvalTableModel::Statistic::Rmse));
     m_statistic->addItem(tr("median mm"), static_cast<int>(EvalTableModel::Statistic::Median));
     m_statistic->addItem(tr("max mm"), static_cast<int>(EvalTableModel::Statistic::Max));
+    m_length->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     m_table->setModel(m_model);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);

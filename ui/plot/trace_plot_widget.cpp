@@ -185,7 +185,7 @@ void TracePlotWidget::buildLayout()
     m_plot->plotLayout()->setRowStretchFactor(4, 0.001);
     legend->setLayer(QStringLiteral("legend"));
     legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-    legend->setWrap(7);
+    legend->setWrap(5); // wide enough for method names when the compare view adds its fills
     legend->setBorderPen(Qt::NoPen);
     legend->setMargins(QMargins(0, 0, 0, 0));
     m_plot->legend = legend;
@@ -518,7 +518,9 @@ void TracePlotWidget::updateSampleDots(double visibleFrames)
 {
     // Zoomed in, every measured sample is a dot on the line, so single samples and the exact
     // sampling show; zoomed out, dots would only blur the curve.
-    const bool dots = visibleFrames < kDotsBelowFrames;
+    // Dots also need room: at least 3 pixels per frame, or they merge into a thick line.
+    const double pixels = static_cast<double>(m_rects[0]->width());
+    const bool dots = visibleFrames < kDotsBelowFrames && visibleFrames * 3.0 <= pixels;
     if (dots == m_sampleDots)
         return;
     m_sampleDots = dots;

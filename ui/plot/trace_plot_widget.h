@@ -70,7 +70,8 @@ public:
     void zoomToFrames(FrameRange range);
     /// The key range (file frame numbers) zoomToFrames(range) shows.
     std::pair<double, double> gapZoomRange(FrameRange range) const;
-    /// Below this many visible frames, every measured sample is also drawn as a dot.
+    /// Below this many visible frames (and with at least 3 pixels per frame), every measured
+    /// sample is also drawn as a dot.
     static constexpr double kDotsBelowFrames = 400.0;
     /// True while measured samples are drawn as dots (zoomed in below kDotsBelowFrames).
     bool sampleDotsShown() const { return m_sampleDots; }
