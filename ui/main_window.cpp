@@ -585,8 +585,12 @@ void MainWindow::fitListDocks()
         return;
     auto contentWidth = [](QTableView* v) {
         int w = 0;
-        for (int c = 0; c < v->model()->columnCount(); ++c)
-            w += std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
+        const int columns = v->model()->columnCount();
+        for (int c = 0; c < columns; ++c) {
+            // The columns as resized to their contents (the last one stretches, so its hint).
+            const int hint = std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
+            w += c + 1 < columns ? std::max(hint, v->columnWidth(c)) : hint;
+        }
         return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
     };
     const int margins = 8 + 2 * dock->style()->pixelMetric(QStyle::PM_DockWidgetFrameWidth) + 16;
