@@ -587,9 +587,10 @@ void MainWindow::fitListDocks()
         int w = 0;
         const int columns = v->model()->columnCount();
         for (int c = 0; c < columns; ++c) {
-            // The columns as resized to their contents (the last one stretches, so its hint).
+            // The columns as resized to their contents; the stretched last one does not shrink
+            // below the header's default section size.
             const int hint = std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
-            w += c + 1 < columns ? std::max(hint, v->columnWidth(c)) : hint;
+            w += c + 1 < columns ? std::max(hint, v->columnWidth(c)) : std::max(hint, v->horizontalHeader()->defaultSectionSize());
         }
         return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
     };

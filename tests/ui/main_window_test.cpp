@@ -261,6 +261,13 @@ private slots:
             QVERIFY2(v->columnWidth(c) >= std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c)) - 1,
                      qPrintable(QStringLiteral("column %1: %2 < %3").arg(c).arg(v->columnWidth(c)).arg(v->horizontalHeader()->sectionSizeHint(c))));
         QVERIFY(v->columnViewportPosition(last) + v->horizontalHeader()->sectionSizeHint(last) <= v->viewport()->width());
+        // Many markers (a vertical scroll bar) and the compare dock open: still no column cut off.
+        QVERIFY2(load(w, samplePath("PiG_Motion-FlatFoot-Hole.c3d"), &msg), qPrintable(msg));
+        w.showCompare(true);
+        QTest::qWait(50);
+        QVERIFY2(v->horizontalHeader()->length() <= v->viewport()->width(),
+                 qPrintable(QStringLiteral("%1 > %2").arg(v->horizontalHeader()->length()).arg(v->viewport()->width())));
+        QVERIFY(w.gapView()->horizontalHeader()->length() <= w.gapView()->viewport()->width());
     }
 
     void nextAndPreviousGapAcrossMarkers()
