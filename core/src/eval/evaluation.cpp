@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <trajfill/eval/evaluation.h>
 
+#include "fill/fill_util.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -138,16 +140,7 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
             return makeError(ErrorCode::InvalidArgument, "marker index " + std::to_string(m) + " is out of range");
     report.config.markers = markers;
 
-    // A light working copy: markers and C3D parameters (some methods read POINT group lists).
-    Trial work;
-    work.frameRate = trial.frameRate;
-    work.firstFrame = trial.firstFrame;
-    work.units = trial.units;
-    work.markers = trial.markers;
-    if (trial.c3d) {
-        work.c3d.emplace();
-        work.c3d->items = trial.c3d->items;
-    }
+    Trial work = fillutil::workingCopy(trial);
 
     const double total = static_cast<double>(markers.size() * config.gapLengths.size())
         * static_cast<double>(config.gapsPerLength);

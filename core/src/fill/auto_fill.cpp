@@ -86,16 +86,7 @@ public:
                              "no complete stretch of " + std::to_string(len + 2 * ctx)
                                  + " frames near the gap to test methods on");
 
-        // A light working copy (markers and C3D parameters only) to punch test gaps into.
-        Trial work;
-        work.frameRate = trial.frameRate;
-        work.firstFrame = trial.firstFrame;
-        work.units = trial.units;
-        work.markers = trial.markers;
-        if (trial.c3d) {
-            work.c3d.emplace();
-            work.c3d->items = trial.c3d->items;
-        }
+        Trial work = fillutil::workingCopy(trial);
         Trajectory& wt = work.markers[req.marker].traj;
 
         const FillRegistry& reg = builtinFillMethods();

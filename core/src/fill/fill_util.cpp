@@ -60,6 +60,30 @@ Error notEnoughContext(int need, std::size_t have, const char* side)
                          + " the gap; there " + (have == 1 ? "is " : "are ") + std::to_string(have));
 }
 
+Status checkBoundingFrames(const Trajectory& t, FrameRange gap)
+{
+    const std::int64_t t0 = gap.begin - 1, t1 = gap.end;
+    if (t0 < 0 || !t.isValid(t0))
+        return notEnoughContext(1, 0, "before");
+    if (t1 >= static_cast<std::int64_t>(t.frameCount()) || !t.isValid(t1))
+        return notEnoughContext(1, 0, "after");
+    return Ok {};
+}
+
+Trial workingCopy(const Trial& trial)
+{
+    Trial work;
+    work.frameRate = trial.frameRate;
+    work.firstFrame = trial.firstFrame;
+    work.units = trial.units;
+    work.markers = trial.markers;
+    if (trial.c3d) {
+        work.c3d.emplace();
+        work.c3d->items = trial.c3d->items;
+    }
+    return work;
+}
+
 std::string framesText(const Trial& trial, std::int64_t begin, std::int64_t end)
 {
     if (end - begin <= 1)

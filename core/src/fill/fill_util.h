@@ -36,6 +36,14 @@ std::vector<std::int64_t> validBefore(const Trajectory& t, std::int64_t edge, in
 std::vector<std::int64_t> validAfter(const Trajectory& t, std::int64_t edge, int count, int stride = 1,
                                      std::int64_t maxReach = 0);
 
+/// The gap's bounding frames (last valid before, first valid after) must both be valid;
+/// otherwise the refusal a user reads ("needs 1 valid frame before the gap; there are 0").
+Status checkBoundingFrames(const Trajectory& t, FrameRange gap);
+
+/// A light working copy of a trial to punch test gaps into: rate, numbering, units, markers and
+/// the C3D parameters (some methods read POINT group lists); no analog, events or raw bytes.
+Trial workingCopy(const Trial& trial);
+
 /// "needs 3 valid frames before the gap; there is 1" (side = "before"/"after").
 Error notEnoughContext(int need, std::size_t have, const char* side);
 

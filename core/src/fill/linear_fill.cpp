@@ -25,10 +25,8 @@ public:
         const Trajectory& t = req.trial->markers.at(req.marker).traj;
         const std::int64_t a = req.gap.begin - 1;
         const std::int64_t b = req.gap.end;
-        if (a < 0 || !t.isValid(a))
-            return fillutil::notEnoughContext(1, 0, "before");
-        if (b >= static_cast<std::int64_t>(t.frameCount()) || !t.isValid(b))
-            return fillutil::notEnoughContext(1, 0, "after");
+        if (auto st = fillutil::checkBoundingFrames(t, req.gap); !st)
+            return st.error();
         const auto n = static_cast<std::size_t>(req.gap.size());
         std::vector<double> x(n), y(n), z(n);
         const double h = static_cast<double>(b - a);

@@ -42,10 +42,8 @@ public:
         const Trial& trial = *req.trial;
         const Trajectory& t = trial.markers[req.marker].traj;
         const std::int64_t t0 = req.gap.begin - 1, t1 = req.gap.end;
-        if (t0 < 0 || !t.isValid(t0))
-            return notEnoughContext(1, 0, "before");
-        if (t1 >= static_cast<std::int64_t>(t.frameCount()) || !t.isValid(t1))
-            return notEnoughContext(1, 0, "after");
+        if (auto st = checkBoundingFrames(t, req.gap); !st)
+            return st.error();
 
         const std::string donorText = req.params.text("donor", "auto");
         std::size_t donor = 0;
