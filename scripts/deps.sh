@@ -4,7 +4,7 @@ set -euo pipefail
 PKGS=(cmake ninja-build g++ pkgconf
       qt6-base-dev libqcustomplot-dev libqcustomplot2.1-qt6 libeigen3-dev
       libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-      xvfb xauth x11-utils fonts-dejavu-core)
+      xvfb xauth x11-utils fonts-dejavu-core locales)
 missing=()
 for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
@@ -12,4 +12,9 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+# A comma-decimal locale for tests/fill/param_locale_test.cpp (it skips without one).
+if ! locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO sed -i 's/^# *de_DE.UTF-8/de_DE.UTF-8/' /etc/locale.gen && $SUDO locale-gen
 fi

@@ -5,6 +5,7 @@ add_executable(fill_test
   fill_inter_marker_test.cpp
   batch_fill_test.cpp
   evaluation_test.cpp
+  param_locale_test.cpp
   fill_real_data_test.cpp)
 target_link_libraries(fill_test PRIVATE trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
 gtest_discover_tests(fill_test DISCOVERY_TIMEOUT 30)

@@ -2,7 +2,7 @@
 #include <trajfill/fill/fill_method.h>
 
 #include <charconv>
-#include <cstdlib>
+#include <system_error>
 
 namespace trajfill {
 
@@ -12,25 +12,44 @@ std::string ParamValues::text(const std::string& key, const std::string& fallbac
     return it == m_values.end() ? fallback : it->second;
 }
 
+namespace {
+
+/// from_chars does not take the leading '+' strtod accepted ("+0.5"); skip one, but not "+-1".
+const char* skipPlus(const std::string& s)
+{
+    const char* p = s.data();
+    if (s.size() > 1 && p[0] == '+' && p[1] != '-' && p[1] != '+')
+        ++p;
+    return p;
+}
+
+} // namespace
+
+// std::from_chars, not strtod/strtoll: they follow the C locale, which Qt sets from the user's
+// environment in the editor, so under a comma-decimal locale "0.02" would not parse. Parameter
+// text is always written with a '.' (ParamSpec defaults, the CLI, QString::number).
 double ParamValues::number(const std::string& key, double fallback) const
 {
     auto it = m_values.find(key);
     if (it == m_values.end() || it->second.empty())
         return fallback;
-    char* end = nullptr;
-    const double v = std::strtod(it->second.c_str(), &end);
-    return (end && *end == '\0') ? v : fallback;
+    const auto& s = it->second;
+    const char* end = s.data() + s.size();
+    double v = 0.0;
+    auto [p, ec] = std::from_chars(skipPlus(s), end, v);
+    return (ec == std::errc() && p == end) ? v : fallback;
 }
 
 std::int64_t ParamValues::integer(const std::string& key, std::int64_t fallback) const
 {
     auto it = m_values.find(key);
-    if (it == m_values.end())
+    if (it == m_values.end() || it->second.empty())
         return fallback;
-    std::int64_t v = 0;
     const auto& s = it->second;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return (ec == std::errc() && p == s.data() + s.size()) ? v : fallback;
+    const char* end = s.data() + s.size();
+    std::int64_t v = 0;
+    auto [p, ec] = std::from_chars(skipPlus(s), end, v);
+    return (ec == std::errc() && p == end) ? v : fallback;
 }
 
 bool ParamValues::flag(const std::string& key, bool fallback) const
