@@ -213,7 +213,7 @@ void printTable(const Trial& t, const EvalReport& r, std::ostream& out)
 std::string csvText(const EvalReport& r)
 {
     std::ostringstream o;
-    o << "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm\n";
+    o << "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous\n";
     auto num = [](double v) {
         if (!std::isfinite(v))
             return std::string();
@@ -232,7 +232,7 @@ std::string csvText(const EvalReport& r)
     for (const auto& s : r.stats)
         o << quote(s.markerLabel) << "," << quote(s.method) << "," << s.gapFrames << "," << num(s.gapMs) << ","
           << s.gaps << "," << s.failures << "," << num(s.meanMm) << "," << num(s.rmseMm) << "," << num(s.medianMm)
-          << "," << num(s.p95Mm) << "," << num(s.maxMm) << "\n";
+          << "," << num(s.p95Mm) << "," << num(s.maxMm) << "," << s.simultaneous << "\n";
     return o.str();
 }
 
@@ -249,13 +249,27 @@ bool writeCsv(const EvalReport& r, const std::string& path, Context& ctx)
     return true;
 }
 
-std::string describeConfig(const Trial& t, const EvalConfig& c)
+std::string describeConfig(const Trial& t, const EvalReport& r)
 {
+    const EvalConfig& c = r.config;
     std::ostringstream o;
     o << "Trial: " << t.source.path << " (" << fmt(t.frameRate, 0) << " Hz, " << t.frameCount() << " frames)\n";
     o << "Punched gaps: " << c.gapsPerLength << " per marker and length, seed " << c.seed
       << ", uniform positions in complete stretches with max(floor(L/2)+5, 3) valid frames each side"
       << " (or more when a method needs it); the same gaps for every method.\n";
+    if (c.simultaneous > 1) {
+        o << "Simultaneous: " << c.simultaneous << " markers missing at once: each gap also blanks the "
+          << c.simultaneous - 1 << " physical markers nearest to the target (mean distance over the trial) over the"
+          << " same frames, where they are valid; the error is measured on the target.\n";
+        for (const auto& cb : r.coBlanked) {
+            o << "  " << cb.markerLabel << " with";
+            if (cb.labels.empty())
+                o << " none";
+            for (std::size_t i = 0; i < cb.labels.size(); ++i)
+                o << (i ? ", " : " ") << cb.labels[i] << " (" << fmt(cb.meanDistanceMm[i], 0) << " mm)";
+            o << "\n";
+        }
+    }
     o << "Node rule: nearest valid frames, split evenly (Lagrange 5: 3+3; Lagrange 2: average of 2+1 and 1+2);"
          " cubic spline: not-a-knot, floor(L/2)+5 seed frames each side.\n";
     return o.str();
@@ -407,6 +421,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
         {
             std::string file, markers, lengths = "5,10,20,50", methods, csv;
             int gaps = 50;
+            int simultaneous = 1;
             std::uint64_t seed = 1;
         };
         auto o = std::make_shared<Opts>();
@@ -416,6 +431,10 @@ void addFillCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--gaps-per-length", o->gaps, "punched gaps per marker and length (default 50)")
             ->check(CLI::Range(1, 100000));
         cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)");
+        cmd->add_option("--simultaneous", o->simultaneous,
+                        "markers missing at once: each gap also blanks the K-1 physical markers nearest to the "
+                        "target over the same frames (Gloersen & Federolf 2016; default 1 = the target only)")
+            ->check(CLI::Range(1, 1000));
         cmd->add_option("--methods", o->methods,
                         "methods, comma-separated; parameters as id:key=value, e.g. lagrange:degree=3 or "
                         "rigid-body:donors=LASI+RASI+LPSI (default: every method but auto)");
@@ -425,6 +444,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
             cfg.keepGapDetails = false; // the table and CSV need only the statistics
             cfg.gapsPerLength = o->gaps;
             cfg.seed = o->seed;
+            cfg.simultaneous = o->simultaneous;
             for (const auto& l : splitList(o->lengths)) {
                 char* end = nullptr;
                 const long long v = std::strtoll(l.c_str(), &end, 10);
@@ -477,7 +497,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
                 ctx.exitCode = r.error().code == ErrorCode::InvalidArgument ? kUsage : kFailed;
                 return;
             }
-            *ctx.out << describeConfig(*trial, cfg);
+            *ctx.out << describeConfig(*trial, *r);
             printTable(*trial, *r, *ctx.out);
             if (!o->csv.empty())
                 writeCsv(*r, o->csv, ctx);
@@ -521,7 +541,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
             std::ostream& out = *ctx.out;
             out << "The founding paper's experiment: linear, Lagrange 2 and Lagrange 5 on LBHD, LWRA, LANK,\n"
                    "with TrajFill's other methods beside them.\n";
-            out << describeConfig(*trial, cfg);
+            out << describeConfig(*trial, *r);
             printTable(*trial, *r, out);
             // Where our linear error equals the paper's Table 1 value.
             const double paperLinear[3] = { 3.18, 3.27, 6.45 };

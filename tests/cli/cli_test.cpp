@@ -211,7 +211,7 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
     std::ifstream csv(path("e.csv"));
     std::string header;
     std::getline(csv, header);
-    EXPECT_EQ(header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm");
+    EXPECT_EQ(header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous");
     std::vector<std::vector<std::string>> rows;
     for (std::string line; std::getline(csv, line);) {
         std::vector<std::string> cells;
@@ -236,8 +236,9 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
     ASSERT_NE(lank10, nullptr);
     bool found = false;
     for (const auto& row : rows) {
-        ASSERT_EQ(row.size(), 11u);
+        ASSERT_EQ(row.size(), 12u);
         EXPECT_EQ(row[4], "20");
+        EXPECT_EQ(row[11], "1");
         if (row[0] == "LANK" && row[1] == "linear" && row[2] == "10") {
             found = true;
             EXPECT_EQ(row[3], "100");
@@ -248,6 +249,63 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
         }
     }
     EXPECT_TRUE(found);
+}
+
+TEST_F(CliTest, EvaluateSimultaneousBlanksTheNearestMarkersAndSaysSo)
+{
+    const CliRun r = runCli({ "evaluate", kPig, "--markers", "LANK,LWRA", "--gap-lengths", "10,20", "--gaps-per-length", "8",
+                              "--seed", "5", "--simultaneous", "3", "--methods", "linear,pattern,pca", "--csv", path("s.csv") });
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("Simultaneous: 3 markers missing at once"), std::string::npos) << r.out;
+    // The co-blanked markers are named per target: the core's nearest physical markers.
+    const Trial t = readOrFail(kPig);
+    for (const char* target : { "LANK", "LWRA" }) {
+        const auto near = nearestMarkers(t, static_cast<std::size_t>(t.findMarker(target)), 2);
+        ASSERT_EQ(near.size(), 2u);
+        const std::string line = std::string("  ") + target + " with " + t.markers[near[0]].label + " (";
+        EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+        EXPECT_NE(r.out.find(", " + t.markers[near[1]].label + " ("), std::string::npos) << r.out;
+    }
+    std::ifstream csv(path("s.csv"));
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous");
+    int rows = 0;
+    for (std::string line; std::getline(csv, line); ++rows) {
+        ASSERT_GE(line.size(), 2u);
+        EXPECT_EQ(line.substr(line.rfind(',') + 1), "3") << line;
+    }
+    EXPECT_EQ(rows, 2 * 2 * 3);
+    // The CSV's numbers are the core's for the same configuration.
+    EvalConfig cfg;
+    cfg.markers = { static_cast<std::size_t>(t.findMarker("LANK")) };
+    cfg.gapLengths = { 20 };
+    cfg.gapsPerLength = 8;
+    cfg.seed = 5;
+    cfg.simultaneous = 3;
+    cfg.methods = { { "linear", {}, "" }, { "pattern", {}, "" }, { "pca", {}, "" } };
+    auto rep = evaluateFillMethods(t, cfg);
+    ASSERT_TRUE(rep);
+    std::ifstream again(path("s.csv"));
+    bool found = false;
+    for (std::string line; std::getline(again, line);)
+        if (line.rfind("LANK,pca,20,", 0) == 0) {
+            found = true;
+            std::vector<std::string> cells;
+            std::istringstream ls(line);
+            for (std::string c; std::getline(ls, c, ',');)
+                cells.push_back(c);
+            ASSERT_EQ(cells.size(), 12u);
+            const EvalStats* s = rep->find(cfg.markers[0], 2, 20);
+            ASSERT_NE(s, nullptr);
+            if (std::isfinite(s->meanMm)) {
+                EXPECT_NEAR(std::stod(cells[6]), s->meanMm, 1e-5 * s->meanMm);
+            }
+            EXPECT_EQ(cells[5], std::to_string(s->failures));
+        }
+    EXPECT_TRUE(found);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--simultaneous", "0" }).status, 1);
+    EXPECT_EQ(runCli({ "evaluate", kPig, "--simultaneous", "x" }).status, 1);
 }
 
 TEST_F(CliTest, EvaluateUsageErrors)

@@ -3,10 +3,13 @@
 
 #include "fill/fill_util.h"
 
+#include <trajfill/fill/donors.h>
+
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <limits>
+#include <map>
+#include <utility>
 
 namespace trajfill {
 
@@ -79,7 +82,8 @@ std::uint64_t fnv1a(const std::string& s)
 } // namespace
 
 std::vector<FrameRange> choosePunchedGaps(const Trial& trial, std::size_t marker, std::int64_t length,
-                                          int count, int context, std::uint64_t seed)
+                                          int count, int context, std::uint64_t seed,
+                                          const std::vector<std::size_t>& alsoValid)
 {
     std::vector<FrameRange> out;
     if (marker >= trial.markers.size() || length < 1 || count < 1 || context < 0)
@@ -91,9 +95,21 @@ std::vector<FrameRange> choosePunchedGaps(const Trial& trial, std::size_t marker
     std::vector<std::int64_t> run(static_cast<std::size_t>(frames) + 1, 0);
     for (std::int64_t f = frames - 1; f >= 0; --f)
         run[static_cast<std::size_t>(f)] = t.isValid(f) ? run[static_cast<std::size_t>(f) + 1] + 1 : 0;
+    // together[f] = frames from f onward where every co-blanked marker is valid.
+    std::vector<std::int64_t> together;
+    if (!alsoValid.empty()) {
+        together.assign(static_cast<std::size_t>(frames) + 1, 0);
+        for (std::int64_t f = frames - 1; f >= 0; --f) {
+            bool all = true;
+            for (const std::size_t j : alsoValid)
+                all = all && j < trial.markers.size() && trial.markers[j].traj.isValid(f);
+            together[static_cast<std::size_t>(f)] = all ? together[static_cast<std::size_t>(f) + 1] + 1 : 0;
+        }
+    }
     std::vector<std::int64_t> starts;
     for (std::int64_t s = context; s + length + context <= frames; ++s)
-        if (run[static_cast<std::size_t>(s - context)] >= need)
+        if (run[static_cast<std::size_t>(s - context)] >= need
+            && (together.empty() || together[static_cast<std::size_t>(s)] >= length))
             starts.push_back(s);
     if (starts.empty())
         return out;
@@ -101,6 +117,48 @@ std::vector<FrameRange> choosePunchedGaps(const Trial& trial, std::size_t marker
     for (int i = 0; i < count; ++i) {
         const std::int64_t s = starts[static_cast<std::size_t>(uniformBelow(rng, starts.size()))];
         out.push_back({ s, s + length });
+    }
+    return out;
+}
+
+std::vector<std::size_t> nearestMarkers(const Trial& trial, std::size_t marker, int count, std::vector<double>* distances)
+{
+    if (distances)
+        distances->clear();
+    std::vector<std::size_t> out;
+    if (marker >= trial.markers.size() || count < 1)
+        return out;
+    const Trajectory& t = trial.markers[marker].traj;
+    const auto frames = static_cast<std::int64_t>(t.frameCount());
+    // At most ~2000 sampled frames, so this stays cheap on long trials; the same frames every run.
+    constexpr std::int64_t kSamples = 2000;
+    const std::int64_t stride = std::max<std::int64_t>(1, (frames + kSamples - 1) / kSamples);
+    std::vector<std::pair<double, std::size_t>> candidates;
+    for (const std::size_t c : physicalMarkers(trial)) {
+        if (c == marker)
+            continue;
+        const Trajectory& o = trial.markers[c].traj;
+        const auto n = std::min(frames, static_cast<std::int64_t>(o.frameCount()));
+        double sum = 0.0;
+        std::int64_t used = 0;
+        for (std::int64_t f = 0; f < n; f += stride) {
+            if (!t.isValid(f) || !o.isValid(f))
+                continue;
+            const auto i = static_cast<std::size_t>(f);
+            const double d = std::hypot(t.x[i] - o.x[i], t.y[i] - o.y[i], t.z[i] - o.z[i]);
+            if (!std::isfinite(d))
+                continue;
+            sum += d;
+            ++used;
+        }
+        if (used > 0)
+            candidates.push_back({ sum / static_cast<double>(used), c });
+    }
+    std::sort(candidates.begin(), candidates.end());
+    for (std::size_t i = 0; i < candidates.size() && out.size() < static_cast<std::size_t>(count); ++i) {
+        out.push_back(candidates[i].second);
+        if (distances)
+            distances->push_back(candidates[i].first);
     }
     return out;
 }
@@ -114,6 +172,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
         return makeError(ErrorCode::InvalidArgument, "no gap lengths to evaluate");
     if (config.gapsPerLength < 1 || config.gapsPerLength > 100000)
         return makeError(ErrorCode::InvalidArgument, "gaps per length must be between 1 and 100000");
+    if (config.simultaneous < 1 || config.simultaneous > 1000)
+        return makeError(ErrorCode::InvalidArgument, "simultaneous markers must be between 1 and 1000");
     std::vector<const FillMethod*> methods;
     for (const auto& m : config.methods) {
         const FillMethod* fm = reg.find(m.id);
@@ -158,6 +218,27 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
     for (const std::size_t m : markers) {
         const Trajectory& truth = trial.markers[m].traj;
         Trajectory& wt = work.markers[m].traj;
+        // Markers blanked with the target: chosen once per target, the same for every length and method.
+        std::vector<std::size_t> co;
+        std::vector<std::string> coLabels;
+        if (config.simultaneous > 1) {
+            CoBlanked cb;
+            cb.marker = m;
+            cb.markerLabel = trial.markers[m].label;
+            std::vector<double> dist;
+            co = nearestMarkers(trial, m, config.simultaneous - 1, &dist);
+            cb.markers = co;
+            for (std::size_t i = 0; i < co.size(); ++i) {
+                coLabels.push_back(trial.markers[co[i]].label);
+                cb.meanDistanceMm.push_back(toMm * dist[i]);
+            }
+            cb.labels = coLabels;
+            if (co.size() + 1 < static_cast<std::size_t>(config.simultaneous))
+                report.warnings.push_back(trial.markers[m].label + ": only " + std::to_string(co.size())
+                                          + " other physical markers to blank with it (asked for "
+                                          + std::to_string(config.simultaneous - 1) + ")");
+            report.coBlanked.push_back(std::move(cb));
+        }
         for (const std::int64_t len : config.gapLengths) {
             int ctx = config.contextFrames;
             if (ctx < 0) {
@@ -167,11 +248,11 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                     ctx = std::max({ ctx, req.framesBefore, req.framesAfter });
                 }
             }
-            const auto ranges = choosePunchedGaps(trial, m, len, config.gapsPerLength, ctx, config.seed);
+            const auto ranges = choosePunchedGaps(trial, m, len, config.gapsPerLength, ctx, config.seed, co);
             if (ranges.empty())
                 report.warnings.push_back(trial.markers[m].label + ": no complete stretch of "
                                           + std::to_string(len + 2 * ctx) + " frames for " + std::to_string(len)
-                                          + "-frame gaps");
+                                          + "-frame gaps" + (co.empty() ? "" : " where the markers blanked with it are valid"));
             std::vector<std::vector<double>> errors(methods.size());
             std::vector<double> jumpSum(methods.size(), 0.0);
             std::vector<int> failures(methods.size(), 0), filled(methods.size(), 0);
@@ -198,6 +279,14 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                 for (std::size_t i = b; i < b + n; ++i) {
                     wt.valid[i] = 0;
                     wt.x[i] = wt.y[i] = wt.z[i] = nan;
+                }
+                // The co-blanked markers go missing over the same frames (in place, restored below).
+                for (const std::size_t j : co) {
+                    Trajectory& cj = work.markers[j].traj;
+                    for (std::size_t i = b; i < b + n; ++i) {
+                        cj.valid[i] = 0;
+                        cj.x[i] = cj.y[i] = cj.z[i] = nan;
+                    }
                 }
                 for (std::size_t k = 0; k < methods.size(); ++k) {
                     MethodGapResult mr;
@@ -252,6 +341,16 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                     wt.y[i] = truth.y[i];
                     wt.z[i] = truth.z[i];
                 }
+                for (const std::size_t j : co) {
+                    const Trajectory& tj = trial.markers[j].traj;
+                    Trajectory& cj = work.markers[j].traj;
+                    for (std::size_t i = b; i < b + n; ++i) {
+                        cj.valid[i] = tj.valid[i];
+                        cj.x[i] = tj.x[i];
+                        cj.y[i] = tj.y[i];
+                        cj.z[i] = tj.z[i];
+                    }
+                }
                 report.gaps.push_back(std::move(pg));
                 done += 1.0;
                 if (progress && !progress(done / total))
@@ -274,6 +373,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                 s.gaps = static_cast<int>(ranges.size());
                 s.failures = failures[k];
                 s.firstRefusal = firstRefusal[k];
+                s.simultaneous = 1 + static_cast<int>(co.size());
+                s.coBlanked = coLabels;
                 const auto& e = errors[k];
                 if (!e.empty()) {
                     double sum = 0.0, sum2 = 0.0;

@@ -41,6 +41,21 @@ struct EvalConfig
     int contextFrames = -1;
     bool keepGapDetails = true;            ///< keep per-frame truth and fills (PunchedGapResult)
     const FillRegistry* registry = nullptr; ///< null = builtinFillMethods()
+    /// Markers missing at once (the protocol of Gloersen & Federolf 2016): each punched gap also
+    /// blanks the simultaneous-1 physical markers nearest to the target (mean distance over the
+    /// trial) over the same frames, so they cannot serve as donors. The error is measured on the
+    /// target only. 1 = only the target is punched (the single-marker protocol).
+    int simultaneous = 1;
+};
+
+/// The markers blanked together with one target marker (EvalConfig::simultaneous > 1).
+struct CoBlanked
+{
+    std::size_t marker = 0;                ///< the target (trial index)
+    std::string markerLabel;
+    std::vector<std::size_t> markers;      ///< co-blanked markers, nearest first
+    std::vector<std::string> labels;       ///< their labels, parallel to `markers`
+    std::vector<double> meanDistanceMm;    ///< their mean distance to the target, parallel to `markers`
 };
 
 /// One method's result on one punched gap.
@@ -83,6 +98,10 @@ struct EvalStats
     double meanMm = 0.0, rmseMm = 0.0, medianMm = 0.0, p95Mm = 0.0, maxMm = 0.0;
     double edgeJumpMm = 0.0;               ///< mean over filled gaps of MethodGapResult::edgeJumpMm
     std::string firstRefusal;              ///< an example reason, for reports
+    /// Markers missing in these gaps: the target plus the co-blanked ones (less than
+    /// EvalConfig::simultaneous when the trial has too few physical markers to blank).
+    int simultaneous = 1;
+    std::vector<std::string> coBlanked;    ///< labels of the co-blanked markers, nearest first
 };
 
 struct EvalReport
@@ -92,6 +111,7 @@ struct EvalReport
     std::vector<EvalStats> stats;          ///< marker-major, then gap length, then method
     std::vector<PunchedGapResult> gaps;    ///< marker-major, then length, then draw order
     std::vector<std::string> warnings;     ///< e.g. "LWRA: no complete stretch of 70 frames for 50-frame gaps"
+    std::vector<CoBlanked> coBlanked;      ///< per target marker, in EvalConfig::markers order (empty when simultaneous = 1)
 
     /// The row for (marker, method, length), or nullptr.
     const EvalStats* find(std::size_t marker, std::size_t methodIndex, std::int64_t gapFrames) const;
@@ -109,10 +129,21 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                                        const EvalProgress& progress = {});
 
 /// The punched gaps for one marker and length: `count` starts drawn uniformly (with
-/// replacement) among the starts whose gap plus `context` frames each side are all valid,
-/// from an RNG seeded by (seed, marker label, length). Empty when no start qualifies.
+/// replacement) among the starts whose gap plus `context` frames each side are all valid
+/// and where every marker of `alsoValid` is valid over the gap frames (the co-blanked markers,
+/// whose truth must be known), from an RNG seeded by (seed, marker label, length). Empty when
+/// no start qualifies. With `alsoValid` empty the gaps are those of the single-marker protocol.
 std::vector<FrameRange> choosePunchedGaps(const Trial& trial, std::size_t marker, std::int64_t length,
-                                          int count, int context, std::uint64_t seed);
+                                          int count, int context, std::uint64_t seed,
+                                          const std::vector<std::size_t>& alsoValid = {});
+
+/// The `count` physical markers (physicalMarkers) nearest to `marker` by mean distance over the
+/// frames where both are valid, nearest first (ties: lower index). The mean is taken over a
+/// deterministic stride of at most about 2000 frames. Markers never valid together with the
+/// target are not candidates, so fewer than `count` may come back. `distances` (if given)
+/// receives the mean distances in the trial's units.
+std::vector<std::size_t> nearestMarkers(const Trial& trial, std::size_t marker, int count,
+                                        std::vector<double>* distances = nullptr);
 
 /// Uniform integer in [0, n) from a 64-bit Mersenne Twister by rejection sampling: the same
 /// numbers with every standard library (std::uniform_int_distribution is not portable). n > 0.
