@@ -15,8 +15,10 @@
 #include <trajfill/fill/fill_method.h>
 
 #include <QHeaderView>
+#include <QLabel>
 #include <QPushButton>
 #include <QScrollBar>
+#include <QSpinBox>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -231,6 +233,62 @@ private slots:
         QVERIFY(err->width() >= 350);
         QVERIFY2(gap->height() >= ev.height() / 2, qPrintable(QStringLiteral("%1 of %2").arg(gap->height()).arg(ev.height())));
         QVERIFY(ev.legendBesideData());
+    }
+
+    void evaluationSimultaneousMarkers()
+    {
+        Document doc;
+        doc.setTrial(walkLike(), QStringLiteral("/tmp/walk like.c3d"));
+        const Trial before = doc.trial();
+        EvaluationWindow ev(&doc);
+        auto* spin = ev.findChild<QSpinBox*>(QStringLiteral("simultaneousMarkers"));
+        QVERIFY(spin);
+        QCOMPARE(spin->value(), 1); // off by default
+        QCOMPARE(ev.config().simultaneous, 1);
+        bool labelled = false;
+        for (const QLabel* l : ev.findChildren<QLabel*>())
+            labelled = labelled || l->text() == QStringLiteral("Simultaneous markers");
+        QVERIFY(labelled);
+        ev.configure({ "RBHD" }, { 5, 12 }, 6, 3, { "linear", "pattern" }, 3);
+        QCOMPARE(spin->value(), 3);
+        const EvalConfig cfg = ev.config();
+        QCOMPARE(cfg.simultaneous, 3);
+        QSignalSpy done(&ev, &EvaluationWindow::finished);
+        ev.run();
+        QVERIFY(done.wait(60000));
+        QVERIFY(done.first().at(0).toBool());
+        const EvalReport* r = ev.report();
+        QVERIFY(r);
+        QCOMPARE(r->coBlanked.size(), std::size_t(1));
+        QCOMPARE(r->coBlanked[0].labels.size(), std::size_t(2)); // LBHD and LFHD: the only other markers
+        QVERIFY2(ev.status().contains(QStringLiteral("RBHD blanked with")), qPrintable(ev.status()));
+        Result<EvalReport> core = evaluateFillMethods(before, cfg);
+        QVERIFY(core.ok());
+        for (std::int64_t len : { 5, 12 }) {
+            const EvalStats* lin = r->find(1, 0, len);
+            const EvalStats* pat = r->find(1, 1, len);
+            QVERIFY(lin && pat);
+            QCOMPARE(lin->simultaneous, 3);
+            QCOMPARE(lin->meanMm, core->find(1, 0, len)->meanMm);
+            // Both donors are missing with the target: pattern refuses every gap.
+            QCOMPARE(pat->failures, pat->gaps);
+            // No punched gap touches LBHD's real hole (240-260): the co-blanked truth is known.
+            for (const auto& g : r->gaps)
+                QVERIFY(g.range.end <= 240 || g.range.begin >= 260);
+        }
+        ev.selectCell(5, 0, 0);
+        QTemporaryDir dir;
+        ev.exportTo(dir.path());
+        QFile csv(dir.filePath(QStringLiteral("walk_like_evaluation.csv")));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QVERIFY(lines.first().endsWith(QStringLiteral(",simultaneous")));
+        QCOMPARE(lines.size(), 1 + 2 * 2);
+        for (int i = 1; i < lines.size(); ++i)
+            QVERIFY2(lines[i].endsWith(QStringLiteral(",3")), qPrintable(lines[i]));
+        QCOMPARE(doc.undoStack()->count(), 0);
+        QVERIFY(test::sameTrajectory(doc.trial().markers[0].traj, before.markers[0].traj));
+        QVERIFY(test::sameTrajectory(doc.trial().markers[2].traj, before.markers[2].traj));
     }
 
     void evaluationCancels()

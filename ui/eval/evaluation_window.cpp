@@ -64,6 +64,7 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     , m_lengths(new QLineEdit(QStringLiteral("5, 10, 20, 50"), this))
     , m_gaps(new QSpinBox(this))
     , m_seed(new QSpinBox(this))
+    , m_simultaneous(new QSpinBox(this))
     , m_run(new QPushButton(tr("Run"), this))
     , m_cancel(new QPushButton(tr("Cancel"), this))
     , m_progress(new QProgressBar(this))
@@ -104,6 +105,12 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     m_gaps->setValue(20);
     m_seed->setRange(0, 1000000000);
     m_seed->setValue(1);
+    m_simultaneous->setObjectName(QStringLiteral("simultaneousMarkers"));
+    m_simultaneous->setRange(1, std::max(1, m_markers->count()));
+    m_simultaneous->setValue(1);
+    m_simultaneous->setToolTip(tr("Markers missing at once: each punched gap also blanks the N-1 physical markers "
+                                  "nearest to the target over the same frames, so methods that use other markers "
+                                  "are measured without them (Gloersen & Federolf 2016). 1 = only the target."));
     m_cancel->setEnabled(false);
     m_progress->setRange(0, 1000);
     m_progress->setValue(0);
@@ -114,6 +121,7 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     form->addRow(tr("Gap lengths (frames)"), m_lengths);
     form->addRow(tr("Gaps per length"), m_gaps);
     form->addRow(tr("Seed"), m_seed);
+    form->addRow(tr("Simultaneous markers"), m_simultaneous);
     form->addRow(tr("Methods"), m_methods);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(m_run);
@@ -250,8 +258,10 @@ EvaluationWindow::~EvaluationWindow()
 }
 
 void EvaluationWindow::configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths, int gaps,
-                                 int seed, const std::vector<std::string>& methods)
+                                 int seed, const std::vector<std::string>& methods, int simultaneous)
 {
+    if (simultaneous > 0)
+        m_simultaneous->setValue(simultaneous);
     if (!markers.empty())
         for (int i = 0; i < m_markers->count(); ++i)
             m_markers->item(i)->setSelected(std::find(markers.begin(), markers.end(), m_markers->item(i)->text().toStdString()) != markers.end());
@@ -284,6 +294,7 @@ EvalConfig EvaluationWindow::config() const
     }
     cfg.gapsPerLength = m_gaps->value();
     cfg.seed = static_cast<std::uint64_t>(m_seed->value());
+    cfg.simultaneous = m_simultaneous->value();
     for (int i = 0; i < m_methods->count(); ++i)
         if (m_methods->item(i)->isSelected()) {
             EvalMethod em;
@@ -365,6 +376,13 @@ void EvaluationWindow::onFinished()
                     .arg(m_model->columnCount())
                     .arg(m_report->config.gapLengths.size())
                     .arg(m_report->config.seed);
+    for (const auto& cb : m_report->coBlanked) {
+        QStringList others;
+        for (const auto& l : cb.labels)
+            others << QString::fromStdString(l);
+        s += QStringLiteral("\n") + tr("%1 blanked with %2").arg(QString::fromStdString(cb.markerLabel),
+                                                               others.isEmpty() ? tr("no other marker") : others.join(QStringLiteral(", ")));
+    }
     for (const auto& w : m_report->warnings)
         s += QStringLiteral("\n") + QString::fromStdString(w);
     m_status->setText(s);
@@ -515,6 +533,13 @@ void EvaluationWindow::showGap(int row, int column, int k)
                                 .arg(mr.maxMm, 0, 'f', 2));
     else
         m_gapLabel->setText(tr("%1 refused: %2").arg(method, QString::fromStdString(mr.refusal)));
+    for (const auto& cb : m_report->coBlanked)
+        if (cb.marker == marker && !cb.labels.empty()) {
+            QStringList others;
+            for (const auto& l : cb.labels)
+                others << QString::fromStdString(l);
+            m_gapLabel->setText(m_gapLabel->text() + tr("; %1 missing too").arg(others.join(QStringLiteral(", "))));
+        }
     m_gapPlot->replot();
 }
 
@@ -543,11 +568,11 @@ QStringList EvaluationWindow::exportTo(const QString& folder)
     QFile f(csv);
     if (f.open(QIODevice::WriteOnly | QIODevice::Text)) {
         QTextStream out(&f);
-        out << "marker,method,gap_frames,gap_ms,gaps,refused,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,edge_jump_mm\n";
+        out << "marker,method,gap_frames,gap_ms,gaps,refused,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,edge_jump_mm,simultaneous\n";
         for (const EvalStats& s : m_report->stats)
             out << QString::fromStdString(s.markerLabel) << ',' << QString::fromStdString(s.method) << ',' << s.gapFrames << ','
                 << s.gapMs << ',' << s.gaps << ',' << s.failures << ',' << s.meanMm << ',' << s.rmseMm << ',' << s.medianMm << ','
-                << s.p95Mm << ',' << s.maxMm << ',' << s.edgeJumpMm << '\n';
+                << s.p95Mm << ',' << s.maxMm << ',' << s.edgeJumpMm << ',' << s.simultaneous << '\n';
         written << QFileInfo(csv).fileName();
     }
     const QModelIndex cur = m_table->currentIndex();

@@ -36,9 +36,10 @@ public:
     EvaluationWindow(Document* document, QWidget* parent = nullptr);
     ~EvaluationWindow() override;
 
-    /// Configure without the form (tests, screenshots). Empty lists keep the form's choice.
+    /// Configure without the form (tests, screenshots). Empty lists keep the form's choice, and so
+    /// do gaps, seed or simultaneous below their ranges (0 / -1 / 0).
     void configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths, int gaps,
-                   int seed, const std::vector<std::string>& methods);
+                   int seed, const std::vector<std::string>& methods, int simultaneous = 0);
     EvalConfig config() const;
     /// Start the evaluation on a worker; finished() follows.
     void run();
@@ -81,6 +82,7 @@ private:
     QLineEdit* m_lengths;
     QSpinBox* m_gaps;
     QSpinBox* m_seed;
+    QSpinBox* m_simultaneous; ///< EvalConfig::simultaneous: markers missing at once (1 = the target only)
     QPushButton* m_run;
     QPushButton* m_cancel;
     QProgressBar* m_progress;
