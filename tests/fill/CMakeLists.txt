@@ -4,6 +4,7 @@ add_executable(fill_test
   fill_exactness_test.cpp
   fill_inter_marker_test.cpp
   batch_fill_test.cpp
+  suspect_test.cpp
   evaluation_test.cpp
   param_locale_test.cpp
   fill_real_data_test.cpp)

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <trajfill/fill/batch.h>
+#include <trajfill/fill/donors.h>
+#include <trajfill/fill/suspect.h>
 #include <trajfill/gaps/gaps.h>
 
 #include "fill/fill_util.h"
@@ -29,6 +31,7 @@ std::string toString(GapFillStatus status)
     case GapFillStatus::TooLong: return "too long";
     case GapFillStatus::AtEdge: return "at trial edge";
     case GapFillStatus::NeverSeen: return "never seen";
+    case GapFillStatus::Suspect: return "suspect";
     }
     return "unknown";
 }
@@ -82,6 +85,10 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
         gaps.insert(gaps.end(), g.begin(), g.end());
     }
 
+    SuspectOptions suspectOptions;
+    if (options.checkSuspect)
+        suspectOptions.partners = physicalMarkers(trial);
+
     BatchFillResult out;
     for (std::size_t gi = 0; gi < gaps.size(); ++gi) {
         if (options.progress && !options.progress(static_cast<double>(gi) / static_cast<double>(gaps.size())))
@@ -120,6 +127,18 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
             out.patches.push_back(std::move(p));
             ++out.held;
         } else {
+            std::optional<SuspectGap> sus;
+            if (options.checkSuspect)
+                sus = checkGapEdges(trial, g.marker, g.range, suspectOptions);
+            r.suspect = sus;
+            if (sus && !options.fillSuspect) {
+                r.status = GapFillStatus::Suspect;
+                r.method = options.method;
+                r.message = sus->reason;
+                ++out.suspect;
+                out.gaps.push_back(std::move(r));
+                continue;
+            }
             FillRequest req { &trial, g.marker, g.range, options.params };
             auto res = method->fill(req);
             if (!res) {
@@ -132,10 +151,14 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
                 r.status = GapFillStatus::Filled;
                 r.method = o.chosenMethod.empty() ? options.method : o.chosenMethod;
                 r.message = o.note;
+                if (sus) {
+                    r.message = "suspect: " + sus->reason + (o.note.empty() ? "" : "; " + o.note);
+                    ++out.suspectFilled;
+                }
                 ParamValues recorded = options.params;
                 if (r.method != options.method)
                     recorded.set("chosen-by", options.method);
-                o.patch.records.push_back(recordFor(trial, g.marker, g.range, r.method, recorded, o.note));
+                o.patch.records.push_back(recordFor(trial, g.marker, g.range, r.method, recorded, sus ? r.message : o.note));
                 r.patchIndex = static_cast<int>(out.patches.size());
                 out.patches.push_back(std::move(o.patch));
                 ++out.filled;

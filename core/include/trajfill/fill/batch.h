@@ -4,6 +4,7 @@
 #pragma once
 
 #include <trajfill/fill/fill_method.h>
+#include <trajfill/fill/suspect.h>
 #include <trajfill/model/frame_range.h>
 #include <trajfill/model/patch.h>
 #include <trajfill/model/trial.h>
@@ -12,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,12 @@ struct BatchFillOptions
     /// Gaps touching the trial's first or last frame are left missing unless this is set;
     /// then they take the nearest valid value ("hold"). A marker never seen stays missing.
     bool holdEnds = false;
+    /// Interior gaps are first checked for discontinuities at their edges (checkGapEdges in
+    /// trajfill/fill/suspect.h: a label swap, a fragment of another marker). A suspect gap is
+    /// left missing, with the reason, unless this is set; then it is filled and its message
+    /// starts "suspect: ...".
+    bool fillSuspect = false;
+    bool checkSuspect = true;              ///< false: no edge check at all (as before the check existed)
     const FillRegistry* registry = nullptr; ///< null = builtinFillMethods()
     std::function<bool(double)> progress;  ///< [0,1]; return false to cancel (ErrorCode::Cancelled)
 };
@@ -36,7 +44,8 @@ enum class GapFillStatus {
     Refused,  ///< the method declined; `message` says why
     TooLong,  ///< longer than maxGapFrames
     AtEdge,   ///< touches the trial start or end and holdEnds is off
-    NeverSeen ///< the marker has no valid sample at all
+    NeverSeen, ///< the marker has no valid sample at all
+    Suspect   ///< its edges look discontinuous (swap, fragment); left missing, `message` says why
 };
 
 /// What happened to one gap. Frames are 0-based; messages use the file's numbering.
@@ -49,6 +58,7 @@ struct GapFillResult
     std::string method;                    ///< method that produced the samples (auto: the winner)
     std::string message;                   ///< note of the fill or reason it was not filled
     int patchIndex = -1;                   ///< into BatchFillResult::patches, or -1
+    std::optional<SuspectGap> suspect;     ///< what the edge check found (also when filled by fillSuspect)
 };
 
 struct BatchFillResult
@@ -56,6 +66,8 @@ struct BatchFillResult
     std::vector<GapFillResult> gaps;       ///< every gap of the chosen markers, marker then frame order
     std::vector<TrajectoryPatch> patches;  ///< each with one FillRecord; apply with applyPatches()
     int filled = 0, held = 0, refused = 0, tooLong = 0, atEdge = 0, neverSeen = 0;
+    int suspect = 0;                       ///< status Suspect: left missing (the counts above and this one add up to gaps.size())
+    int suspectFilled = 0;                 ///< found suspect but filled (fillSuspect); also counted in `filled`
 };
 
 /// Plan the fills of every gap of the chosen markers. All fills are computed on the trial as
