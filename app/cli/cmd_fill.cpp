@@ -347,6 +347,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
             std::int64_t maxGap = 0;
             std::vector<std::string> params;
             bool holdEnds = false;
+            bool fillSuspect = false;
         };
         auto o = std::make_shared<Opts>();
         cmd->add_option("IN", o->in, "input trial")->required();
@@ -357,6 +358,9 @@ void addFillCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--markers", o->markers, "only these markers, comma-separated (default: all)");
         cmd->add_option("--param", o->params, "method parameter key=value (repeatable)");
         cmd->add_flag("--hold-ends", o->holdEnds, "fill gaps at the trial's start or end with the nearest valid value");
+        cmd->add_flag("--fill-suspect", o->fillSuspect,
+                      "also fill gaps whose edges look discontinuous (a label swap, a fragment of another marker); "
+                      "they are listed as suspect and left missing otherwise");
         cmd->callback([o, &ctx] {
             const FillMethod* method = builtinFillMethods().find(o->method);
             if (!method) {
@@ -370,6 +374,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
             opt.method = o->method;
             opt.maxGapFrames = o->maxGap;
             opt.holdEnds = o->holdEnds;
+            opt.fillSuspect = o->fillSuspect;
             if (!parseParams(*method, o->params, opt.params, ctx))
                 return;
             auto trial = loadTrial(o->in, ctx);
@@ -398,6 +403,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
                     break;
                 case GapFillStatus::Held: out << "held: " << g.message; break;
                 case GapFillStatus::Refused: out << "not filled (" << g.method << "): " << g.message; break;
+                case GapFillStatus::Suspect: out << "suspect, not filled: " << g.message; break;
                 default: out << "not filled: " << g.message; break;
                 }
                 out << "\n";
@@ -405,7 +411,11 @@ void addFillCommands(CLI::App& app, Context& ctx)
             applyPatches(*trial, plan->patches);
             out << plan->gaps.size() << " gaps: " << plan->filled << " filled, " << plan->held << " held, "
                 << plan->refused << " refused, " << plan->tooLong << " too long, " << plan->atEdge
-                << " at the trial's start or end, " << plan->neverSeen << " never seen\n";
+                << " at the trial's start or end, " << plan->neverSeen << " never seen, " << plan->suspect
+                << " suspect (not filled)";
+            if (plan->suspectFilled > 0)
+                out << "; " << plan->suspectFilled << " suspect filled as asked";
+            out << "\n";
             if (auto st = writeTrialFile(*trial, o->out); !st) {
                 *ctx.err << "trajfill-cli: " << st.error().describe() << "\n";
                 ctx.exitCode = st.error().code == ErrorCode::InvalidArgument ? kUsage : kFailed;

@@ -3,6 +3,8 @@
 #include "cli.h"
 #include "json.h"
 
+#include <trajfill/fill/donors.h>
+#include <trajfill/fill/suspect.h>
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
@@ -169,6 +171,14 @@ void printGaps(const Trial& t, const std::string& marker, bool json, Context& ct
         }
         gaps = findGaps(t.markers[static_cast<std::size_t>(m)].traj, static_cast<std::size_t>(m));
     }
+    // Interior gaps whose edges look discontinuous (trajfill/fill/suspect.h); fill leaves them.
+    SuspectOptions so;
+    so.partners = physicalMarkers(t);
+    std::vector<std::string> suspect(gaps.size());
+    for (std::size_t i = 0; i < gaps.size(); ++i)
+        if (gaps[i].interior())
+            if (auto sg = checkGapEdges(t, gaps[i].marker, gaps[i].range, so))
+                suspect[i] = sg->reason;
     if (json) {
         JsonWriter j(out);
         j.beginObject();
@@ -176,7 +186,8 @@ void printGaps(const Trial& t, const std::string& marker, bool json, Context& ct
         j.key("frame_rate").num(t.frameRate);
         j.key("first_frame").integer(t.firstFrame);
         j.key("gaps").beginArray();
-        for (const auto& g : gaps) {
+        for (std::size_t i = 0; i < gaps.size(); ++i) {
+            const Gap& g = gaps[i];
             j.beginObject();
             j.key("marker").str(t.markers[g.marker].label);
             j.key("first").integer(t.toFileFrame(g.range.begin));
@@ -185,6 +196,9 @@ void printGaps(const Trial& t, const std::string& marker, bool json, Context& ct
             j.key("ms").num(g.lengthMs(t.frameRate));
             j.key("at_start").boolean(g.atStart);
             j.key("at_end").boolean(g.atEnd);
+            j.key("suspect").boolean(!suspect[i].empty());
+            if (!suspect[i].empty())
+                j.key("suspect_reason").str(suspect[i]);
             j.endObject();
         }
         j.endArray();
@@ -197,13 +211,18 @@ void printGaps(const Trial& t, const std::string& marker, bool json, Context& ct
         w = std::max(w, m.label.size());
     out << std::left << std::setw(static_cast<int>(w)) << "marker" << std::right << std::setw(8) << "first"
         << std::setw(8) << "last" << std::setw(8) << "frames" << std::setw(10) << "ms" << "  edge\n";
-    for (const auto& g : gaps) {
+    for (std::size_t i = 0; i < gaps.size(); ++i) {
+        const Gap& g = gaps[i];
         out << std::left << std::setw(static_cast<int>(w)) << t.markers[g.marker].label << std::right << std::setw(8)
             << t.toFileFrame(g.range.begin) << std::setw(8) << t.toFileFrame(g.range.end - 1) << std::setw(8)
             << g.length() << std::setw(10) << fmt(g.lengthMs(t.frameRate), 1) << "  "
-            << (g.atStart && g.atEnd ? "whole trial" : g.atStart ? "start" : g.atEnd ? "end" : "") << "\n";
+            << (g.atStart && g.atEnd ? "whole trial" : g.atStart ? "start" : g.atEnd ? "end" : "")
+            << (suspect[i].empty() ? "" : "suspect: " + suspect[i]) << "\n";
     }
+    const auto nSuspect = static_cast<std::size_t>(std::count_if(suspect.begin(), suspect.end(), [](const std::string& s) { return !s.empty(); }));
     out << gaps.size() << " gap" << (gaps.size() == 1 ? "" : "s") << "\n";
+    if (nSuspect > 0)
+        out << nSuspect << " suspect (the edges look discontinuous; fill leaves them unless --fill-suspect)\n";
 }
 
 std::optional<std::string> separatorFromName(const std::string& s)

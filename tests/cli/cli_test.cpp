@@ -359,3 +359,51 @@ TEST_F(CliTest, MethodsListsEveryMethodWithItsParameters)
     EXPECT_NE(r.out.find("--param split=average|more-before|more-after"), std::string::npos);
     EXPECT_NE(r.out.find("--param donor=LABEL|auto  default auto"), std::string::npos);
 }
+
+TEST_F(CliTest, FillListsSuspectGapsWithTheirReasonAndFillsThemOnlyWhenAsked)
+{
+    // The raw gait trial (C3D.ORG sample03, 50 Hz) with RANK and RTIB exchanged over frames
+    // 61-90 (file numbering) and RANK missing at the swap boundary, 59-62.
+    Trial t = readOrFail(std::string(TRAJFILL_TEST_DATA_DIR) + "/c3d/gait-raw.c3d");
+    const int rank = t.findMarker("RANK"), rtib = t.findMarker("RTIB");
+    ASSERT_GE(rank, 0);
+    ASSERT_GE(rtib, 0);
+    auto& a = t.markers[static_cast<std::size_t>(rank)].traj;
+    auto& b = t.markers[static_cast<std::size_t>(rtib)].traj;
+    for (std::size_t f = 60; f < 90; ++f) {
+        std::swap(a.x[f], b.x[f]);
+        std::swap(a.y[f], b.y[f]);
+        std::swap(a.z[f], b.z[f]);
+    }
+    for (std::int64_t f = 58; f < 62; ++f)
+        a.clear(f);
+    ASSERT_TRUE(writeTrialFile(t, path("swapped.c3d")));
+
+    const CliRun g = runCli({ "gaps", path("swapped.c3d"), "--marker", "RANK" });
+    ASSERT_EQ(g.status, 0) << g.err;
+    EXPECT_NE(g.out.find("suspect: swap with RTIB after the gap"), std::string::npos) << g.out;
+    EXPECT_NE(g.out.find("1 gap\n1 suspect"), std::string::npos) << g.out;
+    const CliRun j = runCli({ "gaps", path("swapped.c3d"), "--marker", "RANK", "--json" });
+    ASSERT_EQ(j.status, 0) << j.err;
+    EXPECT_NE(j.out.find("\"at_end\":false,\"suspect\":true,\"suspect_reason\":\"swap with RTIB"), std::string::npos) << j.out;
+
+    const CliRun r = runCli({ "fill", path("swapped.c3d"), path("out.c3d"), "--method", "cubic-spline", "--markers", "RANK" });
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("frames 59-62 (80 ms)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("suspect, not filled: swap with RTIB after the gap: exchanging them removes the jump"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("1 gaps: 0 filled"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(", 1 suspect (not filled)\n"), std::string::npos) << r.out;
+    EXPECT_FALSE(readOrFail(path("out.c3d")).markers[static_cast<std::size_t>(rank)].traj.isValid(59));
+
+    const CliRun f = runCli({ "fill", path("swapped.c3d"), path("out2.c3d"), "--method", "cubic-spline", "--markers", "RANK",
+                              "--fill-suspect" });
+    ASSERT_EQ(f.status, 0) << f.err;
+    EXPECT_NE(f.out.find("filled by cubic-spline (suspect: swap with RTIB"), std::string::npos) << f.out;
+    EXPECT_NE(f.out.find("1 gaps: 1 filled"), std::string::npos) << f.out;
+    EXPECT_NE(f.out.find("0 suspect (not filled); 1 suspect filled as asked"), std::string::npos) << f.out;
+    const Trial filled = readOrFail(path("out2.c3d"));
+    EXPECT_TRUE(filled.markers[static_cast<std::size_t>(rank)].traj.isValid(59));
+    ASSERT_EQ(filled.fills.size(), 1u);
+    EXPECT_EQ(filled.fills[0].note.rfind("suspect: ", 0), 0u) << filled.fills[0].note;
+}
