@@ -3,6 +3,7 @@
 #include "cli.h"
 #include "json.h"
 
+#include <trajfill/model/roles.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/suspect.h>
 #include <trajfill/gaps/gaps.h>
@@ -105,6 +106,7 @@ void printInfo(const ReadOutcome& ro, bool json, Context& ctx)
             j.key("gaps").integer(static_cast<std::int64_t>(s.gapCount));
             j.key("longest_gap").integer(s.longestGap);
             j.key("never_seen").boolean(s.neverSeen);
+            j.key("role").str(toString(t.markers[m].role));
             j.endObject();
         }
         j.endArray();
@@ -146,12 +148,13 @@ void printInfo(const ReadOutcome& ro, bool json, Context& ctx)
         for (const auto& m : t.markers)
             w = std::max(w, m.label.size());
         out << "\n  " << std::left << std::setw(static_cast<int>(w)) << "label" << std::right << std::setw(9)
-            << "missing" << std::setw(9) << "%" << std::setw(7) << "gaps" << std::setw(9) << "longest" << "\n";
+            << "missing" << std::setw(9) << "%" << std::setw(7) << "gaps" << std::setw(9) << "longest" << "  role\n";
         for (std::size_t m = 0; m < t.markers.size(); ++m) {
             const auto& s = summaries[m];
             out << "  " << std::left << std::setw(static_cast<int>(w)) << t.markers[m].label << std::right
                 << std::setw(9) << s.missing << std::setw(9) << fmt(s.missingPercent(), 1) << std::setw(7)
-                << s.gapCount << std::setw(9) << s.longestGap << (s.neverSeen ? "  never seen" : "") << "\n";
+                << s.gapCount << std::setw(9) << s.longestGap << "  " << toString(t.markers[m].role)
+                << (s.neverSeen ? ", never seen" : "") << "\n";
         }
     }
 }

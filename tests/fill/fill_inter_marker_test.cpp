@@ -244,23 +244,49 @@ TEST(AutoFill, OnASingleMarkerCubicPicksAMethodExactOnCubics)
     EXPECT_NE(r->chosenMethod, "lagrange2");
 }
 
-TEST(AutoFill, RefusesWhenThereIsNowhereToTest)
+TEST(AutoFill, NeverRefusesALongGapInAShortTrial)
 {
+    // 150 frames, a 100-frame gap: no stretch of the marker is long enough to test on, so auto
+    // tests on the same frames punched into its neighbours and still fills, with an estimate.
+    Trial t = test::makeHelix(150, 6);
+    const Trial truth = t;
+    test::punch(t, 0, 25, 125);
+    auto r = fillWith("auto", t, 0, { 25, 125 });
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_TRUE(r->estimate.has_value()) << r->note;
+    EXPECT_GT(r->estimate->tests, 0);
+    EXPECT_NE(r->note.find("in neighbours"), std::string::npos) << r->note;
+    EXPECT_LT(maxError(*r, truth, 0), 1.0) << r->note;
+}
+
+TEST(AutoFill, FallsBackWhenThereIsNowhereToTest)
+{
+    // One marker, 30 frames: nothing to test on, so the documented fallback order decides.
     Trial t = test::makeHelix(30, 1);
     test::punch(t, 0, 5, 25);
     auto r = fillWith("auto", t, 0, { 5, 25 });
-    ASSERT_FALSE(r);
-    EXPECT_NE(r.error().message.find("test"), std::string::npos) << r.error().message;
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_FALSE(r->estimate.has_value());
+    EXPECT_NE(r->note.find("nothing to test on"), std::string::npos) << r->note;
 }
 
 TEST(Donors, ModelOutputsAreNotDonors)
 {
-    Trial t = test::makeTrial(3, { "LANK", "LTIO", "LKneeAngles", "*12", "PELO", "LTHI", "CentreOfMass" },
-                              [](std::size_t, std::size_t) { return std::array<double, 3> { 0, 0, 0 }; });
+    auto moving = [](std::size_t f, std::size_t m) {
+        return std::array<double, 3> { static_cast<double>(f) + 10.0 * static_cast<double>(m), 1.0, 2.0 };
+    };
+    Trial t = test::makeTrial(3, { "LANK", "LTIO", "LKneeAngles", "*12", "PELO", "LTHI", "CentreOfMass", "LTIA", "PELA" },
+                              moving);
+    assignPointRoles(t);
     EXPECT_EQ(physicalMarkers(t), (std::vector<std::size_t> { 0, 5 }));
     EXPECT_TRUE(isModelOutput(t, 1));
     EXPECT_FALSE(isModelOutput(t, 0));
     // Vicon subject prefixes do not hide a bone point.
-    Trial p = test::makeTrial(3, { "Sub:LANK", "Sub:LTIO" }, [](std::size_t, std::size_t) { return std::array<double, 3> { 0, 0, 0 }; });
+    Trial p = test::makeTrial(3, { "Sub:LANK", "Sub:LTIO", "Sub:LTIL" }, moving);
+    assignPointRoles(p);
     EXPECT_EQ(physicalMarkers(p), (std::vector<std::size_t> { 0 }));
+    // The user's overrides win over the role.
+    p.markers[1].donorUse = DonorUse::Always;
+    p.markers[0].donorUse = DonorUse::Never;
+    EXPECT_EQ(physicalMarkers(p), (std::vector<std::size_t> { 1 }));
 }

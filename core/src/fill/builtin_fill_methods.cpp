@@ -18,6 +18,7 @@ void registerBuiltinFillMethods(FillRegistry& registry)
     registry.add(makePatternFill());
     registry.add(makeRigidBodyFill());
     registry.add(makePcaFill());
+    registry.add(makeLocalPcaFill());
     // Chooses among all of the above, per gap.
     registry.add(makeAutoFill());
 }

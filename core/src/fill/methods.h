@@ -19,6 +19,7 @@ std::unique_ptr<FillMethod> makeMakimaFill();
 std::unique_ptr<FillMethod> makePatternFill();
 std::unique_ptr<FillMethod> makeRigidBodyFill();
 std::unique_ptr<FillMethod> makePcaFill();
+std::unique_ptr<FillMethod> makeLocalPcaFill();
 std::unique_ptr<FillMethod> makeAutoFill();
 
 } // namespace trajfill

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/formats_private.h"
+#include <trajfill/model/roles.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -150,8 +151,10 @@ Result<ReadOutcome> readTrialBytes(std::span<const std::byte> bytes, const std::
         return makeError(ErrorCode::UnknownFormat,
                          name + ": not a file TrajFill can read (not C3D, TRC, Mokka text, Nexus CSV or numeric CSV)");
     auto r = format->read(bytes, name, options);
-    if (r)
+    if (r) {
         r->trial.source.format = format->id();
+        assignPointRoles(r->trial);
+    }
     return r;
 }
 

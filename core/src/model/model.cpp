@@ -68,6 +68,22 @@ int Trial::findMarker(const std::string& label) const
     return -1;
 }
 
+int Trial::findMarkerByName(const std::string& name) const
+{
+    if (const int m = findMarker(name); m >= 0)
+        return m;
+    int found = -1, count = 0;
+    for (std::size_t i = 0; i < markers.size(); ++i) {
+        const std::string& l = markers[i].label;
+        const auto colon = l.rfind(':');
+        if (colon != std::string::npos && l.compare(colon + 1, std::string::npos, name) == 0) {
+            found = static_cast<int>(i);
+            ++count;
+        }
+    }
+    return count == 1 ? found : -1;
+}
+
 std::string C3dMeta::processorName() const
 {
     switch (processor) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Which points of a trial are physical markers, and so may serve as donors of inter-marker fills.
+// Which points of a trial may serve as donors of inter-marker fills (by role, trajfill/model/roles.h).
 #pragma once
 
+#include <trajfill/model/roles.h>
 #include <trajfill/model/trial.h>
 
 #include <cstddef>
@@ -9,14 +10,14 @@
 
 namespace trajfill {
 
-/// True for points that are model outputs rather than measured markers: labels listed in the
-/// C3D POINT group's ANGLES, FORCES, MOMENTS, POWERS, SCALARS or REACTIONS parameters,
-/// Plug-in Gait bone points (PELO, LFEA, ... : segment code + O/A/L/P), centre-of-mass
-/// points, and unlabelled "*n" trajectories. Such points are derived from the markers
-/// (a bone point moves with the marker it was computed from), so a fill must not use them.
+/// True for points that are not physical markers (Marker::role is not PointRole::Marker):
+/// model outputs, virtual points, unlabelled, constant and duplicate points. They are derived
+/// from the markers (a joint centre moves with the markers it was computed from), so a fill
+/// must not use them unless the user includes them.
 bool isModelOutput(const Trial& trial, std::size_t marker);
 
-/// Indexes of every point that is not a model output.
+/// Indexes of every point that may serve as a donor (donorCandidates: role Marker, minus the
+/// user's exclusions, plus the user's inclusions).
 std::vector<std::size_t> physicalMarkers(const Trial& trial);
 
 } // namespace trajfill

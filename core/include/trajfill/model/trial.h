@@ -2,6 +2,7 @@
 #pragma once
 
 #include <trajfill/model/c3d_meta.h>
+#include <trajfill/model/point_role.h>
 #include <trajfill/model/trajectory.h>
 
 #include <cstdint>
@@ -17,6 +18,8 @@ struct Marker
     std::string label;
     std::string description;
     Trajectory traj;
+    PointRole role = PointRole::Marker;  ///< set by the readers (assignPointRoles in trajfill/model/roles.h)
+    DonorUse donorUse = DonorUse::ByRole; ///< the user's donor override; not saved in files
 };
 
 struct Event
@@ -57,6 +60,10 @@ struct FillRecord
     std::string method;                        ///< method id, e.g. "lagrange5"
     std::map<std::string, std::string> params; ///< parameters as given
     std::string note;                          ///< e.g. "auto chose cubic-spline (0.41 mm)"
+    /// The fill's estimated error (auto: mean and SD over its test gaps, mm); tests = 0 when unknown.
+    double estimatedErrorMm = 0.0;
+    double estimatedErrorSdMm = 0.0;
+    int estimateTests = 0;
 };
 
 /// A motion-capture trial: everything a reader found, in one value.
@@ -78,6 +85,9 @@ struct Trial
 
     /// Index of the marker with this label, or -1.
     int findMarker(const std::string& label) const;
+    /// Index of the marker a user means by `name`: the exact label, or else the one label whose
+    /// part after a Vicon subject prefix equals it ("LANK" finds "liu:LANK"); -1 if none or ambiguous.
+    int findMarkerByName(const std::string& name) const;
 
     /// Frame index (0-based) to the file's numbering and back.
     std::int64_t toFileFrame(std::int64_t index) const { return index + firstFrame; }
