@@ -1,11 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Automatic method choice, measured on the trial itself: for a gap of L frames, up to
-// `test-gaps` test gaps of the same length are punched into complete stretches of the same
-// marker nearest the gap (each with floor(L/2)+5 valid frames either side, not overlapping one
-// another), every other built-in method fills them, and the method with the lowest mean 3D error
-// fills the real gap. A method that refuses a test gap or the real gap is out.
+// Automatic method choice, measured on the trial itself (docs/fill-methods.md, "auto"):
+//  1. Window: the work happens on a copy of the frames within `search` frames of the gap (plus
+//     context), so the cost of a gap does not depend on the trial's length.
+//  2. Test gaps of the gap's length L: up to `test-gaps` stretches of the same marker with
+//     floor(L/2)+5 valid frames either side, spread evenly over the window (not only the nearest,
+//     which may all fall in one slow phase of the movement), apart from one another and from the
+//     real gap. They are punched all at once, so the inter-marker methods train once for all.
+//  3. Cross-marker tests: while there are fewer than `test-gaps`, the gap's own frames are punched,
+//     one marker at a time, into the nearest donor candidates seen around them. A marker in a short
+//     trial with no complete stretch is thus still tested, on the motion of its neighbours.
+//  4. Every other method fills every test gap; one that refuses any is out. Single-marker
+//     interpolators may not win a gap longer than 10 frames on fewer than 3 test gaps.
+//  5. Model averaging (Tits et al. 2018, weights from the test errors): the best methods within
+//     1.5x of the best error (at most 3) are averaged with weights 1/error^2; the average is used
+//     when its own test error is lower than the best single method's.
+//  6. With nothing to test on, methods are tried in a fixed order, inter-marker first (kFallback).
+// Every fill carries its estimate: mean and SD over the test gaps of each gap's mean error.
 #include "fill/fill_util.h"
 #include "fill/methods.h"
+
+#include <trajfill/fill/donors.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +31,46 @@ namespace {
 
 using namespace fillutil;
 
+/// Methods tried in this order when there is no test gap at all: inter-marker first.
+constexpr const char* kFallback[] = { "pca", "rigid-body", "kalman", "local-pca", "pattern",
+                                      "woltring", "cubic-spline", "lagrange5", "linear" };
+
+/// Methods auto never runs as candidates: itself, and the generic Lagrange (lagrange2/5 stand for it).
+bool excluded(const std::string& id) { return id == "auto" || id == "lagrange"; }
+
+struct TestGap
+{
+    std::size_t marker;
+    FrameRange range; // in the window's frames
+};
+
+struct Candidate
+{
+    const FillMethod* method = nullptr;
+    std::vector<double> gapErrors;             // per test gap: mean 3D error (trial units)
+    std::vector<std::vector<double>> fills;    // per test gap: x.., y.., z.. (3 L values)
+    double mean = 0.0;
+};
+
+double meanOf(const std::vector<double>& v)
+{
+    double s = 0.0;
+    for (const double d : v)
+        s += d;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double sdOf(const std::vector<double>& v)
+{
+    if (v.size() < 2)
+        return 0.0;
+    const double m = meanOf(v);
+    double s = 0.0;
+    for (const double d : v)
+        s += (d - m) * (d - m);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
 class AutoFill final : public FillMethod
 {
 public:
@@ -24,15 +78,17 @@ public:
     std::string displayName() const override { return "Automatic (best measured)"; }
     std::string description() const override
     {
-        return "Punches test gaps of the same length into complete stretches of the marker near the gap, "
-               "fills them with every method, and uses the method with the lowest measured error.";
+        return "Punches test gaps of the same length around the gap (in the marker, or in its neighbours), "
+               "fills them with every method, and uses the best, or a weighted average of the best few.";
     }
     std::vector<ParamSpec> parameters() const override
     {
-        return { { "test-gaps", "Test gaps", ParamSpec::Kind::Int, "5", 1, 50, {},
+        return { { "test-gaps", "Test gaps", ParamSpec::Kind::Int, "10", 1, 20, {},
                    "How many test gaps each method fills." },
-                 { "search", "Search distance (frames)", ParamSpec::Kind::Int, "300", 10, 100000, {},
-                   "How far from the gap test gaps may lie." } };
+                 { "search", "Search distance (frames)", ParamSpec::Kind::Int, "2000", 10, 100000, {},
+                   "How far from the gap test gaps and training frames may lie." },
+                 { "average", "Model averaging", ParamSpec::Kind::Bool, "true", 0, 0, {},
+                   "Average the best methods weighted by their test error when that measures better." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t gapLength) const override
     {
@@ -40,111 +96,277 @@ public:
         return { c, c, 0 };
     }
 
-    Result<FillOutcome> fill(const FillRequest& req) const override
-    {
-        if (auto st = checkRequest(req); !st)
-            return st.error();
-        const std::int64_t testGaps = req.params.integer("test-gaps", 5);
-        const std::int64_t search = req.params.integer("search", 300);
-        if (testGaps < 1 || testGaps > 50 || search < 10)
-            return makeError(ErrorCode::InvalidArgument, "test-gaps must be 1..50 and search at least 10 frames");
-        const Trial& trial = *req.trial;
-        const Trajectory& t = trial.markers[req.marker].traj;
-        const std::int64_t len = req.gap.size();
-        const std::int64_t ctx = std::max<std::int64_t>(len / 2 + 5, 3);
-        const auto frames = static_cast<std::int64_t>(t.frameCount());
-
-        // Candidate test-gap starts, nearest to the gap first.
-        std::vector<std::int64_t> starts;
-        {
-            // valid run lengths from each frame forward
-            std::vector<std::int64_t> run(static_cast<std::size_t>(frames) + 1, 0);
-            for (std::int64_t f = frames - 1; f >= 0; --f)
-                run[static_cast<std::size_t>(f)] = t.isValid(f) ? run[static_cast<std::size_t>(f) + 1] + 1 : 0;
-            for (std::int64_t s = ctx; s + len + ctx <= frames; ++s) {
-                if (run[static_cast<std::size_t>(s - ctx)] < len + 2 * ctx)
-                    continue;
-                const std::int64_t dist = s < req.gap.begin ? req.gap.begin - (s + len) : s - req.gap.end;
-                if (dist < 0 || dist > search)
-                    continue;
-                starts.push_back(s);
-            }
-            std::stable_sort(starts.begin(), starts.end(), [&](std::int64_t a, std::int64_t b) {
-                return std::llabs(a - req.gap.begin) < std::llabs(b - req.gap.begin);
-            });
-        }
-        std::vector<FrameRange> tests;
-        for (const std::int64_t s : starts) {
-            const FrameRange r { s, s + len };
-            if (std::none_of(tests.begin(), tests.end(), [&](const FrameRange& o) { return o.overlaps(r); }))
-                tests.push_back(r);
-            if (static_cast<std::int64_t>(tests.size()) >= testGaps)
-                break;
-        }
-        if (tests.empty())
-            return makeError(ErrorCode::NotEnoughContext,
-                             "no complete stretch of " + std::to_string(len + 2 * ctx)
-                                 + " frames near the gap to test methods on");
-
-        Trial work = fillutil::workingCopy(trial);
-        Trajectory& wt = work.markers[req.marker].traj;
-
-        const FillRegistry& reg = builtinFillMethods();
-        std::string bestId;
-        double bestErr = std::numeric_limits<double>::infinity();
-        FillOutcome bestOutcome;
-        for (const auto& method : reg.methods()) {
-            if (method->id() == "auto" || method->id() == "lagrange")
-                continue;
-            double sum = 0.0;
-            std::size_t count = 0;
-            bool ok = true;
-            for (const FrameRange& r : tests) {
-                for (std::int64_t f = r.begin; f < r.end; ++f)
-                    wt.valid[static_cast<std::size_t>(f)] = 0;
-                FillRequest tr { &work, req.marker, r, {} };
-                auto res = method->fill(tr);
-                for (std::int64_t f = r.begin; f < r.end; ++f)
-                    wt.valid[static_cast<std::size_t>(f)] = 1;
-                if (!res) {
-                    ok = false;
-                    break;
-                }
-                for (std::size_t i = 0; i < static_cast<std::size_t>(len); ++i) {
-                    const auto f = static_cast<std::size_t>(r.begin) + i;
-                    sum += std::hypot(res->patch.x[i] - t.x[f], res->patch.y[i] - t.y[f], res->patch.z[i] - t.z[f]);
-                    ++count;
-                }
-            }
-            if (!ok || count == 0)
-                continue;
-            const double err = sum / static_cast<double>(count);
-            if (!(err < bestErr))
-                continue;
-            FillRequest real { &trial, req.marker, req.gap, {} };
-            auto res = method->fill(real);
-            if (!res)
-                continue;
-            bestErr = err;
-            bestId = method->id();
-            bestOutcome = std::move(res).value();
-        }
-        if (bestId.empty())
-            return makeError(ErrorCode::Refused, "no method could fill both the test gaps and the gap");
-        // Report in mm whatever the point units.
-        const double toMm = trial.units == "m" ? 1000.0 : trial.units == "cm" ? 10.0 : 1.0;
-        const char* unit = (trial.units == "m" || trial.units == "cm" || trial.units == "mm") ? "mm" : trial.units.c_str();
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "auto: %s, %.2f %s on %zu test gap%s", bestId.c_str(), bestErr * toMm, unit,
-                      tests.size(), tests.size() == 1 ? "" : "s");
-        const std::string innerNote = bestOutcome.note;
-        bestOutcome.note = buf;
-        if (!innerNote.empty())
-            bestOutcome.note += " (" + innerNote + ")";
-        bestOutcome.chosenMethod = bestId;
-        return bestOutcome;
-    }
+    Result<FillOutcome> fill(const FillRequest& req) const override;
 };
+
+/// Parameters auto passes to a candidate: the PCA family trains on the whole window.
+ParamValues candidateParams(const FillMethod& m)
+{
+    ParamValues p;
+    if (m.id() == "pca" || m.id() == "local-pca")
+        p.set("window", "0");
+    return p;
+}
+
+Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
+{
+    if (auto st = checkRequest(req); !st)
+        return st.error();
+    const std::int64_t testGaps = req.params.integer("test-gaps", 10);
+    const std::int64_t search = req.params.integer("search", 2000);
+    const bool average = req.params.flag("average", true);
+    if (testGaps < 1 || testGaps > 20 || search < 10)
+        return makeError(ErrorCode::InvalidArgument, "test-gaps must be 1..20 and search at least 10 frames");
+    const Trial& trial = *req.trial;
+    const std::int64_t len = req.gap.size();
+    const std::int64_t ctx = std::max<std::int64_t>(len / 2 + 5, 3);
+    const auto frames = static_cast<std::int64_t>(trial.frameCount());
+
+    // 1. The window.
+    const std::int64_t wBegin = std::max<std::int64_t>(0, req.gap.begin - search - len - ctx);
+    const std::int64_t wEnd = std::min(frames, req.gap.end + search + len + ctx);
+    Trial work = windowCopy(trial, wBegin, wEnd);
+    const FrameRange gap { req.gap.begin - wBegin, req.gap.end - wBegin };
+    const auto wFrames = wEnd - wBegin;
+    Trajectory& wt = work.markers[req.marker].traj;
+
+    // 2. Same-marker test gaps, spread over the window.
+    std::vector<TestGap> tests;
+    {
+        std::vector<std::int64_t> run(static_cast<std::size_t>(wFrames) + 1, 0); // valid run from f on
+        for (std::int64_t f = wFrames - 1; f >= 0; --f)
+            run[static_cast<std::size_t>(f)] = wt.isValid(f) ? run[static_cast<std::size_t>(f) + 1] + 1 : 0;
+        std::vector<std::int64_t> starts;
+        for (std::int64_t s = ctx; s + len + ctx <= wFrames; ++s)
+            if (run[static_cast<std::size_t>(s - ctx)] >= len + 2 * ctx)
+                starts.push_back(s);
+        // Evenly over the candidates, each apart from the others by its context.
+        std::vector<std::int64_t> chosen;
+        const auto want = static_cast<std::size_t>(testGaps);
+        for (int pass = 0; pass < 2 && chosen.size() < want && !starts.empty(); ++pass) {
+            const double step = static_cast<double>(starts.size()) / static_cast<double>(want);
+            for (std::size_t i = 0; i < want; ++i) {
+                const std::size_t idx = std::min(starts.size() - 1,
+                                                 static_cast<std::size_t>((static_cast<double>(i) + (pass ? 0.0 : 0.5)) * step));
+                const std::int64_t s = starts[idx];
+                const bool clear = std::all_of(chosen.begin(), chosen.end(), [&](std::int64_t c) {
+                    return std::llabs(c - s) >= len + ctx;
+                });
+                if (clear && chosen.size() < want)
+                    chosen.push_back(s);
+            }
+        }
+        std::sort(chosen.begin(), chosen.end());
+        for (const std::int64_t s : chosen)
+            tests.push_back({ req.marker, { s, s + len } });
+    }
+    const std::size_t sameMarkerTests = tests.size();
+
+    // 3. Cross-marker tests: the gap's frames punched into the nearest complete neighbours.
+    if (tests.size() < static_cast<std::size_t>(testGaps)) {
+        // The neighbour must be seen over the gap and its context (clipped to the window).
+        const std::int64_t a = std::max<std::int64_t>(0, gap.begin - ctx), b = std::min(wFrames, gap.end + ctx);
+        std::vector<std::int64_t> near;
+        for (std::int64_t f = a; f < b; ++f)
+            if (wt.isValid(f))
+                near.push_back(f);
+        std::vector<std::pair<double, std::size_t>> cands;
+        for (const std::size_t m : physicalMarkers(work)) {
+            if (m == req.marker || !validThroughout(work.markers[m].traj, a, b))
+                continue;
+            const auto s = distanceStats(wt, work.markers[m].traj, near);
+            cands.push_back({ s.count ? s.mean : std::numeric_limits<double>::infinity(), m });
+        }
+        std::sort(cands.begin(), cands.end());
+        for (const auto& c : cands) {
+            if (tests.size() >= static_cast<std::size_t>(testGaps))
+                break;
+            tests.push_back({ c.second, gap });
+        }
+    }
+
+    const FillRegistry& reg = builtinFillMethods();
+    const double toMm = trial.units == "m" ? 1000.0 : trial.units == "cm" ? 10.0 : 1.0;
+    const char* unit = (trial.units == "m" || trial.units == "cm" || trial.units == "mm") ? "mm" : trial.units.c_str();
+
+    // 4. Every candidate on every test gap. Same-marker tests are punched together; each
+    //    cross-marker test alone.
+    std::vector<Candidate> cands;
+    for (const auto& method : reg.methods())
+        if (!excluded(method->id()))
+            cands.push_back({ method.get(), {}, {}, 0.0 });
+    std::vector<bool> out(cands.size(), false);
+    auto runTest = [&](const TestGap& tg) {
+        const Trajectory& truth = trial.markers[tg.marker].traj;
+        for (std::size_t c = 0; c < cands.size(); ++c) {
+            if (out[c])
+                continue;
+            FillRequest tr { &work, tg.marker, tg.range, candidateParams(*cands[c].method) };
+            auto res = cands[c].method->fill(tr);
+            if (!res) {
+                out[c] = true;
+                continue;
+            }
+            double sum = 0.0;
+            std::vector<double> f(3 * static_cast<std::size_t>(len));
+            for (std::size_t i = 0; i < static_cast<std::size_t>(len); ++i) {
+                const auto fr = static_cast<std::size_t>(tg.range.begin + wBegin) + i;
+                sum += std::sqrt(std::pow(res->patch.x[i] - truth.x[fr], 2) + std::pow(res->patch.y[i] - truth.y[fr], 2)
+                                 + std::pow(res->patch.z[i] - truth.z[fr], 2));
+                f[i] = res->patch.x[i];
+                f[static_cast<std::size_t>(len) + i] = res->patch.y[i];
+                f[2 * static_cast<std::size_t>(len) + i] = res->patch.z[i];
+            }
+            cands[c].gapErrors.push_back(sum / static_cast<double>(len));
+            cands[c].fills.push_back(std::move(f));
+        }
+    };
+    auto punch = [&](const TestGap& tg, std::uint8_t v) {
+        auto& valid = work.markers[tg.marker].traj.valid;
+        for (std::int64_t f = tg.range.begin; f < tg.range.end; ++f)
+            valid[static_cast<std::size_t>(f)] = v;
+    };
+    for (std::size_t i = 0; i < sameMarkerTests; ++i)
+        punch(tests[i], 0);
+    for (std::size_t i = 0; i < sameMarkerTests; ++i)
+        runTest(tests[i]);
+    for (std::size_t i = 0; i < sameMarkerTests; ++i)
+        punch(tests[i], 1);
+    for (std::size_t i = sameMarkerTests; i < tests.size(); ++i) {
+        punch(tests[i], 0);
+        runTest(tests[i]);
+        punch(tests[i], 1);
+    }
+
+    // Rank the candidates that filled every test gap.
+    std::vector<std::size_t> ranked;
+    for (std::size_t c = 0; c < cands.size(); ++c) {
+        if (out[c] || tests.empty())
+            continue;
+        const bool interpolator = cands[c].method->requirements({}, len).donorsNeeded == 0;
+        if (interpolator && len > 10 && tests.size() < 3)
+            continue;
+        cands[c].mean = meanOf(cands[c].gapErrors);
+        ranked.push_back(c);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [&](std::size_t a, std::size_t b) { return cands[a].mean < cands[b].mean; });
+
+    const std::string testsText = std::to_string(tests.size()) + " test gap" + (tests.size() == 1 ? "" : "s")
+        + (tests.size() > sameMarkerTests ? " (" + std::to_string(tests.size() - sameMarkerTests) + " in neighbours)" : "");
+    auto fillReal = [&](const FillMethod& m) {
+        FillRequest real { &work, req.marker, gap, candidateParams(m) };
+        return m.fill(real);
+    };
+    auto finish = [&](FillOutcome o, const std::string& chosen, std::vector<double> errors, const std::string& how) {
+        o.patch.marker = req.marker;
+        o.patch.range = req.gap;
+        for (auto& f : o.contextFrames)
+            f += wBegin;
+        o.chosenMethod = chosen;
+        char buf[200];
+        if (!errors.empty()) {
+            FillEstimate e { meanOf(errors) * toMm, sdOf(errors) * toMm, static_cast<int>(errors.size()) };
+            std::snprintf(buf, sizeof buf, "auto: %s, %.2f \u00b1 %.2f %s on %s", how.c_str(), e.meanMm, e.sdMm, unit,
+                          testsText.c_str());
+            o.estimate = e;
+        } else {
+            std::snprintf(buf, sizeof buf, "auto: %s (nothing to test on: first method of the fallback order that fills)",
+                          how.c_str());
+        }
+        const std::string inner = o.note;
+        o.note = buf;
+        if (!inner.empty())
+            o.note += " (" + inner + ")";
+        return o;
+    };
+
+    // 5. The best few, averaged when that measures better.
+    std::vector<std::size_t> pool;
+    for (const std::size_t c : ranked)
+        if (pool.size() < 3 && cands[c].mean <= 1.5 * cands[ranked.front()].mean)
+            pool.push_back(c);
+    if (average && pool.size() >= 2) {
+        std::vector<double> wts;
+        double wsum = 0.0;
+        for (const std::size_t c : pool) {
+            const double e = std::max(cands[c].mean, 1e-9);
+            wts.push_back(1.0 / (e * e));
+            wsum += wts.back();
+        }
+        for (auto& w : wts)
+            w /= wsum;
+        std::vector<double> avgErrors;
+        for (std::size_t t = 0; t < tests.size(); ++t) {
+            const Trajectory& truth = trial.markers[tests[t].marker].traj;
+            double sum = 0.0;
+            for (std::size_t i = 0; i < static_cast<std::size_t>(len); ++i) {
+                double p[3] = { 0, 0, 0 };
+                for (std::size_t k = 0; k < pool.size(); ++k)
+                    for (std::size_t d = 0; d < 3; ++d)
+                        p[d] += wts[k] * cands[pool[k]].fills[t][d * static_cast<std::size_t>(len) + i];
+                const auto fr = static_cast<std::size_t>(tests[t].range.begin + wBegin) + i;
+                sum += std::sqrt(std::pow(p[0] - truth.x[fr], 2) + std::pow(p[1] - truth.y[fr], 2) + std::pow(p[2] - truth.z[fr], 2));
+            }
+            avgErrors.push_back(sum / static_cast<double>(len));
+        }
+        if (meanOf(avgErrors) < cands[pool.front()].mean) {
+            std::vector<FillOutcome> parts;
+            std::vector<double> partW;
+            std::string how;
+            for (std::size_t k = 0; k < pool.size(); ++k) {
+                auto r = fillReal(*cands[pool[k]].method);
+                if (!r)
+                    continue;
+                parts.push_back(std::move(r).value());
+                partW.push_back(wts[k]);
+                char b[64];
+                std::snprintf(b, sizeof b, "%s%s %.0f%%", how.empty() ? "" : " + ", cands[pool[k]].method->id().c_str(),
+                              100.0 * wts[k]);
+                how += b;
+            }
+            if (parts.size() == pool.size()) {
+                const std::size_t n = parts.front().patch.x.size();
+                std::vector<double> ax(n, 0.0), ay(n, 0.0), az(n, 0.0);
+                for (std::size_t k = 0; k < parts.size(); ++k)
+                    for (std::size_t i = 0; i < n; ++i) {
+                        ax[i] += partW[k] * parts[k].patch.x[i];
+                        ay[i] += partW[k] * parts[k].patch.y[i];
+                        az[i] += partW[k] * parts[k].patch.z[i];
+                    }
+                FillOutcome o = std::move(parts.front());
+                o.patch.x = std::move(ax);
+                o.patch.y = std::move(ay);
+                o.patch.z = std::move(az);
+                for (std::size_t k = 1; k < parts.size(); ++k)
+                    for (const std::size_t d : parts[k].donors)
+                        if (std::find(o.donors.begin(), o.donors.end(), d) == o.donors.end())
+                            o.donors.push_back(d);
+                o.note.clear();
+                return finish(std::move(o), cands[pool.front()].method->id(), avgErrors, "average of " + how);
+            }
+        }
+    }
+    for (const std::size_t c : ranked) {
+        auto r = fillReal(*cands[c].method);
+        if (r)
+            return finish(std::move(r).value(), cands[c].method->id(), cands[c].gapErrors, cands[c].method->id());
+    }
+
+    // 6. Nothing measured: the fallback order.
+    std::string reasons;
+    for (const char* id : kFallback) {
+        const FillMethod* m = reg.find(id);
+        if (!m)
+            continue;
+        auto r = fillReal(*m);
+        if (r)
+            return finish(std::move(r).value(), id, {}, id);
+        if (reasons.size() < 300)
+            reasons += std::string(reasons.empty() ? "" : "; ") + id + ": " + r.error().message;
+    }
+    return makeError(ErrorCode::Refused, "no method can fill " + framesText(trial, req.gap.begin, req.gap.end) + " ("
+                                             + reasons + ")");
+}
 
 } // namespace
 

@@ -84,6 +84,29 @@ Trial workingCopy(const Trial& trial)
     return work;
 }
 
+Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end)
+{
+    Trial work;
+    work.frameRate = trial.frameRate;
+    work.firstFrame = trial.firstFrame + begin;
+    work.units = trial.units;
+    work.markers.resize(trial.markers.size());
+    const auto b = static_cast<std::ptrdiff_t>(begin), e = static_cast<std::ptrdiff_t>(end);
+    for (std::size_t m = 0; m < trial.markers.size(); ++m) {
+        const Marker& src = trial.markers[m];
+        Marker& dst = work.markers[m];
+        dst.label = src.label;
+        dst.role = src.role;
+        dst.donorUse = src.donorUse;
+        dst.traj.x.assign(src.traj.x.begin() + b, src.traj.x.begin() + e);
+        dst.traj.y.assign(src.traj.y.begin() + b, src.traj.y.begin() + e);
+        dst.traj.z.assign(src.traj.z.begin() + b, src.traj.z.begin() + e);
+        dst.traj.valid.assign(src.traj.valid.begin() + b, src.traj.valid.begin() + e);
+    }
+    work.setFrameCountHint(static_cast<std::size_t>(end - begin));
+    return work;
+}
+
 std::string framesText(const Trial& trial, std::int64_t begin, std::int64_t end)
 {
     if (end - begin <= 1)

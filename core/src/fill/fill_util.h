@@ -44,6 +44,11 @@ Status checkBoundingFrames(const Trajectory& t, FrameRange gap);
 /// the C3D parameters (some methods read POINT group lists); no analog, events or raw bytes.
 Trial workingCopy(const Trial& trial);
 
+/// A copy of frames [begin, end) of a trial (markers with their roles and donor settings, rate,
+/// units; frame numbering kept: firstFrame moves by `begin`). No residuals, analog, events or C3D
+/// parameters. Lets a method work on a bounded window of a long trial.
+Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end);
+
 /// "needs 3 valid frames before the gap; there is 1" (side = "before"/"after").
 Error notEnoughContext(int need, std::size_t have, const char* side);
 

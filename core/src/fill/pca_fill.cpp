@@ -1,22 +1,34 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Multi-marker PCA reconstruction after Gloersen & Federolf 2016 (PredictMissingMarkers,
-// one gapped marker at a time, "R2"), with its defaults (weight scale 200 mm, target weight 0.02,
-// distal threshold 0.5, 99 % cumulative singular values).
-//  1. Markers: the target plus every physical marker seen throughout the gap; markers that have
-//     gaps elsewhere and are distal (mean distance > threshold x mean distance of all) are left out,
-//     and so are markers whose weight (step 3) would be below 1e-4.
-//  2. Per frame, the mean position of those markers is subtracted (a frame moving with the body).
-//  3. Training frames = frames where all of them are valid. N = training data, N0 = N with the
-//     target's columns zeroed; columns z-scored with N's mean/std and weighted exp(-d^2/(2 s^2))
-//     (d = mean distance to the target; the target itself gets the small target weight).
-//  4. Principal axes of N and N0 (eigenvectors of the covariance); k = the smallest count reaching
-//     the cumulative singular-value fraction in either; T = V_N0' V_N.
-//  5. Gap frames: X0 (target zeroed) -> X0 V_N0 T V_N', weights and z-scores undone, mean added back.
+// Multi-marker PCA reconstruction after Gloersen & Federolf 2016 (PredictMissingMarkers), with its
+// defaults (weight scale 200 mm, target weight 0.02, distal threshold 0.5, 99 % cumulative singular
+// values), made to work on long trials with co-occurring gaps. Two methods share this code:
+//   pca        trained on every usable frame within `window` frames of the gap;
+//   local-pca  the same, with each training frame weighted by how close its donor pose is to the
+//              poses at the gap's edges (Gaussian in the mean marker distance), so a heel strike is
+//              reconstructed mostly from heel strikes (after Kieu et al. 2022's locally weighted PCA;
+//              see docs/fill-methods.md for what is and is not taken from that paper).
+// Steps (docs/fill-methods.md, "PCA"):
+//  1. Donors: every donor candidate (role Marker, trajfill/model/roles.h) seen in at least one gap
+//     frame; gapped donors (missing somewhere in the gap) farther than distal-threshold x the mean
+//     distance are left out, and so are markers whose weight (step 4) is below 1e-4.
+//  2. Training frames: frames of the window, outside the gap, where the target and every donor are
+//     valid (at most `max-train`, evenly strided). If there are too few, the donor missing most
+//     often there is dropped, and again, down to 3 donors.
+//  3. Per frame, the centroid of the "anchor" donors (those seen in every gap frame) is subtracted.
+//  4. Columns z-scored with the training mean and population SD and weighted exp(-d^2/(2 s^2))
+//     (d = mean distance to the target; the target's own columns get the target weight).
+//  5. Gap frames are grouped by which donors are missing there (the co-occurring gaps). For each
+//     group the target's and the missing donors' columns are zeroed together and reconstructed in
+//     one step ("all markers missing in a frame reconstructed together", Gloersen & Federolf's R1
+//     applied per frame group, with R2's per-target weights):
+//       reference: T = V_N0' V_N, x = x0 V_N0 T V_N'  (V_N0 from the covariance with G zeroed);
+//       least-squares: s = argmin || x_obs - s V_N,obs' ||, x = s V_N'  (exact on rank-k data).
 //  6. Continuity correction (Tits et al. 2018, on by default, `edge-correction`): the nearest
-//     training frames before and after the gap (t0, t1) are reconstructed the same way; the
-//     per-coordinate offsets measured(t) - reconstructed(t) there are blended linearly across the
-//     gap and added, so the fill meets the measured data at both edges. With one side only, its
-//     offset is added unchanged.
+//     training frames before and after the gap are reconstructed the same way; the offsets
+//     measured - reconstructed there are blended linearly across the gap and added.
+// Cost per gap: O(n_train p^2 + p^3) for p = 3 x (donors + 1) columns, independent of trial length.
+// Decompositions are kept per thread keyed by the training data, so the test gaps of `auto` (all
+// punched at once, hence the same training frames) share one.
 #include "fill/fill_util.h"
 #include "fill/methods.h"
 
@@ -25,7 +37,11 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <deque>
+#include <map>
 
 namespace trajfill {
 namespace {
@@ -41,18 +57,14 @@ double unitScale(const std::string& units)
     return 1.0;
 }
 
-/// Eigen-decomposition of a covariance (of the weighted, z-scored data: its singular values are
-/// the square roots of the eigenvalues) by `es` (kept per thread so repeated fills of the same size
-/// reuse its storage); returns the number of axes needed to reach `fraction` of the singular-value
-/// sum. The axes, by decreasing singular value, are es.eigenvectors() read from the last column.
-int componentsNeeded(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& es, const Eigen::MatrixXd& cov, double fraction)
+/// Number of axes reaching `fraction` of the singular-value sum (eigenvalues ascending, as Eigen
+/// returns them; singular values are their square roots).
+int componentsNeeded(const Eigen::VectorXd& ev, double fraction)
 {
-    es.compute(cov);
-    const Eigen::Index n = cov.cols();
-    const auto& ev = es.eigenvalues();
+    const Eigen::Index n = ev.size();
     double total = 0.0;
     for (Eigen::Index i = 0; i < n; ++i)
-        total += std::sqrt(std::max(0.0, ev(n - 1 - i)));
+        total += std::sqrt(std::max(0.0, ev(i)));
     double acc = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
         acc += std::sqrt(std::max(0.0, ev(n - 1 - i)));
@@ -62,38 +74,122 @@ int componentsNeeded(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& es, const E
     return static_cast<int>(n);
 }
 
-/// The first k principal axes (decreasing singular value) of a computed decomposition.
-void leadingAxes(const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& es, Eigen::Index k, Eigen::MatrixXd& out)
+/// A decomposition: principal axes by decreasing eigenvalue, and the eigenvalues.
+struct Axes
 {
-    const Eigen::Index n = es.eigenvectors().cols();
-    out.resize(n, k);
-    for (Eigen::Index i = 0; i < k; ++i)
-        out.col(i) = es.eigenvectors().col(n - 1 - i);
+    Eigen::MatrixXd vectors; ///< columns = axes, strongest first
+    Eigen::VectorXd values;  ///< ascending (as computed)
+};
+
+Axes decompose(const Eigen::MatrixXd& cov)
+{
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cov);
+    Axes a;
+    a.values = es.eigenvalues();
+    a.vectors = es.eigenvectors().rowwise().reverse();
+    return a;
 }
+
+std::uint64_t mixHash(std::uint64_t h, std::uint64_t v)
+{
+    return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+}
+
+std::uint64_t hashMatrix(const Eigen::MatrixXd& m, std::uint64_t seed)
+{
+    std::uint64_t h = mixHash(seed, static_cast<std::uint64_t>(m.rows()) * 1000003u + static_cast<std::uint64_t>(m.cols()));
+    const double* p = m.data();
+    for (Eigen::Index i = 0; i < m.size(); ++i) {
+        std::uint64_t u = 0;
+        std::memcpy(&u, p + i, sizeof u);
+        h = mixHash(h, u);
+    }
+    return h;
+}
+
+/// Per-thread cache of recent decompositions, keyed by a hash of the weighted training data and the
+/// zeroed columns. Repeated fills on the same training data (auto's test gaps) decompose once.
+class AxesCache
+{
+public:
+    const Axes& get(std::uint64_t key, const Eigen::MatrixXd& cov)
+    {
+        for (auto& e : m_entries)
+            if (e.first == key)
+                return e.second;
+        if (m_entries.size() >= 8)
+            m_entries.pop_front();
+        m_entries.emplace_back(key, decompose(cov));
+        return m_entries.back().second;
+    }
+
+private:
+    std::deque<std::pair<std::uint64_t, Axes>> m_entries;
+};
+
+AxesCache& axesCache()
+{
+    thread_local AxesCache cache;
+    return cache;
+}
+
+struct PcaOptions
+{
+    double sigma = 200.0;
+    double targetWeight = 0.02;
+    double distal = 0.5;
+    double minCum = 0.99;
+    bool edgeCorrection = true;
+    bool leastSquares = false;
+    std::int64_t window = 0;   ///< frames each side of the gap; 0 = whole trial
+    std::int64_t maxTrain = 0; ///< training frames at most (evenly strided); 0 = no limit
+    bool local = false;
+    double bandwidth = 1.0;    ///< local-pca: Gaussian width, in units of the median pose distance
+};
 
 class PcaFill final : public FillMethod
 {
 public:
-    std::string id() const override { return "pca"; }
-    std::string displayName() const override { return "PCA (Gloersen & Federolf 2016)"; }
+    explicit PcaFill(bool local) : m_local(local) { }
+
+    std::string id() const override { return m_local ? "local-pca" : "pca"; }
+    std::string displayName() const override
+    {
+        return m_local ? "Local PCA (pose-weighted)" : "PCA (Gloersen & Federolf 2016)";
+    }
     std::string description() const override
     {
-        return "Reconstructs the marker from the other markers' movement patterns (weighted principal "
-               "component analysis of the frames where all are seen).";
+        return m_local ? "Weighted PCA of the other markers trained mostly on frames whose pose is like the "
+                         "pose at the gap's edges, so each phase of a movement is reconstructed from the same phase."
+                       : "Reconstructs the marker from the other markers' movement patterns (weighted principal "
+                         "component analysis of the frames near the gap where all are seen).";
     }
     std::vector<ParamSpec> parameters() const override
     {
-        return { { "weight-scale", "Weight scale (mm)", ParamSpec::Kind::Double, "200", 1, 10000, {},
-                   "Markers this far from the target get weight exp(-1/2)." },
-                 { "target-weight", "Target weight", ParamSpec::Kind::Double, "0.02", 0.0001, 1, {},
-                   "Weight of the gapped marker's own columns." },
-                 { "distal-threshold", "Distal threshold", ParamSpec::Kind::Double, "0.5", 0, 10, {},
-                   "Gapped markers farther than this times the mean distance are left out." },
-                 { "min-cum-sv", "Cumulative singular values", ParamSpec::Kind::Double, "0.99", 0.5, 1, {},
-                   "Fraction of the singular-value sum the kept components reach." },
-                 { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
-                   "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
-                   "2018); off = Gloersen & Federolf's reconstruction unchanged." } };
+        std::vector<ParamSpec> p {
+            { "weight-scale", "Weight scale (mm)", ParamSpec::Kind::Double, "200", 1, 10000, {},
+              "Markers this far from the target get weight exp(-1/2)." },
+            { "target-weight", "Target weight", ParamSpec::Kind::Double, "0.02", 0.0001, 1, {},
+              "Weight of the gapped marker's own columns." },
+            { "distal-threshold", "Distal threshold", ParamSpec::Kind::Double, "0.5", 0, 10, {},
+              "Donors missing somewhere in the gap and farther than this times the mean distance are left out." },
+            { "min-cum-sv", "Cumulative singular values", ParamSpec::Kind::Double, "0.99", 0.5, 1, {},
+              "Fraction of the singular-value sum the kept components reach." },
+            { "variant", "Reconstruction", ParamSpec::Kind::Choice, "reference", 0, 0, { "reference", "least-squares" },
+              "reference = Gloersen & Federolf's T = V_N0' V_N; least-squares = scores fitted to the seen "
+              "markers (exact on low-rank data)." },
+            { "window", "Training window (frames)", ParamSpec::Kind::Int, "1500", 0, 10000000, {},
+              "Frames each side of the gap the training frames come from; 0 = the whole trial." },
+            { "max-train", "Training frames at most", ParamSpec::Kind::Int, "1000", 0, 10000000, {},
+              "More usable frames are thinned evenly to this many; 0 = no limit." },
+            { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
+              "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
+              "2018); off = Gloersen & Federolf's reconstruction unchanged." },
+        };
+        if (m_local)
+            p.push_back({ "bandwidth", "Pose bandwidth", ParamSpec::Kind::Double, "1", 0.05, 100, {},
+                          "Width of the pose weighting, in units of the median pose distance of the training frames." });
+        return p;
     }
     FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 0, 0, 3 }; }
 
@@ -101,236 +197,414 @@ public:
     {
         if (auto st = checkRequest(req); !st)
             return st.error();
+        PcaOptions o;
         const Trial& trial = *req.trial;
         const double scaleMm = unitScale(trial.units);
-        const double sigma = req.params.number("weight-scale", 200.0) * scaleMm;
-        const double targetWeight = req.params.number("target-weight", 0.02);
-        const double distal = req.params.number("distal-threshold", 0.5);
-        const double minCum = req.params.number("min-cum-sv", 0.99);
-        const bool edgeCorrection = req.params.flag("edge-correction", true);
-        if (!(sigma > 0) || !(targetWeight > 0) || !(distal >= 0) || !(minCum > 0 && minCum <= 1))
-            return makeError(ErrorCode::InvalidArgument, "weight-scale and target-weight must be > 0, "
-                                                         "min-cum-sv in (0, 1]");
-        const Trajectory& target = trial.markers[req.marker].traj;
-        const auto frames = static_cast<std::int64_t>(target.frameCount());
+        o.sigma = req.params.number("weight-scale", 200.0) * scaleMm;
+        o.targetWeight = req.params.number("target-weight", 0.02);
+        o.distal = req.params.number("distal-threshold", 0.5);
+        o.minCum = req.params.number("min-cum-sv", 0.99);
+        o.edgeCorrection = req.params.flag("edge-correction", true);
+        const std::string variant = req.params.text("variant", "reference");
+        o.window = req.params.integer("window", 1500);
+        o.maxTrain = req.params.integer("max-train", 1000);
+        o.local = m_local;
+        o.bandwidth = req.params.number("bandwidth", 1.0);
+        if (!(o.sigma > 0) || !(o.targetWeight > 0) || !(o.distal >= 0) || !(o.minCum > 0 && o.minCum <= 1)
+            || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0))
+            return makeError(ErrorCode::InvalidArgument, "weight-scale, target-weight and bandwidth must be > 0, "
+                                                         "min-cum-sv in (0, 1], window and max-train >= 0");
+        if (variant != "reference" && variant != "least-squares")
+            return makeError(ErrorCode::InvalidArgument, "variant must be reference or least-squares");
+        o.leastSquares = variant == "least-squares";
+        return run(req, o);
+    }
 
-        // Candidate donors: physical markers seen throughout the gap.
-        std::vector<std::size_t> donors;
-        for (const std::size_t m : physicalMarkers(trial))
-            if (m != req.marker && validThroughout(trial.markers[m].traj, req.gap.begin, req.gap.end))
-                donors.push_back(m);
-        // Mean distances to the target where both are seen.
-        std::vector<std::int64_t> targetFrames;
-        for (std::int64_t f = 0; f < frames; ++f)
-            if (target.isValid(f) && !req.gap.contains(f))
-                targetFrames.push_back(f);
-        std::vector<double> dist(donors.size());
-        double meanDist = 0.0;
-        for (std::size_t k = 0; k < donors.size(); ++k) {
-            dist[k] = distanceStats(target, trial.markers[donors[k]].traj, targetFrames).mean;
-            meanDist += dist[k];
-        }
-        if (!donors.empty())
-            meanDist /= static_cast<double>(donors.size());
-        {
-            std::vector<std::size_t> kept;
-            std::vector<double> keptDist;
-            for (std::size_t k = 0; k < donors.size(); ++k) {
-                const Trajectory& d = trial.markers[donors[k]].traj;
-                const bool gapped = d.validCount() != d.frameCount();
-                if (gapped && dist[k] > distal * meanDist)
-                    continue;
-                // Markers so far away that their weight is below 1e-4 (4.3 weight scales) carry no
-                // information into the weighted PCA; leaving them out keeps the fill fast.
-                if (std::exp(-dist[k] * dist[k] / (2.0 * sigma * sigma)) < 1e-4)
-                    continue;
-                kept.push_back(donors[k]);
-                keptDist.push_back(dist[k]);
-            }
-            donors = std::move(kept);
-            dist = std::move(keptDist);
-        }
-        if (donors.size() < 3)
-            return makeError(ErrorCode::NotEnoughDonors, "needs 3 other markers seen throughout "
-                                                             + framesText(trial, req.gap.begin, req.gap.end)
-                                                             + "; found " + std::to_string(donors.size()));
+private:
+    Result<FillOutcome> run(const FillRequest& req, const PcaOptions& o) const;
+    bool m_local;
+};
 
-        // Training frames: target and every donor valid.
-        std::vector<std::int64_t> train;
+Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) const
+{
+    const Trial& trial = *req.trial;
+    const Trajectory& target = trial.markers[req.marker].traj;
+    const auto frames = static_cast<std::int64_t>(target.frameCount());
+    const std::int64_t wBegin = o.window > 0 ? std::max<std::int64_t>(0, req.gap.begin - o.window) : 0;
+    const std::int64_t wEnd = o.window > 0 ? std::min(frames, req.gap.end + o.window) : frames;
+
+    // Frames of the window where the target is seen (outside the gap, by definition of a gap).
+    std::vector<std::int64_t> targetFrames;
+    for (std::int64_t f = wBegin; f < wEnd; ++f)
+        if (target.isValid(f) && !req.gap.contains(f))
+            targetFrames.push_back(f);
+    // Up to 500 of them, evenly strided, for the donor distances.
+    std::vector<std::int64_t> distFrames;
+    {
+        const std::size_t step = std::max<std::size_t>(1, targetFrames.size() / 500);
+        for (std::size_t i = 0; i < targetFrames.size(); i += step)
+            distFrames.push_back(targetFrames[i]);
+    }
+
+    // 1. Donors seen in at least one gap frame.
+    struct Donor
+    {
+        std::size_t m;
+        double dist;
+        bool gapped; // missing somewhere in the gap
+    };
+    std::vector<Donor> donors;
+    for (const std::size_t m : physicalMarkers(trial)) {
+        if (m == req.marker)
+            continue;
+        const Trajectory& d = trial.markers[m].traj;
+        std::int64_t seen = 0;
+        for (std::int64_t f = req.gap.begin; f < req.gap.end; ++f)
+            seen += d.isValid(f) ? 1 : 0;
+        if (seen == 0)
+            continue;
+        const auto s = distanceStats(target, d, distFrames);
+        if (s.count < 3)
+            continue;
+        donors.push_back({ m, s.mean, seen < req.gap.size() });
+    }
+    double meanDist = 0.0;
+    for (const auto& d : donors)
+        meanDist += d.dist;
+    if (!donors.empty())
+        meanDist /= static_cast<double>(donors.size());
+    std::erase_if(donors, [&](const Donor& d) {
+        return (d.gapped && d.dist > o.distal * meanDist)
+            || std::exp(-d.dist * d.dist / (2.0 * o.sigma * o.sigma)) < 1e-4;
+    });
+
+    // 2. Training frames; drop the donor missing most often until there are enough.
+    std::vector<std::int64_t> train;
+    auto collectTraining = [&] {
+        train.clear();
         for (const std::int64_t f : targetFrames) {
             bool all = true;
-            for (const std::size_t m : donors)
-                if (!trial.markers[m].traj.isValid(f)) {
+            for (const auto& d : donors)
+                if (!trial.markers[d.m].traj.isValid(f)) {
                     all = false;
                     break;
                 }
             if (all)
                 train.push_back(f);
         }
-        const std::size_t cols = 3 * (donors.size() + 1);
-        const std::size_t minTrain = std::max<std::size_t>(10, donors.size() + 1);
-        if (train.size() < minTrain)
-            return makeError(ErrorCode::NotEnoughContext,
-                             "needs " + std::to_string(minTrain) + " frames where the marker and its "
-                                 + std::to_string(donors.size()) + " donors are all seen; there are "
-                                 + std::to_string(train.size()));
-
-        // Edge frames for the continuity correction: the nearest training frames either side.
-        std::int64_t edgeBefore = -1, edgeAfter = -1;
-        if (edgeCorrection) {
-            const auto it = std::lower_bound(train.begin(), train.end(), req.gap.begin);
-            if (it != train.begin())
-                edgeBefore = *(it - 1);
-            if (it != train.end())
-                edgeAfter = *it;
-        }
-        // Rows: training frames, gap frames, then the edge frames (t0, t1) if any. Column block 0
-        // is the target.
-        const auto nTrain = static_cast<Eigen::Index>(train.size());
-        const auto nGap = static_cast<Eigen::Index>(req.gap.size());
-        const Eigen::Index nEdge = (edgeBefore >= 0 ? 1 : 0) + (edgeAfter >= 0 ? 1 : 0);
-        // Per-thread work matrices: repeated fills of the same shape (an evaluation) reuse them
-        // instead of mapping fresh pages for every gap.
-        thread_local Eigen::MatrixXd x, nn;
-        x.resize(nTrain + nGap + nEdge, static_cast<Eigen::Index>(cols));
-        Eigen::MatrixXd mean(x.rows(), 3);
-        auto frameOf = [&](Eigen::Index r) {
-            if (r < nTrain)
-                return train[static_cast<std::size_t>(r)];
-            if (r < nTrain + nGap)
-                return req.gap.begin + (r - nTrain);
-            return (r == nTrain + nGap && edgeBefore >= 0) ? edgeBefore : edgeAfter;
-        };
-        for (Eigen::Index r = 0; r < x.rows(); ++r) {
-            const std::int64_t f = frameOf(r);
-            Eigen::Vector3d c = Eigen::Vector3d::Zero();
-            for (std::size_t k = 0; k < donors.size(); ++k) {
-                const Vec3 p = at(trial.markers[donors[k]].traj, f);
-                for (int d = 0; d < 3; ++d)
-                    x(r, static_cast<Eigen::Index>(3 * (k + 1) + static_cast<std::size_t>(d))) = p[static_cast<std::size_t>(d)];
-                c += Eigen::Vector3d(p[0], p[1], p[2]);
-            }
-            c /= static_cast<double>(donors.size());
-            mean.row(r) = c.transpose();
-            if (r < nTrain) {
-                const Vec3 p = at(target, f);
-                for (int d = 0; d < 3; ++d)
-                    x(r, d) = p[static_cast<std::size_t>(d)];
-            } else {
-                x.row(r).head<3>().setZero();
-            }
-            for (std::size_t k = 0; k <= donors.size(); ++k)
-                if (k > 0 || r < nTrain)
-                    x.row(r).segment<3>(static_cast<Eigen::Index>(3 * k)) -= c.transpose();
-        }
-        const auto trainRows = x.topRows(nTrain);
-        const Eigen::RowVectorXd mu = trainRows.colwise().mean();
-        Eigen::RowVectorXd sd = ((trainRows.rowwise() - mu).array().square().colwise().sum()
-                                 / std::max<double>(1.0, static_cast<double>(nTrain - 1)))
-                                    .sqrt();
-        for (Eigen::Index c = 0; c < sd.size(); ++c)
-            if (!(sd(c) > 1e-12))
-                sd(c) = 1.0;
-        Eigen::RowVectorXd w(static_cast<Eigen::Index>(cols));
-        w.head<3>().setConstant(targetWeight);
-        for (std::size_t k = 0; k < donors.size(); ++k)
-            w.segment<3>(static_cast<Eigen::Index>(3 * (k + 1)))
-                .setConstant(std::exp(-dist[k] * dist[k] / (2.0 * sigma * sigma)));
-        // N, z-scored and weighted; its covariance. N0 differs only in the target's columns, which
-        // hold the constant c = (0 - mu) / sd * w, so its covariance follows from N's without a
-        // second product: target-target c c' n/(n-1), target-other c_j * (column sum) / (n-1).
-        nn.resize(nTrain, static_cast<Eigen::Index>(cols));
-        nn = ((trainRows.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
-        const double inv = 1.0 / std::max<double>(1.0, static_cast<double>(nTrain - 1));
-        thread_local Eigen::MatrixXd cov, cov0;
-        cov.setZero(nn.cols(), nn.cols());
-        cov.selfadjointView<Eigen::Lower>().rankUpdate(nn.transpose(), inv);
-        cov.triangularView<Eigen::StrictlyUpper>() = cov.transpose();
-        cov0 = cov;
-        const Eigen::Vector3d c0 = (-mu.head<3>().array() / sd.head<3>().array() * w.head<3>().array()).matrix().transpose();
-        const Eigen::RowVectorXd colSum = nn.colwise().sum();
-        for (int j = 0; j < 3; ++j) {
-            for (Eigen::Index k = 0; k < cov0.cols(); ++k) {
-                const double v = k < 3 ? c0(j) * c0(k) * static_cast<double>(nTrain) * inv : c0(j) * colSum(k) * inv;
-                cov0(j, k) = v;
-                cov0(k, j) = v;
+    };
+    collectTraining();
+    auto minTrain = [&] { return std::max<std::size_t>(20, donors.size() + 2); };
+    while (train.size() < minTrain() && donors.size() > 3) {
+        std::size_t worst = 0, worstMissing = 0;
+        for (std::size_t k = 0; k < donors.size(); ++k) {
+            std::size_t missing = 0;
+            for (const std::int64_t f : targetFrames)
+                missing += trial.markers[donors[k].m].traj.isValid(f) ? 0 : 1;
+            if (missing > worstMissing) {
+                worstMissing = missing;
+                worst = k;
             }
         }
-        thread_local Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> esN, esN0;
-        const int kN = componentsNeeded(esN, cov, minCum);
-        const int kN0 = componentsNeeded(esN0, cov0, minCum);
-        const Eigen::Index k = std::max(kN, kN0);
-        thread_local Eigen::MatrixXd vNk, vN0k;
-        leadingAxes(esN, k, vNk);
-        leadingAxes(esN0, k, vN0k);
-        const Eigen::MatrixXd t = vN0k.transpose() * vNk;
-        Eigen::MatrixXd x0 = ((x.bottomRows(nGap + nEdge).rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
-        // Only the target's three columns of X0 V_N0 T V_N' are needed.
-        const Eigen::MatrixXd rec = (x0 * vN0k) * (t * vNk.topRows<3>().transpose());
-
-        const auto len = static_cast<std::size_t>(nGap);
-        auto position = [&](Eigen::Index r, int d) { return rec(r, d) / w(d) * sd(d) + mu(d) + mean(nTrain + r, d); };
-        std::vector<double> out[3];
-        for (int d = 0; d < 3; ++d) {
-            out[d].resize(len);
-            for (Eigen::Index r = 0; r < nGap; ++r)
-                out[d][static_cast<std::size_t>(r)] = position(r, d);
-        }
-        if (nEdge > 0) {
-            // offset(t) = (1 - s) o0 + s o1, s = (t - t0) / (t1 - t0); o = measured - reconstructed.
-            Eigen::Index r = nGap;
-            double o0[3] = { 0, 0, 0 }, o1[3] = { 0, 0, 0 };
-            if (edgeBefore >= 0) {
-                const Vec3 p = at(target, edgeBefore);
-                for (int d = 0; d < 3; ++d)
-                    o0[d] = p[static_cast<std::size_t>(d)] - position(r, d);
-                ++r;
-            }
-            if (edgeAfter >= 0) {
-                const Vec3 p = at(target, edgeAfter);
-                for (int d = 0; d < 3; ++d)
-                    o1[d] = p[static_cast<std::size_t>(d)] - position(r, d);
-            }
-            if (edgeBefore < 0)
-                std::copy(o1, o1 + 3, o0);
-            if (edgeAfter < 0)
-                std::copy(o0, o0 + 3, o1);
-            for (std::size_t i = 0; i < len; ++i) {
-                const std::int64_t f = req.gap.begin + static_cast<std::int64_t>(i);
-                const double s = (edgeBefore >= 0 && edgeAfter >= 0)
-                    ? static_cast<double>(f - edgeBefore) / static_cast<double>(edgeAfter - edgeBefore)
-                    : 0.0;
-                for (int d = 0; d < 3; ++d)
-                    out[d][i] += (1.0 - s) * o0[d] + s * o1[d];
-            }
-        }
-        if (!allFinite(out[0]) || !allFinite(out[1]) || !allFinite(out[2]))
-            return makeError(ErrorCode::Refused, "the reconstruction is not finite");
-        std::vector<std::int64_t> context;
-        if (edgeCorrection) {
-            if (edgeBefore >= 0)
-                context.push_back(edgeBefore);
-            if (edgeAfter >= 0)
-                context.push_back(edgeAfter);
-        } else {
-            if (req.gap.begin > 0 && target.isValid(req.gap.begin - 1))
-                context.push_back(req.gap.begin - 1);
-            if (req.gap.end < frames && target.isValid(req.gap.end))
-                context.push_back(req.gap.end);
-        }
-        FillOutcome o = makeOutcome(req, std::move(out[0]), std::move(out[1]), std::move(out[2]), context, id());
-        o.donors = donors;
-        o.note = std::to_string(donors.size()) + " markers, " + std::to_string(k) + " components, "
-            + std::to_string(train.size()) + " training frames" + (nEdge > 0 ? ", edge-corrected" : "");
-        return o;
+        if (worstMissing == 0)
+            break;
+        donors.erase(donors.begin() + static_cast<std::ptrdiff_t>(worst));
+        collectTraining();
     }
-};
+    const std::string where = framesText(trial, req.gap.begin, req.gap.end);
+    if (donors.size() < 3)
+        return makeError(ErrorCode::NotEnoughDonors, "needs 3 other markers seen in " + where + "; found "
+                                                         + std::to_string(donors.size()));
+    if (train.size() < minTrain())
+        return makeError(ErrorCode::NotEnoughContext,
+                         "needs " + std::to_string(minTrain()) + " frames near the gap where the marker and its "
+                             + std::to_string(donors.size()) + " donors are all seen; there are "
+                             + std::to_string(train.size()));
+    // Every gap frame needs 3 donors seen.
+    for (std::int64_t f = req.gap.begin; f < req.gap.end; ++f) {
+        int seen = 0;
+        for (const auto& d : donors)
+            seen += trial.markers[d.m].traj.isValid(f) ? 1 : 0;
+        if (seen < 3)
+            return makeError(ErrorCode::NotEnoughDonors, "only " + std::to_string(seen) + " donor markers are seen at "
+                                                             + framesText(trial, f, f + 1) + "; needs 3");
+    }
+    // Edge frames for the continuity correction: the nearest training frames either side (before thinning).
+    std::int64_t edgeBefore = -1, edgeAfter = -1;
+    if (o.edgeCorrection) {
+        const auto it = std::lower_bound(train.begin(), train.end(), req.gap.begin);
+        if (it != train.begin())
+            edgeBefore = *(it - 1);
+        if (it != train.end())
+            edgeAfter = *it;
+    }
+    if (o.maxTrain > 0 && train.size() > static_cast<std::size_t>(o.maxTrain)) {
+        std::vector<std::int64_t> thin;
+        const double step = static_cast<double>(train.size()) / static_cast<double>(o.maxTrain);
+        for (std::int64_t i = 0; i < o.maxTrain; ++i)
+            thin.push_back(train[static_cast<std::size_t>(static_cast<double>(i) * step)]);
+        train = std::move(thin);
+    }
+
+    // 3. Anchors for the per-frame centroid: donors seen in every gap frame.
+    const std::size_t nd = donors.size();
+    std::vector<std::size_t> anchors;
+    for (std::size_t k = 0; k < nd; ++k)
+        if (!donors[k].gapped)
+            anchors.push_back(k);
+
+    // Rows: training frames, gap frames, then the edge frames (t0, t1) if any. Column block 0 is
+    // the target, block k+1 donor k. `seen(r, k)` tells whether block k holds a measured sample.
+    const auto nTrain = static_cast<Eigen::Index>(train.size());
+    const auto nGap = static_cast<Eigen::Index>(req.gap.size());
+    const Eigen::Index nEdge = (edgeBefore >= 0 ? 1 : 0) + (edgeAfter >= 0 ? 1 : 0);
+    const auto cols = static_cast<Eigen::Index>(3 * (nd + 1));
+    auto frameOf = [&](Eigen::Index r) {
+        if (r < nTrain)
+            return train[static_cast<std::size_t>(r)];
+        if (r < nTrain + nGap)
+            return req.gap.begin + (r - nTrain);
+        return (r == nTrain + nGap && edgeBefore >= 0) ? edgeBefore : edgeAfter;
+    };
+    thread_local Eigen::MatrixXd x;
+    x.resize(nTrain + nGap + nEdge, cols);
+    Eigen::MatrixXd centre(x.rows(), 3);
+    for (Eigen::Index r = 0; r < x.rows(); ++r) {
+        const std::int64_t f = frameOf(r);
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (const std::size_t k : anchors) {
+            const Vec3 p = at(trial.markers[donors[k].m].traj, f);
+            c += Eigen::Vector3d(p[0], p[1], p[2]);
+        }
+        if (!anchors.empty())
+            c /= static_cast<double>(anchors.size());
+        centre.row(r) = c.transpose();
+        const bool gapRow = r >= nTrain && r < nTrain + nGap;
+        for (std::size_t k = 0; k <= nd; ++k) {
+            const Trajectory& t = k == 0 ? target : trial.markers[donors[k - 1].m].traj;
+            const auto col = static_cast<Eigen::Index>(3 * k);
+            if ((k == 0 && gapRow) || !t.isValid(f)) {
+                x.row(r).segment<3>(col).setZero(); // zeroed in the normalised space below
+                continue;
+            }
+            const Vec3 p = at(t, f);
+            x.row(r).segment<3>(col) = Eigen::RowVector3d(p[0] - c.x(), p[1] - c.y(), p[2] - c.z());
+        }
+    }
+
+    // 4. Normalise and weight.
+    const auto trainRows = x.topRows(nTrain);
+    const Eigen::RowVectorXd mu = trainRows.colwise().mean();
+    Eigen::RowVectorXd sd = ((trainRows.rowwise() - mu).array().square().colwise().sum()
+                             / static_cast<double>(std::max<Eigen::Index>(1, nTrain)))
+                                .sqrt();
+    for (Eigen::Index c = 0; c < sd.size(); ++c)
+        if (!(sd(c) > 1e-12))
+            sd(c) = 1.0;
+    Eigen::RowVectorXd w(cols);
+    w.head<3>().setConstant(o.targetWeight);
+    for (std::size_t k = 0; k < nd; ++k)
+        w.segment<3>(static_cast<Eigen::Index>(3 * (k + 1)))
+            .setConstant(std::exp(-donors[k].dist * donors[k].dist / (2.0 * o.sigma * o.sigma)));
+    thread_local Eigen::MatrixXd nn;
+    nn = ((x.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
+    // Missing entries of the gap and edge rows: 0 in the normalised space.
+    std::vector<std::vector<Eigen::Index>> patternCols; // zeroed columns per distinct pattern
+    std::map<std::vector<bool>, int> patternIndex;
+    std::vector<int> rowPattern(static_cast<std::size_t>(nGap + nEdge));
+    for (Eigen::Index r = nTrain; r < x.rows(); ++r) {
+        const std::int64_t f = frameOf(r);
+        std::vector<bool> missing(nd + 1, false);
+        missing[0] = true; // the target is reconstructed in every gap and edge row
+        for (std::size_t k = 0; k < nd; ++k)
+            missing[k + 1] = !trial.markers[donors[k].m].traj.isValid(f);
+        for (std::size_t k = 0; k <= nd; ++k)
+            if (missing[k])
+                nn.row(r).segment<3>(static_cast<Eigen::Index>(3 * k)).setZero();
+        auto [it, inserted] = patternIndex.emplace(missing, static_cast<int>(patternCols.size()));
+        if (inserted) {
+            std::vector<Eigen::Index> zc;
+            for (std::size_t k = 0; k <= nd; ++k)
+                if (missing[k])
+                    for (int d = 0; d < 3; ++d)
+                        zc.push_back(static_cast<Eigen::Index>(3 * k + static_cast<std::size_t>(d)));
+            patternCols.push_back(std::move(zc));
+        }
+        rowPattern[static_cast<std::size_t>(r - nTrain)] = it->second;
+    }
+
+    // Training covariance (population), frame-weighted for local-pca.
+    const auto nnTrain = nn.topRows(nTrain);
+    thread_local Eigen::MatrixXd cov;
+    std::uint64_t key = hashMatrix(nnTrain, m_local ? 2 : 1);
+    if (o.local) {
+        // Pose distance of each training frame to the edge poses: mean donor distance (centred).
+        std::vector<Eigen::Index> refRows;
+        for (Eigen::Index r = nTrain + nGap; r < x.rows(); ++r)
+            refRows.push_back(r);
+        if (refRows.empty())
+            refRows.push_back(nTrain); // no edge: the first gap frame (its seen donors)
+        Eigen::VectorXd dist(nTrain);
+        for (Eigen::Index r = 0; r < nTrain; ++r) {
+            double best = std::numeric_limits<double>::infinity();
+            for (const Eigen::Index e : refRows) {
+                double sum = 0.0;
+                int count = 0;
+                for (std::size_t k = 0; k < nd; ++k) {
+                    const std::int64_t fe = frameOf(e);
+                    if (!trial.markers[donors[k].m].traj.isValid(fe))
+                        continue;
+                    const auto c = static_cast<Eigen::Index>(3 * (k + 1));
+                    sum += (x.row(r).segment<3>(c) - x.row(e).segment<3>(c)).norm();
+                    ++count;
+                }
+                if (count)
+                    best = std::min(best, sum / count);
+            }
+            dist(r) = best;
+        }
+        std::vector<double> sorted(dist.data(), dist.data() + dist.size());
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+        const double h = std::max(1e-9, sorted[sorted.size() / 2] * o.bandwidth);
+        Eigen::VectorXd fw = (-(dist.array() / h).square() / 2.0).exp();
+        fw /= fw.sum();
+        cov.noalias() = nnTrain.transpose() * fw.asDiagonal() * nnTrain;
+        key = mixHash(key, hashMatrix(fw, 3));
+    } else {
+        cov.setZero(cols, cols);
+        cov.selfadjointView<Eigen::Lower>().rankUpdate(nnTrain.transpose(), 1.0 / static_cast<double>(nTrain));
+        cov.triangularView<Eigen::StrictlyUpper>() = cov.transpose();
+    }
+    const Axes& axesN = axesCache().get(key, cov);
+    const Eigen::MatrixXd vN = axesN.vectors; // copy: the cache may move on below
+    const int kN = componentsNeeded(axesN.values, o.minCum);
+
+    // 5. Reconstruct the target's columns, one frame group at a time.
+    Eigen::MatrixXd rec(nGap + nEdge, 3);
+    int kUsed = kN;
+    for (std::size_t p = 0; p < patternCols.size(); ++p) {
+        std::vector<Eigen::Index> rows;
+        for (Eigen::Index r = 0; r < nGap + nEdge; ++r)
+            if (rowPattern[static_cast<std::size_t>(r)] == static_cast<int>(p))
+                rows.push_back(nTrain + r);
+        const auto& zc = patternCols[p];
+        Eigen::MatrixXd m0(static_cast<Eigen::Index>(rows.size()), cols);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            m0.row(static_cast<Eigen::Index>(i)) = nn.row(rows[i]);
+        Eigen::MatrixXd target3;
+        if (o.leastSquares) {
+            std::vector<bool> zero(static_cast<std::size_t>(cols), false);
+            for (const auto c : zc)
+                zero[static_cast<std::size_t>(c)] = true;
+            std::vector<Eigen::Index> obs;
+            for (Eigen::Index c = 0; c < cols; ++c)
+                if (!zero[static_cast<std::size_t>(c)])
+                    obs.push_back(c);
+            const Eigen::Index k = std::min<Eigen::Index>(kN, static_cast<Eigen::Index>(obs.size()));
+            Eigen::MatrixXd vObs(static_cast<Eigen::Index>(obs.size()), k), mObs(m0.rows(), static_cast<Eigen::Index>(obs.size()));
+            for (std::size_t i = 0; i < obs.size(); ++i) {
+                vObs.row(static_cast<Eigen::Index>(i)) = vN.row(obs[i]).head(k);
+                mObs.col(static_cast<Eigen::Index>(i)) = m0.col(obs[i]);
+            }
+            // Scores by least squares in the weighted space, ridge-free: V_obs has orthonormal-ish columns.
+            const Eigen::MatrixXd scores = vObs.colPivHouseholderQr().solve(mObs.transpose()).transpose();
+            target3 = scores * vN.topRows<3>().leftCols(k).transpose();
+        } else {
+            Eigen::MatrixXd cov0 = cov;
+            for (const auto c : zc) {
+                cov0.row(c).setZero();
+                cov0.col(c).setZero();
+            }
+            std::uint64_t key0 = key;
+            for (const auto c : zc)
+                key0 = mixHash(key0, static_cast<std::uint64_t>(c) + 17);
+            const Axes& axes0 = axesCache().get(key0, cov0);
+            const Eigen::Index k = std::max(kN, componentsNeeded(axes0.values, o.minCum));
+            kUsed = std::max<int>(kUsed, static_cast<int>(k));
+            const Eigen::MatrixXd v0 = axes0.vectors.leftCols(k);
+            const Eigen::MatrixXd t = v0.transpose() * vN.leftCols(k);
+            target3 = (m0 * v0) * (t * vN.topRows<3>().leftCols(k).transpose());
+        }
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            rec.row(rows[i] - nTrain) = target3.row(static_cast<Eigen::Index>(i));
+    }
+
+    const auto len = static_cast<std::size_t>(nGap);
+    auto position = [&](Eigen::Index r, int d) {
+        return rec(r, d) / w(d) * sd(d) + mu(d) + centre(nTrain + r, d);
+    };
+    std::vector<double> out[3];
+    for (int d = 0; d < 3; ++d) {
+        out[d].resize(len);
+        for (Eigen::Index r = 0; r < nGap; ++r)
+            out[d][static_cast<std::size_t>(r)] = position(r, d);
+    }
+    // 6. Continuity correction: offset(t) = (1 - s) o0 + s o1, s = (t - t0) / (t1 - t0).
+    if (nEdge > 0) {
+        Eigen::Index r = nGap;
+        double o0[3] = { 0, 0, 0 }, o1[3] = { 0, 0, 0 };
+        if (edgeBefore >= 0) {
+            const Vec3 p = at(target, edgeBefore);
+            for (int d = 0; d < 3; ++d)
+                o0[d] = p[static_cast<std::size_t>(d)] - position(r, d);
+            ++r;
+        }
+        if (edgeAfter >= 0) {
+            const Vec3 p = at(target, edgeAfter);
+            for (int d = 0; d < 3; ++d)
+                o1[d] = p[static_cast<std::size_t>(d)] - position(r, d);
+        }
+        if (edgeBefore < 0)
+            std::copy(o1, o1 + 3, o0);
+        if (edgeAfter < 0)
+            std::copy(o0, o0 + 3, o1);
+        for (std::size_t i = 0; i < len; ++i) {
+            const std::int64_t f = req.gap.begin + static_cast<std::int64_t>(i);
+            const double s = (edgeBefore >= 0 && edgeAfter >= 0)
+                ? static_cast<double>(f - edgeBefore) / static_cast<double>(edgeAfter - edgeBefore)
+                : 0.0;
+            for (int d = 0; d < 3; ++d)
+                out[d][i] += (1.0 - s) * o0[d] + s * o1[d];
+        }
+    }
+    if (!allFinite(out[0]) || !allFinite(out[1]) || !allFinite(out[2]))
+        return makeError(ErrorCode::Refused, "the reconstruction is not finite");
+    std::vector<std::int64_t> context;
+    if (o.edgeCorrection) {
+        if (edgeBefore >= 0)
+            context.push_back(edgeBefore);
+        if (edgeAfter >= 0)
+            context.push_back(edgeAfter);
+    } else {
+        if (req.gap.begin > 0 && target.isValid(req.gap.begin - 1))
+            context.push_back(req.gap.begin - 1);
+        if (req.gap.end < frames && target.isValid(req.gap.end))
+            context.push_back(req.gap.end);
+    }
+    FillOutcome out3 = makeOutcome(req, std::move(out[0]), std::move(out[1]), std::move(out[2]), context, id());
+    for (const auto& d : donors)
+        out3.donors.push_back(d.m);
+    std::size_t coMissing = 0;
+    for (const auto& d : donors)
+        coMissing += d.gapped ? 1 : 0;
+    out3.note = std::to_string(nd) + " markers";
+    if (coMissing)
+        out3.note += " (" + std::to_string(coMissing) + " also missing in the gap, reconstructed with it)";
+    out3.note += ", " + std::to_string(kUsed) + " components, " + std::to_string(train.size()) + " training frames"
+        + (nEdge > 0 ? ", edge-corrected" : "");
+    return out3;
+}
 
 } // namespace
 
 std::unique_ptr<FillMethod> makePcaFill()
 {
-    return std::make_unique<PcaFill>();
+    return std::make_unique<PcaFill>(false);
+}
+
+std::unique_ptr<FillMethod> makeLocalPcaFill()
+{
+    return std::make_unique<PcaFill>(true);
 }
 
 } // namespace trajfill

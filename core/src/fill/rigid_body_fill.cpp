@@ -4,8 +4,10 @@
 // from the donor centroid at that edge to t; the two predictions are blended linearly across the
 // gap, which absorbs slow drift of the target relative to the donors:
 //   G_j(t) = R_j (p(t_j) - O(t_j)) + O(t),   p(t) = (1 - s) G_0(t) + s G_1(t).
-// Donors: chosen by the user ("donors", at least 3), or automatic: the `count` physical markers
-// seen throughout the gap whose distance to the target varies least around it (non-collinear).
+// Donors: chosen by the user ("donors", at least 3), or automatic: the `count` donor candidates
+// seen at both gap edges whose distance to the target varies least around it (non-collinear),
+// more while co-occurring gaps leave fewer than 3 of them in some gap frame. Each gap frame uses
+// the donors seen there (at least 3), with the edge poses of the same subset.
 #include "fill/fill_util.h"
 #include "fill/methods.h"
 
@@ -115,8 +117,10 @@ public:
                 if (*d == req.marker)
                     return makeError(ErrorCode::InvalidArgument, "the target cannot be its own donor");
                 const Trajectory& dt = trial.markers[*d].traj;
-                if (auto miss = firstMissingRun(trial, dt, t0, t1 + 1); !miss.empty())
-                    return makeError(ErrorCode::NotEnoughDonors, "donor " + label + " is missing in " + miss);
+                if (!dt.isValid(t0) || !dt.isValid(t1))
+                    return makeError(ErrorCode::NotEnoughDonors, "donor " + label + " is missing at "
+                                                                     + framesText(trial, dt.isValid(t0) ? t1 : t0,
+                                                                                  (dt.isValid(t0) ? t1 : t0) + 1));
                 donors.push_back(*d);
             }
             if (!spansPlane(trial, donors, t0))
@@ -124,16 +128,32 @@ public:
                                                                  + framesText(trial, t0, t0 + 1));
         }
 
-        Eigen::MatrixX3d m0, m1, mt;
-        const Eigen::Vector3d o0 = centred(trial, donors, t0, m0);
-        const Eigen::Vector3d o1 = centred(trial, donors, t1, m1);
-        const Eigen::Vector3d r0 = vec(t, t0) - o0, r1 = vec(t, t1) - o1;
+        // Frame by frame, the donors seen there (at least 3); the edge poses use the same subset.
         const auto n = static_cast<std::size_t>(req.gap.size());
         std::vector<double> x(n), y(n), z(n);
         const double h = static_cast<double>(t1 - t0);
+        std::vector<std::size_t> subset, lastSubset;
+        Eigen::MatrixX3d m0, m1, mt;
+        Eigen::Vector3d r0, r1;
+        std::size_t partial = 0;
         for (std::size_t i = 0; i < n; ++i) {
             const std::int64_t f = req.gap.begin + static_cast<std::int64_t>(i);
-            const Eigen::Vector3d ot = centred(trial, donors, f, mt);
+            subset.clear();
+            for (const std::size_t d : donors)
+                if (trial.markers[d].traj.isValid(f))
+                    subset.push_back(d);
+            if (subset.size() < 3)
+                return makeError(ErrorCode::NotEnoughDonors, "only " + std::to_string(subset.size())
+                                                                 + " of the donors are seen at " + framesText(trial, f, f + 1)
+                                                                 + "; needs 3");
+            if (subset.size() < donors.size())
+                ++partial;
+            if (subset != lastSubset) {
+                r0 = vec(t, t0) - centred(trial, subset, t0, m0);
+                r1 = vec(t, t1) - centred(trial, subset, t1, m1);
+                lastSubset = subset;
+            }
+            const Eigen::Vector3d ot = centred(trial, subset, f, mt);
             const Eigen::Vector3d g0 = kabsch(m0, mt) * r0 + ot;
             const Eigen::Vector3d g1 = kabsch(m1, mt) * r1 + ot;
             const double s = static_cast<double>(f - t0) / h;
@@ -151,6 +171,8 @@ public:
             o.note += (k ? "," : "") + trial.markers[donors[k]].label;
         if (automatic)
             o.note += " (auto)";
+        if (partial)
+            o.note += ", fewer donors in " + std::to_string(partial) + " frame" + (partial == 1 ? "" : "s");
         return o;
     }
 
@@ -167,11 +189,18 @@ public:
         };
         std::vector<Cand> cands;
         for (const std::size_t m : physicalMarkers(trial)) {
-            if (m == target || !validThroughout(trial.markers[m].traj, t0, t1 + 1))
+            const Trajectory& d = trial.markers[m].traj;
+            if (m == target || !d.isValid(t0) || !d.isValid(t1))
                 continue;
-            const auto s = distanceStats(t, trial.markers[m].traj, window);
-            if (s.count >= 3)
-                cands.push_back({ s.sd, s.mean, m });
+            const auto s = distanceStats(t, d, window);
+            if (s.count < 3)
+                continue;
+            // Donors missing inside the gap rank after complete ones of similar rigidity.
+            std::int64_t missing = 0;
+            for (std::int64_t f = gap.begin; f < gap.end; ++f)
+                missing += d.isValid(f) ? 0 : 1;
+            const double penalty = 1.0 + static_cast<double>(missing) / static_cast<double>(gap.size());
+            cands.push_back({ s.sd * penalty, s.mean, m });
         }
         std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
             if (a.sd != b.sd)
@@ -180,9 +209,21 @@ public:
                 return a.mean < b.mean;
             return a.m < b.m;
         });
+        // The fewest seen in any gap frame, for the chosen set.
+        auto leastSeen = [&](const std::vector<std::size_t>& set) {
+            std::size_t least = set.size();
+            for (std::int64_t f = gap.begin; f < gap.end; ++f) {
+                std::size_t seen = 0;
+                for (const std::size_t d : set)
+                    seen += trial.markers[d].traj.isValid(f) ? 1 : 0;
+                least = std::min(least, seen);
+            }
+            return least;
+        };
         std::vector<std::size_t> donors;
         for (const auto& c : cands) {
-            if (donors.size() >= count)
+            // `count` donors, more (up to 8) while co-occurring gaps leave fewer than 3 in some frame.
+            if (donors.size() >= count && (leastSeen(donors) >= 3 || donors.size() >= 8))
                 break;
             donors.push_back(c.m);
             // The third donor must lift the set off a line.
@@ -191,8 +232,8 @@ public:
         }
         if (donors.size() < 3)
             return makeError(ErrorCode::NotEnoughDonors,
-                             "needs 3 markers (not in one line) seen throughout "
-                                 + framesText(trial, t0, t1 + 1) + "; found " + std::to_string(donors.size()));
+                             "needs 3 markers (not in one line) seen at " + framesText(trial, t0, t0 + 1) + " and "
+                                 + framesText(trial, t1, t1 + 1) + "; found " + std::to_string(donors.size()));
         return donors;
     }
 };

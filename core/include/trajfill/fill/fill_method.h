@@ -61,6 +61,15 @@ struct FillRequest
     ParamValues params;
 };
 
+/// A fill's error as measured on test gaps (auto): mean and spread over the test gaps of each
+/// test gap's mean 3D error, in mm.
+struct FillEstimate
+{
+    double meanMm = 0.0;
+    double sdMm = 0.0;
+    int tests = 0;
+};
+
 /// A successful fill: the patch to apply plus what a user should see about it.
 struct FillOutcome
 {
@@ -69,6 +78,7 @@ struct FillOutcome
     std::vector<std::size_t> donors;       ///< donor markers used, if any
     std::string note;                      ///< e.g. "donor LFHD", "auto: cubic-spline, 0.41 mm"
     std::string chosenMethod;              ///< for auto: the method that won; else the method's id
+    std::optional<FillEstimate> estimate;  ///< auto: the error measured on its test gaps
 };
 
 /// The requirements a method states up front (the editor uses them to mark context frames).

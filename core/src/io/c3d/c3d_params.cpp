@@ -248,6 +248,7 @@ std::vector<FillRecord> decodeFills(const Items& items, std::int64_t firstFrame)
     const auto methods = stringList(items, "TRAJFILL", "METHODS");
     const auto params = stringList(items, "TRAJFILL", "PARAMS");
     const auto notes = stringList(items, "TRAJFILL", "NOTES");
+    const auto errors = stringList(items, "TRAJFILL", "ERRORS");
     const std::size_t n = std::min(markers.size(), ranges.size());
     for (std::size_t i = 0; i < n; ++i) {
         FillRecord r;
@@ -259,6 +260,16 @@ std::vector<FillRecord> decodeFills(const Items& items, std::int64_t firstFrame)
         r.range = { first - firstFrame, last - firstFrame + 1 };
         r.method = i < methods.size() ? methods[i] : std::string();
         r.note = i < notes.size() ? unescape(notes[i]) : std::string();
+        if (i < errors.size()) {
+            double mean = 0.0, sd = 0.0;
+            int tests = 0;
+            if (std::sscanf(errors[i].c_str(), "%lf %lf %d", &mean, &sd, &tests) == 3 && tests > 0 && std::isfinite(mean)
+                && std::isfinite(sd)) {
+                r.estimatedErrorMm = mean;
+                r.estimatedErrorSdMm = sd;
+                r.estimateTests = tests;
+            }
+        }
         if (i < params.size()) {
             const std::string& p = params[i];
             std::size_t pos = 0;

@@ -9,6 +9,7 @@
 #include "io/c3d/c3d_params.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -249,8 +250,15 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     ed.removeGroup(kFillGroup);
     if (!trial.fills.empty()) {
         ed.ensureGroup(kFillGroup, "Gaps filled by TrajFill");
-        std::vector<std::string> markers, ranges, methods, params, notes;
+        std::vector<std::string> markers, ranges, methods, params, notes, errors;
+        bool anyEstimate = false;
         for (const auto& r : trial.fills) {
+            char est[64] = "";
+            if (r.estimateTests > 0) {
+                std::snprintf(est, sizeof est, "%.3f %.3f %d", r.estimatedErrorMm, r.estimatedErrorSdMm, r.estimateTests);
+                anyEstimate = true;
+            }
+            errors.emplace_back(est);
             markers.push_back(r.marker);
             ranges.push_back(std::to_string(trial.toFileFrame(r.range.begin)) + "-"
                              + std::to_string(trial.toFileFrame(r.range.end - 1)));
@@ -271,6 +279,8 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
         ed.setStringList(kFillGroup, "METHODS", methods, "fill method id");
         ed.setStringList(kFillGroup, "PARAMS", params, "method parameters key=value;...");
         ed.setStringList(kFillGroup, "NOTES", notes, "notes");
+        if (anyEstimate)
+            ed.setStringList(kFillGroup, "ERRORS", errors, "estimated error: mean and SD (mm) over N test gaps");
     }
 
     // --- parameter section: serialise once to learn its size, then again with DATA_START
