@@ -6,6 +6,7 @@ add_executable(fill_test
   batch_fill_test.cpp
   suspect_test.cpp
   evaluation_test.cpp
+  fill_v2_methods_test.cpp
   param_locale_test.cpp
   fill_real_data_test.cpp)
 target_link_libraries(fill_test PRIVATE trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)

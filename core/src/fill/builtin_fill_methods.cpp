@@ -14,10 +14,12 @@ void registerBuiltinFillMethods(FillRegistry& registry)
     registry.add(makeCubicSplineFill());
     registry.add(makePchipFill());
     registry.add(makeMakimaFill());
+    registry.add(makeWoltringFill());
     // Inter-marker methods.
     registry.add(makePatternFill());
     registry.add(makeRigidBodyFill());
     registry.add(makePcaFill());
+    registry.add(makeKalmanFill());
     registry.add(makeLocalPcaFill());
     // Chooses among all of the above, per gap.
     registry.add(makeAutoFill());

@@ -16,9 +16,11 @@ std::unique_ptr<FillMethod> makePolynomialFill();
 std::unique_ptr<FillMethod> makeCubicSplineFill();
 std::unique_ptr<FillMethod> makePchipFill();
 std::unique_ptr<FillMethod> makeMakimaFill();
+std::unique_ptr<FillMethod> makeWoltringFill();
 std::unique_ptr<FillMethod> makePatternFill();
 std::unique_ptr<FillMethod> makeRigidBodyFill();
 std::unique_ptr<FillMethod> makePcaFill();
+std::unique_ptr<FillMethod> makeKalmanFill();
 std::unique_ptr<FillMethod> makeLocalPcaFill();
 std::unique_ptr<FillMethod> makeAutoFill();
 
