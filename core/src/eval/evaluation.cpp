@@ -233,7 +233,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                 cb.meanDistanceMm.push_back(toMm * dist[i]);
             }
             cb.labels = coLabels;
-            if (co.size() + 1 < static_cast<std::size_t>(config.simultaneous))
+            // (A marker never seen gets no gaps, which its own warning says.)
+            if (co.size() + 1 < static_cast<std::size_t>(config.simultaneous) && truth.validCount() > 0)
                 report.warnings.push_back(trial.markers[m].label + ": only " + std::to_string(co.size())
                                           + " other physical markers to blank with it (asked for "
                                           + std::to_string(config.simultaneous - 1) + ")");
