@@ -2,6 +2,7 @@
 // trajfill-cli fill | evaluate | paper
 #include "cli.h"
 
+#include <trajfill/model/roles.h>
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/donors.h>
@@ -68,24 +69,22 @@ bool resolveMarkers(const Trial& t, const std::string& list, const std::string& 
                     Context& ctx)
 {
     for (const auto& label : splitList(list)) {
-        int m = t.findMarker(label);
-        if (m < 0) {
-            // Vicon subject prefixes ("liu:LANK"): accept the bare name when exactly one label ends in it.
-            int found = -1, count = 0;
-            for (std::size_t i = 0; i < t.markers.size(); ++i) {
-                const std::string& l = t.markers[i].label;
-                const auto colon = l.rfind(':');
-                if (colon != std::string::npos && l.compare(colon + 1, std::string::npos, label) == 0) {
-                    found = static_cast<int>(i);
-                    ++count;
-                }
-            }
-            if (count == 1)
-                m = found;
-        }
+        const int m = t.findMarkerByName(label);
         if (m < 0)
             return usageError(ctx, file + ": no marker named '" + label + "'");
         out.push_back(static_cast<std::size_t>(m));
+    }
+    return true;
+}
+
+/// --include-donors / --exclude-donors: the user's override of the donor rule (roles).
+bool applyDonorOverrides(Trial& t, const std::string& include, const std::string& exclude, const std::string& file,
+                         Context& ctx)
+{
+    for (const auto& [list, use] : { std::pair { include, DonorUse::Always }, std::pair { exclude, DonorUse::Never } }) {
+        const auto unknown = setDonorUse(t, splitList(list), use);
+        if (!unknown.empty())
+            return usageError(ctx, file + ": no marker named '" + unknown.front() + "'");
     }
     return true;
 }
@@ -343,7 +342,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
         auto* cmd = app.add_subcommand("fill", "Fill the gaps of a trial with one method and write the result");
         struct Opts
         {
-            std::string in, out, method, markers;
+            std::string in, out, method, markers, includeDonors, excludeDonors;
             std::int64_t maxGap = 0;
             std::vector<std::string> params;
             bool holdEnds = false;
@@ -358,6 +357,9 @@ void addFillCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--markers", o->markers, "only these markers, comma-separated (default: all)");
         cmd->add_option("--param", o->params, "method parameter key=value (repeatable)");
         cmd->add_flag("--hold-ends", o->holdEnds, "fill gaps at the trial's start or end with the nearest valid value");
+        cmd->add_option("--include-donors", o->includeDonors,
+                        "also use these points as donors though their role excludes them, comma-separated");
+        cmd->add_option("--exclude-donors", o->excludeDonors, "never use these markers as donors, comma-separated");
         cmd->add_flag("--fill-suspect", o->fillSuspect,
                       "also fill gaps whose edges look discontinuous (a label swap, a fragment of another marker); "
                       "they are listed as suspect and left missing otherwise");
@@ -381,6 +383,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
             if (!trial)
                 return;
             if (!resolveMarkers(*trial, o->markers, o->in, opt.markers, ctx))
+                return;
+            if (!applyDonorOverrides(*trial, o->includeDonors, o->excludeDonors, o->in, ctx))
                 return;
             if (!checkMarkerParams(*method, opt.params, *trial, o->in, ctx))
                 return;
@@ -429,7 +433,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
                                                    "against the removed samples");
         struct Opts
         {
-            std::string file, markers, lengths = "5,10,20,50", methods, csv;
+            std::string file, markers, lengths = "5,10,20,50", methods, csv, includeDonors, excludeDonors;
             int gaps = 50;
             int simultaneous = 1;
             std::uint64_t seed = 1;
@@ -448,6 +452,9 @@ void addFillCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--methods", o->methods,
                         "methods, comma-separated; parameters as id:key=value, e.g. lagrange:degree=3 or "
                         "rigid-body:donors=LASI+RASI+LPSI (default: every method but auto)");
+        cmd->add_option("--include-donors", o->includeDonors,
+                        "also use these points as donors though their role excludes them, comma-separated");
+        cmd->add_option("--exclude-donors", o->excludeDonors, "never use these markers as donors, comma-separated");
         cmd->add_option("--csv", o->csv, "also write the statistics as CSV");
         cmd->callback([o, &ctx] {
             EvalConfig cfg;
@@ -482,6 +489,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
             }
             auto trial = loadTrial(o->file, ctx);
             if (!trial)
+                return;
+            if (!applyDonorOverrides(*trial, o->includeDonors, o->excludeDonors, o->file, ctx))
                 return;
             if (o->markers.empty()) {
                 cfg.markers = physicalMarkers(*trial);

@@ -407,3 +407,41 @@ TEST_F(CliTest, FillListsSuspectGapsWithTheirReasonAndFillsThemOnlyWhenAsked)
     ASSERT_EQ(filled.fills.size(), 1u);
     EXPECT_EQ(filled.fills[0].note.rfind("suspect: ", 0), 0u) << filled.fills[0].note;
 }
+
+TEST_F(CliTest, InfoJsonGivesEachPointItsRole)
+{
+    const auto r = runCli({ "info", "--json", kPig });
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\"label\":\"LFEO\""), std::string::npos);
+    // Each marker object carries a role; LFEO's is virtual, LANK's marker, LKneeAngles' model-output.
+    auto roleOf = [&](const std::string& label) {
+        const auto at = r.out.find("\"label\":\"" + label + "\"");
+        if (at == std::string::npos)
+            return std::string("?");
+        const auto key = r.out.find("\"role\":\"", at);
+        const auto end = r.out.find('"', key + 8);
+        return r.out.substr(key + 8, end - key - 8);
+    };
+    EXPECT_EQ(roleOf("LFEO"), "virtual");
+    EXPECT_EQ(roleOf("LANK"), "marker");
+    EXPECT_EQ(roleOf("LKneeAngles"), "model-output");
+    EXPECT_EQ(roleOf("CentreOfMass"), "virtual");
+}
+
+TEST_F(CliTest, DonorOverridesReachTheFill)
+{
+    // Blank RKNE's neighbours one by one is not needed: excluding donors shows in the fill note.
+    const std::string out = path("out.c3d");
+    const auto base = runCli({ "evaluate", kPig, "--markers", "LKNE", "--gap-lengths", "20", "--gaps-per-length", "3",
+                               "--methods", "rigid-body" });
+    ASSERT_EQ(base.status, 0) << base.err;
+    const auto excl = runCli({ "evaluate", kPig, "--markers", "LKNE", "--gap-lengths", "20", "--gaps-per-length", "3",
+                               "--methods", "rigid-body", "--exclude-donors", "LTHI,LTIB,LASI,LPSI" });
+    ASSERT_EQ(excl.status, 0) << excl.err;
+    EXPECT_NE(base.out, excl.out); // other donors, other errors
+    const auto bad = runCli({ "evaluate", kPig, "--exclude-donors", "NOPE", "--gap-lengths", "20" });
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.err.find("NOPE"), std::string::npos) << bad.err;
+    const auto badFill = runCli({ "fill", kPig, out, "--method", "pca", "--include-donors", "NOPE" });
+    EXPECT_EQ(badFill.status, 1);
+}

@@ -4,6 +4,10 @@
 #include <trajfill/fill/suspect.h>
 #include <trajfill/gaps/gaps.h>
 
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
 #include "fill/fill_util.h"
 
 #include <cmath>
@@ -89,10 +93,58 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
     if (options.checkSuspect)
         suspectOptions.partners = physicalMarkers(trial);
 
+    // The fills (and suspect checks) are independent of one another: compute them on every core
+    // first, then assemble the result in gap order, so it does not depend on the thread count.
+    auto needsFill = [&](const Gap& g) {
+        return !(g.atStart && g.atEnd) && !(options.maxGapFrames > 0 && g.length() > options.maxGapFrames)
+            && g.interior();
+    };
+    struct Pending
+    {
+        std::optional<SuspectGap> suspect;
+        std::optional<Result<FillOutcome>> result;
+    };
+    std::vector<Pending> pending(gaps.size());
+    std::vector<std::size_t> todo;
+    for (std::size_t gi = 0; gi < gaps.size(); ++gi)
+        if (needsFill(gaps[gi]))
+            todo.push_back(gi);
+    {
+        std::atomic<std::size_t> next { 0 }, done { 0 };
+        std::atomic<bool> cancel { false };
+        auto one = [&](std::size_t gi) {
+            const Gap& g = gaps[gi];
+            Pending& p = pending[gi];
+            if (options.checkSuspect)
+                p.suspect = checkGapEdges(trial, g.marker, g.range, suspectOptions);
+            if (!p.suspect || options.fillSuspect)
+                p.result = method->fill({ &trial, g.marker, g.range, options.params });
+        };
+        auto worker = [&] {
+            for (std::size_t i; !cancel && (i = next++) < todo.size();) {
+                one(todo[i]);
+                ++done;
+            }
+        };
+        unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
+        threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, todo.size()))));
+        std::vector<std::thread> pool;
+        for (unsigned k = 1; k < threads; ++k)
+            pool.emplace_back(worker);
+        for (std::size_t i; !cancel && (i = next++) < todo.size();) {
+            one(todo[i]);
+            ++done;
+            if (options.progress && !options.progress(static_cast<double>(done) / static_cast<double>(todo.size() + 1)))
+                cancel = true;
+        }
+        for (auto& t : pool)
+            t.join();
+        if (cancel)
+            return makeError(ErrorCode::Cancelled, "filling was cancelled");
+    }
+
     BatchFillResult out;
     for (std::size_t gi = 0; gi < gaps.size(); ++gi) {
-        if (options.progress && !options.progress(static_cast<double>(gi) / static_cast<double>(gaps.size())))
-            return makeError(ErrorCode::Cancelled, "filling was cancelled");
         const Gap& g = gaps[gi];
         const Trajectory& t = trial.markers[g.marker].traj;
         GapFillResult r;
@@ -127,9 +179,7 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
             out.patches.push_back(std::move(p));
             ++out.held;
         } else {
-            std::optional<SuspectGap> sus;
-            if (options.checkSuspect)
-                sus = checkGapEdges(trial, g.marker, g.range, suspectOptions);
+            const std::optional<SuspectGap>& sus = pending[gi].suspect;
             r.suspect = sus;
             if (sus && !options.fillSuspect) {
                 r.status = GapFillStatus::Suspect;
@@ -139,8 +189,7 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
                 out.gaps.push_back(std::move(r));
                 continue;
             }
-            FillRequest req { &trial, g.marker, g.range, options.params };
-            auto res = method->fill(req);
+            auto& res = *pending[gi].result;
             if (!res) {
                 r.status = GapFillStatus::Refused;
                 r.method = options.method;
@@ -158,7 +207,13 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
                 ParamValues recorded = options.params;
                 if (r.method != options.method)
                     recorded.set("chosen-by", options.method);
-                o.patch.records.push_back(recordFor(trial, g.marker, g.range, r.method, recorded, sus ? r.message : o.note));
+                FillRecord rec = recordFor(trial, g.marker, g.range, r.method, recorded, sus ? r.message : o.note);
+                if (o.estimate) {
+                    rec.estimatedErrorMm = o.estimate->meanMm;
+                    rec.estimatedErrorSdMm = o.estimate->sdMm;
+                    rec.estimateTests = o.estimate->tests;
+                }
+                o.patch.records.push_back(std::move(rec));
                 r.patchIndex = static_cast<int>(out.patches.size());
                 out.patches.push_back(std::move(o.patch));
                 ++out.filled;

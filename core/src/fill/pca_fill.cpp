@@ -140,7 +140,7 @@ struct PcaOptions
     double distal = 0.5;
     double minCum = 0.99;
     bool edgeCorrection = true;
-    bool leastSquares = false;
+    bool leastSquares = true;
     std::int64_t window = 0;   ///< frames each side of the gap; 0 = whole trial
     std::int64_t maxTrain = 0; ///< training frames at most (evenly strided); 0 = no limit
     bool local = false;
@@ -175,12 +175,12 @@ public:
               "Donors missing somewhere in the gap and farther than this times the mean distance are left out." },
             { "min-cum-sv", "Cumulative singular values", ParamSpec::Kind::Double, "0.99", 0.5, 1, {},
               "Fraction of the singular-value sum the kept components reach." },
-            { "variant", "Reconstruction", ParamSpec::Kind::Choice, "reference", 0, 0, { "reference", "least-squares" },
+            { "variant", "Reconstruction", ParamSpec::Kind::Choice, "least-squares", 0, 0, { "least-squares", "reference" },
               "reference = Gloersen & Federolf's T = V_N0' V_N; least-squares = scores fitted to the seen "
               "markers (exact on low-rank data)." },
             { "window", "Training window (frames)", ParamSpec::Kind::Int, "1500", 0, 10000000, {},
               "Frames each side of the gap the training frames come from; 0 = the whole trial." },
-            { "max-train", "Training frames at most", ParamSpec::Kind::Int, "1000", 0, 10000000, {},
+            { "max-train", "Training frames at most", ParamSpec::Kind::Int, "300", 0, 10000000, {},
               "More usable frames are thinned evenly to this many; 0 = no limit." },
             { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
               "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
@@ -205,9 +205,9 @@ public:
         o.distal = req.params.number("distal-threshold", 0.5);
         o.minCum = req.params.number("min-cum-sv", 0.99);
         o.edgeCorrection = req.params.flag("edge-correction", true);
-        const std::string variant = req.params.text("variant", "reference");
+        const std::string variant = req.params.text("variant", "least-squares");
         o.window = req.params.integer("window", 1500);
-        o.maxTrain = req.params.integer("max-train", 1000);
+        o.maxTrain = req.params.integer("max-train", 300);
         o.local = m_local;
         o.bandwidth = req.params.number("bandwidth", 1.0);
         if (!(o.sigma > 0) || !(o.targetWeight > 0) || !(o.distal >= 0) || !(o.minCum > 0 && o.minCum <= 1)

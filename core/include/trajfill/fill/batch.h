@@ -35,6 +35,7 @@ struct BatchFillOptions
     bool fillSuspect = false;
     bool checkSuspect = true;              ///< false: no edge check at all (as before the check existed)
     const FillRegistry* registry = nullptr; ///< null = builtinFillMethods()
+    int threads = 0;                       ///< worker threads for the fills; 0 = one per core
     std::function<bool(double)> progress;  ///< [0,1]; return false to cancel (ErrorCode::Cancelled)
 };
 
