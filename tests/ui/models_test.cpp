@@ -8,6 +8,7 @@
 
 #include "trial_builders.h"
 
+#include <trajfill/io/formats.h>
 #include <trajfill/model/patch.h>
 
 #include <QAbstractItemModelTester>
@@ -136,6 +137,42 @@ private slots:
         QCOMPARE(model.index(0, GapTableModel::Status).data().toString(), QStringLiteral("filled by cubic-spline"));
         QCOMPARE(model.findRow(1, { 10, 20 }), 0);
         QCOMPARE(model.row(0).state, GapTableModel::State::Filled);
+    }
+
+    void gapTableMarksASuspectGapWithItsReason()
+    {
+        // The raw gait trial with RANK and RTIB exchanged over 30 frames and RANK missing at the
+        // boundary: the gap is open, marked suspect, with the reason in the tooltip and an icon.
+        auto read = readTrialFile(std::string(TRAJFILL_TEST_DATA_DIR) + "/c3d/gait-raw.c3d");
+        QVERIFY(read.ok());
+        Trial t = std::move(read).value().trial;
+        const int rank = t.findMarker("RANK"), rtib = t.findMarker("RTIB");
+        QVERIFY(rank >= 0 && rtib >= 0);
+        auto& a = t.markers[static_cast<std::size_t>(rank)].traj;
+        auto& b = t.markers[static_cast<std::size_t>(rtib)].traj;
+        for (std::size_t f = 60; f < 90; ++f) {
+            std::swap(a.x[f], b.x[f]);
+            std::swap(a.y[f], b.y[f]);
+            std::swap(a.z[f], b.z[f]);
+        }
+        for (std::int64_t f = 58; f < 62; ++f)
+            a.clear(f);
+        for (std::int64_t f = 20; f < 24; ++f) // an ordinary gap of the same marker
+            a.clear(f);
+        Document doc;
+        GapTableModel model(&doc);
+        QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        doc.setTrial(std::move(t), QStringLiteral("gait-raw swapped"));
+        model.setMarker(rank);
+        QCOMPARE(model.rowCount(), 2);
+        QCOMPARE(model.index(0, GapTableModel::Status).data().toString(), QStringLiteral("open"));
+        QVERIFY(model.row(0).suspect.isEmpty());
+        QVERIFY(model.index(0, GapTableModel::Status).data(Qt::DecorationRole).isNull());
+        QCOMPARE(model.index(1, GapTableModel::Status).data().toString(), QStringLiteral("open (suspect)"));
+        QVERIFY2(model.row(1).suspect.startsWith(QStringLiteral("swap with RTIB after the gap")), qPrintable(model.row(1).suspect));
+        const QString tip = model.index(1, GapTableModel::Status).data(Qt::ToolTipRole).toString();
+        QVERIFY2(tip.contains(QStringLiteral("swap with RTIB")), qPrintable(tip));
+        QVERIFY(!model.index(1, GapTableModel::Status).data(Qt::DecorationRole).isNull());
     }
 
     void compareModelBestRow()

@@ -234,17 +234,19 @@ QString FillController::describe(const BatchFillResult& r, const Trial& trial)
         s += tr(", left %1 at the trial start or end").arg(r.atEdge);
     if (r.neverSeen)
         s += tr(", %1 never seen").arg(count(r.neverSeen, "marker", "markers"));
+    if (r.suspect)
+        s += tr(", left %1 (edges look discontinuous; fill each on its own if it is right)").arg(count(r.suspect, "suspect gap", "suspect gaps"));
     s += QLatin1Char('.');
     int listed = 0;
     for (const GapFillResult& g : r.gaps) {
-        if (g.status != GapFillStatus::Refused || listed >= 8)
+        if ((g.status != GapFillStatus::Refused && g.status != GapFillStatus::Suspect) || listed >= 8)
             continue;
         s += QStringLiteral("\n%1 %2: %3")
                  .arg(QString::fromStdString(g.markerLabel), frameText(trial, g.range), QString::fromStdString(g.message));
         ++listed;
     }
-    if (r.refused > listed)
-        s += tr("\n... and %1 more").arg(count(r.refused - listed, "refusal", "refusals"));
+    if (r.refused + r.suspect > listed)
+        s += tr("\n... and %1 more").arg(count(r.refused + r.suspect - listed, "gap", "gaps"));
     return s;
 }
 

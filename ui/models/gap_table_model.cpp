@@ -3,10 +3,14 @@
 
 #include "document.h"
 
+#include <trajfill/fill/donors.h>
+#include <trajfill/fill/suspect.h>
 #include <trajfill/gaps/gaps.h>
 
+#include <QApplication>
 #include <QBrush>
 #include <QColor>
+#include <QStyle>
 
 #include <algorithm>
 
@@ -39,6 +43,8 @@ void GapTableModel::rebuild()
         const Trial& t = m_document->trial();
         const std::size_t n = t.markers.size();
         const bool one = m_marker >= 0 && static_cast<std::size_t>(m_marker) < n;
+        SuspectOptions so;
+        so.partners = physicalMarkers(t);
         auto addMarker = [&](std::size_t m) {
             for (const Gap& g : findGaps(t.markers[m].traj, m)) {
                 Row r;
@@ -48,6 +54,9 @@ void GapTableModel::rebuild()
                 r.atEnd = g.atEnd;
                 r.detail = m_document->refusal(m, g.range);
                 r.state = r.detail.isEmpty() ? State::Open : State::Refused;
+                if (r.state == State::Open && g.interior())
+                    if (auto sg = checkGapEdges(t, m, g.range, so))
+                        r.suspect = QString::fromStdString(sg->reason);
                 m_rows.push_back(r);
             }
             const std::string& label = t.markers[m].label;
@@ -123,6 +132,8 @@ QVariant GapTableModel::data(const QModelIndex& index, int role) const
                     s += tr(" (at start)");
                 else if (r.atEnd)
                     s += tr(" (at end)");
+                else if (!r.suspect.isEmpty())
+                    s += tr(" (suspect)");
                 return s;
             }
             case State::Filled:
@@ -145,6 +156,10 @@ QVariant GapTableModel::data(const QModelIndex& index, int role) const
     }
     if (role == Qt::ToolTipRole && index.column() == Status && r.state == State::Refused)
         return r.detail;
+    if (role == Qt::ToolTipRole && index.column() == Status && !r.suspect.isEmpty())
+        return tr("Suspect: %1. Filling all gaps leaves it; select it to fill it on its own.").arg(r.suspect);
+    if (role == Qt::DecorationRole && index.column() == Status && !r.suspect.isEmpty())
+        return QApplication::style()->standardIcon(QStyle::SP_MessageBoxWarning);
     if (role == Qt::TextAlignmentRole && index.column() != Marker && index.column() != Status)
         return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
     return {};

@@ -29,6 +29,9 @@ public:
         QString detail; ///< method (filled) or reason (refused)
         bool atStart = false;
         bool atEnd = false;
+        /// Open interior gap whose edges look discontinuous (checkGapEdges, trajfill/fill/suspect.h):
+        /// the reason; batch fill leaves it. Empty otherwise.
+        QString suspect;
     };
 
     explicit GapTableModel(Document* document, QObject* parent = nullptr);
