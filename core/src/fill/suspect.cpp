@@ -158,6 +158,10 @@ std::optional<SuspectGap> checkGapEdges(const Trial& trial, std::size_t marker, 
             own = physicalMarkers(trial);
             cands = &own;
         }
+        // Only physical markers are judged: a model output (an angle, a force) or an unlabelled
+        // point may jump without anything being wrong.
+        if (std::find(cands->begin(), cands->end(), marker) == cands->end())
+            return std::nullopt;
         const Vec3 mp = at(t, p);
         std::vector<std::pair<double, std::size_t>> near;
         for (const std::size_t c : *cands) {

@@ -45,8 +45,9 @@ struct SuspectOptions
     /// exchanged too (otherwise it is a rotation of a body or a wheel, not a swap).
     double neighbourRadiusMm = 500.0;    ///< neighbours: within this distance at the last frame before
     std::size_t maxNeighbours = 8;       ///< the nearest this many
-    /// Candidate partners of a swap; empty = physicalMarkers(trial) (computed per call, so a
-    /// caller checking many gaps passes it once).
+    /// The physical markers: only these are judged (a model output or an unlabelled point may
+    /// jump without anything being wrong) and only these are partners of a swap. Empty =
+    /// physicalMarkers(trial), computed per call, so a caller checking many gaps passes it once.
     std::vector<std::size_t> partners;
 };
 
@@ -67,7 +68,7 @@ struct SuspectGap
 };
 
 /// Check one gap (0-based, half-open, every frame missing) of one marker. Only interior gaps
-/// are judged (a gap at the trial start or end has one edge). nullopt: nothing suspect, or not
+/// of physical markers are judged (a gap at the trial start or end has one edge). nullopt: nothing suspect, or not
 /// enough valid data around the gap to judge. Marker out of range or a range outside the trial:
 /// nullopt.
 std::optional<SuspectGap> checkGapEdges(const Trial& trial, std::size_t marker, FrameRange gap,
