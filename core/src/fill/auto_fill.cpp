@@ -11,9 +11,10 @@
 //     trial with no complete stretch is thus still tested, on the motion of its neighbours.
 //  4. Every other method fills every test gap; one that refuses any is out. Single-marker
 //     interpolators may not win a gap longer than 10 frames on fewer than 3 test gaps.
-//  5. Model averaging (Tits et al. 2018, weights from the test errors): the best methods within
-//     1.5x of the best error (at most 3) are averaged with weights 1/error^2; the average is used
-//     when its own test error is lower than the best single method's.
+//  5. Combinations scored on the test fills: model averaging (Tits et al. 2018, weights from the
+//     test errors) of the best methods within 1.5x of the best error (at most 3, weights 1/error^2),
+//     and blends of the best interpolator at the gap's edges into the best inter-marker method
+//     inside it; a combination is used when it measures better than the best single method.
 //  6. With nothing to test on, methods are tried in a fixed order, inter-marker first (kFallback).
 // Every fill carries its estimate: mean and SD over the test gaps of each gap's mean error.
 #include "fill/fill_util.h"
@@ -280,70 +281,124 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         return o;
     };
 
-    // 5. The best few, averaged when that measures better.
-    std::vector<std::size_t> pool;
-    for (const std::size_t c : ranked)
-        if (pool.size() < 3 && cands[c].mean <= 1.5 * cands[ranked.front()].mean)
-            pool.push_back(c);
-    if (average && pool.size() >= 2) {
-        std::vector<double> wts;
-        double wsum = 0.0;
-        for (const std::size_t c : pool) {
-            const double e = std::max(cands[c].mean, 1e-9);
-            wts.push_back(1.0 / (e * e));
-            wsum += wts.back();
-        }
-        for (auto& w : wts)
-            w /= wsum;
-        std::vector<double> avgErrors;
+    // 5. Combinations, scored on the test fills already made (no further fills):
+    //    - average: the best methods within 1.5x of the best error (at most 3), weights 1/error^2
+    //      (Tits et al. 2018's model averaging, with weights from the measured errors);
+    //    - blend: the best interpolator near the gap's edges handing over to the best inter-marker
+    //      method inside it, w(t) = exp(-d(t)/tau), d = frames to the nearer edge, tau in L/8..L/2.
+    //    The combination is used when it measures better than the best single method.
+    struct Combo
+    {
+        std::vector<std::size_t> members;                 // into cands
+        std::vector<double> weights;                      // average: per member
+        double tau = 0.0;                                 // blend: > 0 (members = interpolator, inter-marker)
+        std::string how;
+        std::vector<double> errors;
+    };
+    auto weightAt = [&](const Combo& cb, std::size_t k, std::size_t i) {
+        if (cb.tau <= 0.0)
+            return cb.weights[k];
+        const double d = static_cast<double>(std::min<std::size_t>(i + 1, static_cast<std::size_t>(len) - i));
+        const double wi = std::exp(-d / cb.tau);
+        return k == 0 ? wi : 1.0 - wi;
+    };
+    auto scoreCombo = [&](Combo& cb) {
         for (std::size_t t = 0; t < tests.size(); ++t) {
             const Trajectory& truth = trial.markers[tests[t].marker].traj;
             double sum = 0.0;
             for (std::size_t i = 0; i < static_cast<std::size_t>(len); ++i) {
                 double p[3] = { 0, 0, 0 };
-                for (std::size_t k = 0; k < pool.size(); ++k)
+                for (std::size_t k = 0; k < cb.members.size(); ++k)
                     for (std::size_t d = 0; d < 3; ++d)
-                        p[d] += wts[k] * cands[pool[k]].fills[t][d * static_cast<std::size_t>(len) + i];
+                        p[d] += weightAt(cb, k, i) * cands[cb.members[k]].fills[t][d * static_cast<std::size_t>(len) + i];
                 const auto fr = static_cast<std::size_t>(tests[t].range.begin + wBegin) + i;
                 sum += std::sqrt(std::pow(p[0] - truth.x[fr], 2) + std::pow(p[1] - truth.y[fr], 2) + std::pow(p[2] - truth.z[fr], 2));
             }
-            avgErrors.push_back(sum / static_cast<double>(len));
+            cb.errors.push_back(sum / static_cast<double>(len));
         }
-        if (meanOf(avgErrors) < cands[pool.front()].mean) {
-            std::vector<FillOutcome> parts;
-            std::vector<double> partW;
-            std::string how;
-            for (std::size_t k = 0; k < pool.size(); ++k) {
-                auto r = fillReal(*cands[pool[k]].method);
-                if (!r)
-                    continue;
-                parts.push_back(std::move(r).value());
-                partW.push_back(wts[k]);
-                char b[64];
-                std::snprintf(b, sizeof b, "%s%s %.0f%%", how.empty() ? "" : " + ", cands[pool[k]].method->id().c_str(),
-                              100.0 * wts[k]);
-                how += b;
+    };
+    std::vector<Combo> combos;
+    if (average && !ranked.empty()) {
+        Combo avg;
+        for (const std::size_t c : ranked)
+            if (avg.members.size() < 3 && cands[c].mean <= 1.5 * cands[ranked.front()].mean)
+                avg.members.push_back(c);
+        if (avg.members.size() >= 2) {
+            double wsum = 0.0;
+            for (const std::size_t c : avg.members) {
+                const double e = std::max(cands[c].mean, 1e-9);
+                avg.weights.push_back(1.0 / (e * e));
+                wsum += avg.weights.back();
             }
-            if (parts.size() == pool.size()) {
-                const std::size_t n = parts.front().patch.x.size();
-                std::vector<double> ax(n, 0.0), ay(n, 0.0), az(n, 0.0);
-                for (std::size_t k = 0; k < parts.size(); ++k)
-                    for (std::size_t i = 0; i < n; ++i) {
-                        ax[i] += partW[k] * parts[k].patch.x[i];
-                        ay[i] += partW[k] * parts[k].patch.y[i];
-                        az[i] += partW[k] * parts[k].patch.z[i];
-                    }
-                FillOutcome o = std::move(parts.front());
-                o.patch.x = std::move(ax);
-                o.patch.y = std::move(ay);
-                o.patch.z = std::move(az);
-                for (std::size_t k = 1; k < parts.size(); ++k)
+            for (std::size_t k = 0; k < avg.members.size(); ++k) {
+                avg.weights[k] /= wsum;
+                char b[64];
+                std::snprintf(b, sizeof b, "%s%s %.0f%%", k ? " + " : "", cands[avg.members[k]].method->id().c_str(),
+                              100.0 * avg.weights[k]);
+                avg.how += b;
+            }
+            avg.how = "average of " + avg.how;
+            combos.push_back(std::move(avg));
+        }
+        const auto interp = std::find_if(ranked.begin(), ranked.end(), [&](std::size_t c) {
+            return cands[c].method->requirements({}, len).donorsNeeded == 0;
+        });
+        const auto inter = std::find_if(ranked.begin(), ranked.end(), [&](std::size_t c) {
+            return cands[c].method->requirements({}, len).donorsNeeded > 0;
+        });
+        if (interp != ranked.end() && inter != ranked.end() && len >= 4) {
+            for (const double frac : { 0.125, 0.25, 0.5 }) {
+                Combo bl;
+                bl.members = { *interp, *inter };
+                bl.tau = std::max(1.0, frac * static_cast<double>(len));
+                char b[120];
+                std::snprintf(b, sizeof b, "%s at the edges into %s (%.0f frames)", cands[*interp].method->id().c_str(),
+                              cands[*inter].method->id().c_str(), bl.tau);
+                bl.how = b;
+                combos.push_back(std::move(bl));
+            }
+        }
+    }
+    const Combo* bestCombo = nullptr;
+    double bestComboErr = ranked.empty() ? 0.0 : cands[ranked.front()].mean;
+    for (auto& cb : combos) {
+        scoreCombo(cb);
+        if (meanOf(cb.errors) < bestComboErr) {
+            bestComboErr = meanOf(cb.errors);
+            bestCombo = &cb;
+        }
+    }
+    if (bestCombo) {
+        std::vector<FillOutcome> parts;
+        for (const std::size_t c : bestCombo->members) {
+            auto r = fillReal(*cands[c].method);
+            if (!r)
+                break;
+            parts.push_back(std::move(r).value());
+        }
+        if (parts.size() == bestCombo->members.size()) {
+            const std::size_t n = parts.front().patch.x.size();
+            std::vector<double> ax(n, 0.0), ay(n, 0.0), az(n, 0.0);
+            for (std::size_t k = 0; k < parts.size(); ++k)
+                for (std::size_t i = 0; i < n; ++i) {
+                    const double w = weightAt(*bestCombo, k, i);
+                    ax[i] += w * parts[k].patch.x[i];
+                    ay[i] += w * parts[k].patch.y[i];
+                    az[i] += w * parts[k].patch.z[i];
+                }
+            // The inter-marker member names the result (its donors and context frames).
+            const std::size_t lead = bestCombo->tau > 0.0 ? 1 : 0;
+            FillOutcome o = std::move(parts[lead]);
+            o.patch.x = std::move(ax);
+            o.patch.y = std::move(ay);
+            o.patch.z = std::move(az);
+            for (std::size_t k = 0; k < parts.size(); ++k)
+                if (k != lead)
                     for (const std::size_t d : parts[k].donors)
                         if (std::find(o.donors.begin(), o.donors.end(), d) == o.donors.end())
                             o.donors.push_back(d);
-                o.note.clear();
-                return finish(std::move(o), cands[pool.front()].method->id(), avgErrors, "average of " + how);
-            }
+            o.note.clear();
+            return finish(std::move(o), cands[bestCombo->members[lead]].method->id(), bestCombo->errors, bestCombo->how);
         }
     }
     for (const std::size_t c : ranked) {

@@ -144,7 +144,7 @@ struct PcaOptions
     std::int64_t window = 0;   ///< frames each side of the gap; 0 = whole trial
     std::int64_t maxTrain = 0; ///< training frames at most (evenly strided); 0 = no limit
     bool local = false;
-    double bandwidth = 1.0;    ///< local-pca: Gaussian width, in units of the median pose distance
+    double bandwidth = 0.5;    ///< local-pca: Gaussian width, in units of the median pose distance
 };
 
 class PcaFill final : public FillMethod
@@ -187,7 +187,7 @@ public:
               "2018); off = Gloersen & Federolf's reconstruction unchanged." },
         };
         if (m_local)
-            p.push_back({ "bandwidth", "Pose bandwidth", ParamSpec::Kind::Double, "1", 0.05, 100, {},
+            p.push_back({ "bandwidth", "Pose bandwidth", ParamSpec::Kind::Double, "0.5", 0.05, 100, {},
                           "Width of the pose weighting, in units of the median pose distance of the training frames." });
         return p;
     }
@@ -209,7 +209,7 @@ public:
         o.window = req.params.integer("window", 1500);
         o.maxTrain = req.params.integer("max-train", 300);
         o.local = m_local;
-        o.bandwidth = req.params.number("bandwidth", 1.0);
+        o.bandwidth = req.params.number("bandwidth", 0.5);
         if (!(o.sigma > 0) || !(o.targetWeight > 0) || !(o.distal >= 0) || !(o.minCum > 0 && o.minCum <= 1)
             || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0))
             return makeError(ErrorCode::InvalidArgument, "weight-scale, target-weight and bandwidth must be > 0, "
