@@ -12,7 +12,8 @@
 //     frames X_c = frames of the window where all of them are seen; if that leaves fewer than
 //     max(30, min(2p, half the target's frames)) (p = 3 x markers), the donor missing most often is
 //     dropped, and again, until enough remain.
-//  2. PCA: mu = mean of X_c; eigenvectors of (X_c - mu)'(X_c - mu); d = the smallest count whose
+//  2. PCA: mu = mean of X_c; eigenvectors of the scatter matrix (from the frames' Gram matrix when
+//     there are fewer training frames than coordinates); d = the smallest count whose
 //     singular values (square roots of the eigenvalues) reach (1 - tol) of their sum, or `components`.
 //     A frame is x_t = mu + V s_t, V (p x d) orthonormal, s_t the state.
 //  3. Dynamics: random walk s_t = s_{t-1} + w_t, w_t ~ N(0, Q), Q = V' diag(q) V with q_j the mean of
@@ -184,8 +185,15 @@ public:
             row(train[static_cast<std::size_t>(i)], xc.col(i));
         const Eigen::VectorXd mu = xc.rowwise().mean();
         xc.colwise() -= mu;
-        Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(p, p);
-        gram.selfadjointView<Eigen::Lower>().rankUpdate(xc);
+        // Principal axes from the smaller Gram matrix: X X' (p x p), or with fewer training frames than
+        // coordinates X'X (n_c x n_c), whose eigenvectors u give the axes X u / sqrt(eigenvalue).
+        const bool byFrames = nc < p;
+        const Eigen::Index gn = byFrames ? nc : p;
+        Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(gn, gn);
+        if (byFrames)
+            gram.selfadjointView<Eigen::Lower>().rankUpdate(xc.transpose());
+        else
+            gram.selfadjointView<Eigen::Lower>().rankUpdate(xc);
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(gram);
         const Eigen::VectorXd& ev = es.eigenvalues(); // ascending
         Eigen::Index dim = 0;
@@ -193,20 +201,27 @@ public:
             dim = std::min<Eigen::Index>({ static_cast<Eigen::Index>(components), p, nc - 1 });
         } else {
             double total = 0.0;
-            for (Eigen::Index i = 0; i < p; ++i)
+            for (Eigen::Index i = 0; i < gn; ++i)
                 total += std::sqrt(std::max(0.0, ev(i)));
             double acc = 0.0;
-            for (dim = 0; dim < p;) {
-                acc += std::sqrt(std::max(0.0, ev(p - 1 - dim)));
+            for (dim = 0; dim < gn;) {
+                acc += std::sqrt(std::max(0.0, ev(gn - 1 - dim)));
                 ++dim;
                 if (!(total > 0) || acc >= (1.0 - tol) * total)
                     break;
             }
         }
+        // Axes with (numerically) zero variance carry nothing; keep the ones the data span.
+        while (dim > 1 && !(ev(gn - dim) > 1e-12 * ev(gn - 1)))
+            --dim;
         Eigen::MatrixXd v(p, dim);
-        for (Eigen::Index i = 0; i < dim; ++i)
-            v.col(i) = es.eigenvectors().col(p - 1 - i);
-        const double firstVariance = std::max(ev(p - 1) / static_cast<double>(std::max<Eigen::Index>(1, nc - 1)),
+        for (Eigen::Index i = 0; i < dim; ++i) {
+            if (byFrames)
+                v.col(i) = (xc * es.eigenvectors().col(gn - 1 - i)).normalized();
+            else
+                v.col(i) = es.eigenvectors().col(gn - 1 - i);
+        }
+        const double firstVariance = std::max(ev(gn - 1) / static_cast<double>(std::max<Eigen::Index>(1, nc - 1)),
                                               scale * scale);
 
         // 3. Process noise from the training frames' increments.
