@@ -89,7 +89,10 @@ public:
                  { "search", "Search distance (frames)", ParamSpec::Kind::Int, "2000", 10, 100000, {},
                    "How far from the gap test gaps and training frames may lie." },
                  { "average", "Model averaging", ParamSpec::Kind::Bool, "true", 0, 0, {},
-                   "Average the best methods weighted by their test error when that measures better." } };
+                   "Average the best methods weighted by their test error when that measures better." },
+                 { "kalman", "Test the Kalman smoother", ParamSpec::Kind::Bool, "false", 0, 0, {},
+                   "Also test kalman: it costs more than half of auto's time and was the best method on 2% "
+                   "of the walking rows measured (docs/fill-methods.md)." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t gapLength) const override
     {
@@ -116,6 +119,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     const std::int64_t testGaps = req.params.integer("test-gaps", 10);
     const std::int64_t search = req.params.integer("search", 2000);
     const bool average = req.params.flag("average", true);
+    const bool withKalman = req.params.flag("kalman", false);
     if (testGaps < 1 || testGaps > 20 || search < 10)
         return makeError(ErrorCode::InvalidArgument, "test-gaps must be 1..20 and search at least 10 frames");
     const Trial& trial = *req.trial;
@@ -194,7 +198,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     //    cross-marker test alone.
     std::vector<Candidate> cands;
     for (const auto& method : reg.methods())
-        if (!excluded(method->id()))
+        if (!excluded(method->id()) && (withKalman || method->id() != "kalman"))
             cands.push_back({ method.get(), {}, {}, 0.0 });
     std::vector<bool> out(cands.size(), false);
     auto runTest = [&](const TestGap& tg) {

@@ -144,6 +144,7 @@ struct PcaOptions
     std::int64_t window = 0;   ///< frames each side of the gap; 0 = whole trial
     std::int64_t maxTrain = 0; ///< training frames at most (evenly strided); 0 = no limit
     bool local = false;
+    double minWeight = 1e-4;   ///< donors with a smaller weight are left out
     double bandwidth = 0.5;    ///< local-pca: Gaussian width, in units of the median pose distance
 };
 
@@ -180,6 +181,8 @@ public:
               "markers (exact on low-rank data)." },
             { "window", "Training window (frames)", ParamSpec::Kind::Int, "1500", 0, 10000000, {},
               "Frames each side of the gap the training frames come from; 0 = the whole trial." },
+            { "min-weight", "Smallest donor weight", ParamSpec::Kind::Double, m_local ? "0.01" : "0.0001", 0, 0.5, {},
+              "Donors whose distance weight is below this are left out (fewer columns, faster)." },
             { "max-train", "Training frames at most", ParamSpec::Kind::Int, "300", 0, 10000000, {},
               "More usable frames are thinned evenly to this many; 0 = no limit." },
             { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
@@ -210,6 +213,7 @@ public:
         o.maxTrain = req.params.integer("max-train", 300);
         o.local = m_local;
         o.bandwidth = req.params.number("bandwidth", 0.5);
+        o.minWeight = req.params.number("min-weight", m_local ? 1e-2 : 1e-4);
         if (!(o.sigma > 0) || !(o.targetWeight > 0) || !(o.distal >= 0) || !(o.minCum > 0 && o.minCum <= 1)
             || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0))
             return makeError(ErrorCode::InvalidArgument, "weight-scale, target-weight and bandwidth must be > 0, "
@@ -238,10 +242,10 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     for (std::int64_t f = wBegin; f < wEnd; ++f)
         if (target.isValid(f) && !req.gap.contains(f))
             targetFrames.push_back(f);
-    // Up to 500 of them, evenly strided, for the donor distances.
+    // Up to 200 of them, evenly strided, for the donor distances (a mean distance needs no more).
     std::vector<std::int64_t> distFrames;
     {
-        const std::size_t step = std::max<std::size_t>(1, targetFrames.size() / 500);
+        const std::size_t step = std::max<std::size_t>(1, targetFrames.size() / 200);
         for (std::size_t i = 0; i < targetFrames.size(); i += step)
             distFrames.push_back(targetFrames[i]);
     }
@@ -275,23 +279,24 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         meanDist /= static_cast<double>(donors.size());
     std::erase_if(donors, [&](const Donor& d) {
         return (d.gapped && d.dist > o.distal * meanDist)
-            || std::exp(-d.dist * d.dist / (2.0 * o.sigma * o.sigma)) < 1e-4;
+            || std::exp(-d.dist * d.dist / (2.0 * o.sigma * o.sigma)) < o.minWeight;
     });
 
-    // 2. Training frames; drop the donor missing most often until there are enough.
+    // 2. Training frames; drop the donor missing most often until there are enough. With many
+    //    more usable frames than max-train, an even stride of them is checked (3x max-train).
     std::vector<std::int64_t> train;
+    auto allSeen = [&](std::int64_t f) {
+        for (const auto& d : donors)
+            if (!trial.markers[d.m].traj.isValid(f))
+                return false;
+        return true;
+    };
+    const std::size_t scanStep = o.maxTrain > 0 ? std::max<std::size_t>(1, targetFrames.size() / (3 * static_cast<std::size_t>(o.maxTrain))) : 1;
     auto collectTraining = [&] {
         train.clear();
-        for (const std::int64_t f : targetFrames) {
-            bool all = true;
-            for (const auto& d : donors)
-                if (!trial.markers[d.m].traj.isValid(f)) {
-                    all = false;
-                    break;
-                }
-            if (all)
-                train.push_back(f);
-        }
+        for (std::size_t i = 0; i < targetFrames.size(); i += scanStep)
+            if (allSeen(targetFrames[i]))
+                train.push_back(targetFrames[i]);
     };
     collectTraining();
     auto minTrain = [&] { return std::max<std::size_t>(20, donors.size() + 2); };
@@ -329,14 +334,20 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
             return makeError(ErrorCode::NotEnoughDonors, "only " + std::to_string(seen) + " donor markers are seen at "
                                                              + framesText(trial, f, f + 1) + "; needs 3");
     }
-    // Edge frames for the continuity correction: the nearest training frames either side (before thinning).
+    // Edge frames for the continuity correction: the nearest usable frames either side (before thinning).
     std::int64_t edgeBefore = -1, edgeAfter = -1;
     if (o.edgeCorrection) {
-        const auto it = std::lower_bound(train.begin(), train.end(), req.gap.begin);
-        if (it != train.begin())
-            edgeBefore = *(it - 1);
-        if (it != train.end())
-            edgeAfter = *it;
+        const auto it = std::lower_bound(targetFrames.begin(), targetFrames.end(), req.gap.begin);
+        for (auto b = it; b != targetFrames.begin();)
+            if (allSeen(*--b)) {
+                edgeBefore = *b;
+                break;
+            }
+        for (auto a = it; a != targetFrames.end(); ++a)
+            if (allSeen(*a)) {
+                edgeAfter = *a;
+                break;
+            }
     }
     if (o.maxTrain > 0 && train.size() > static_cast<std::size_t>(o.maxTrain)) {
         std::vector<std::int64_t> thin;
