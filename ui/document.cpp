@@ -85,6 +85,16 @@ void Document::setRefusal(std::size_t marker, FrameRange range, const QString& r
     emit notesChanged();
 }
 
+void Document::setDonorUse(std::size_t marker, DonorUse use)
+{
+    if (marker >= m_trial->markers.size() || m_trial->markers[marker].donorUse == use)
+        return;
+    if (m_trial.use_count() > 1)
+        m_trial = std::make_shared<Trial>(*m_trial);
+    m_trial->markers[marker].donorUse = use;
+    emit donorUseChanged(static_cast<int>(marker));
+}
+
 const FillRecord* Document::fillRecordFor(std::size_t marker, FrameRange range) const
 {
     if (marker >= m_trial->markers.size())

@@ -53,9 +53,16 @@ public:
     /// The fill record covering this frame range of the marker, or nullptr.
     const FillRecord* fillRecordFor(std::size_t marker, FrameRange range) const;
 
+    /// The user's donor override of one point (Marker::donorUse). A setting of this session,
+    /// like the refusal notes: it changes no sample and is not saved in files, so it is not an
+    /// undo step and does not mark the document modified. Emits donorUseChanged() (the fill
+    /// preview recomputes) when the value changes. A worker's snapshot is not changed.
+    void setDonorUse(std::size_t marker, DonorUse use);
+
 signals:
     void trajectoryChanged(int marker, qint64 begin, qint64 end);
     void markersReset();
+    void donorUseChanged(int marker);
     void notesChanged();
     void modifiedChanged(bool modified);
     void pathChanged(const QString& path);

@@ -19,6 +19,7 @@
 #include <trajfill/model/compare.h>
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
@@ -38,6 +39,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -95,6 +97,46 @@ CompareOptions verifyOptions(const Trial& t, const QString& formatId, const Writ
         o.compareResiduals = false;
     }
     return o;
+}
+
+/// The marker list's context menu: use the clicked (or the selected) points as donors, never,
+/// or by their role (Document::setDonorUse; the preview recomputes). Actions are named
+/// actionDonorAlways, actionDonorNever and actionDonorByRole.
+void addDonorContextMenu(QTableView* view, QSortFilterProxyModel* proxy, Document* document)
+{
+    view->setContextMenuPolicy(Qt::CustomContextMenu);
+    QObject::connect(view, &QWidget::customContextMenuRequested, view, [view, proxy, document](const QPoint& pos) {
+        const QModelIndex at = view->indexAt(pos);
+        if (!at.isValid() || !document->hasTrial())
+            return;
+        std::vector<std::size_t> markers;
+        if (view->selectionModel()->isRowSelected(at.row(), at.parent())) {
+            for (const QModelIndex& pi : view->selectionModel()->selectedRows())
+                markers.push_back(static_cast<std::size_t>(proxy->mapToSource(pi).row()));
+        } else {
+            markers.push_back(static_cast<std::size_t>(proxy->mapToSource(at).row()));
+        }
+        const Trial& t = document->trial();
+        const DonorUse current = t.markers[markers.front()].donorUse;
+        const bool same = std::all_of(markers.begin(), markers.end(), [&](std::size_t m) { return t.markers[m].donorUse == current; });
+        QMenu menu(view);
+        auto* group = new QActionGroup(&menu);
+        auto add = [&](const QString& text, const char* name, DonorUse use) {
+            QAction* a = menu.addAction(text);
+            a->setObjectName(QLatin1String(name));
+            a->setCheckable(true);
+            a->setChecked(same && use == current);
+            group->addAction(a);
+            QObject::connect(a, &QAction::triggered, document, [document, markers, use] {
+                for (std::size_t m : markers)
+                    document->setDonorUse(m, use);
+            });
+        };
+        add(QObject::tr("Use as donor"), "actionDonorAlways", DonorUse::Always);
+        add(QObject::tr("Never use as donor"), "actionDonorNever", DonorUse::Never);
+        add(QObject::tr("Donor by role"), "actionDonorByRole", DonorUse::ByRole);
+        menu.exec(view->viewport()->mapToGlobal(pos));
+    });
 }
 
 } // namespace
@@ -243,6 +285,7 @@ void MainWindow::buildDocks()
         m_markerView->setAlternatingRowColors(true);
         m_markerView->setEditTriggers(QAbstractItemView::NoEditTriggers);
         l->addWidget(m_markerView);
+        addDonorContextMenu(m_markerView, m_markerProxy, m_document);
         connect(m_filter, &QLineEdit::textChanged, m_markerProxy,
                 qOverload<const QString&>(&QSortFilterProxyModel::setFilterFixedString));
         connect(m_markerView->selectionModel(), &QItemSelectionModel::currentRowChanged, this,

@@ -243,7 +243,8 @@ private slots:
     {
         MainWindow w;
         w.setInteractive(false);
-        w.resize(1500, 950);
+        // Six marker columns (Role added) need about 600 px beside the fill panel and the plot.
+        w.resize(1600, 950);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QString msg;

@@ -3,7 +3,7 @@
 
 #include "document.h"
 
-#include <trajfill/fill/donors.h>
+#include <trajfill/model/point_role.h>
 
 #include <QBrush>
 #include <QColor>
@@ -15,6 +15,7 @@ MarkerListModel::MarkerListModel(Document* document, QObject* parent) : QAbstrac
 {
     connect(document, &Document::markersReset, this, &MarkerListModel::reset);
     connect(document, &Document::trajectoryChanged, this, [this](int marker, qint64, qint64) { refreshRow(marker); });
+    connect(document, &Document::donorUseChanged, this, &MarkerListModel::refreshRow);
     reset();
 }
 
@@ -23,7 +24,8 @@ MarkerListModel::Row MarkerListModel::computeRow(std::size_t marker) const
     const Trial& t = m_document->trial();
     Row r;
     r.summary = summarizeGaps(t.markers[marker].traj, marker);
-    r.modelOutput = isModelOutput(t, marker);
+    r.role = t.markers[marker].role;
+    r.donorUse = t.markers[marker].donorUse;
     const std::string& label = t.markers[marker].label;
     for (const auto& rec : t.fills)
         if (rec.marker == label)
@@ -50,6 +52,51 @@ void MarkerListModel::refreshRow(int marker)
         return;
     m_rows[static_cast<std::size_t>(marker)] = computeRow(static_cast<std::size_t>(marker));
     emit dataChanged(index(marker, 0), index(marker, ColumnCount - 1));
+}
+
+QString MarkerListModel::roleText(PointRole role, DonorUse use)
+{
+    QString text = role == PointRole::Marker ? QString() : QString::fromLatin1(toString(role));
+    if (use == DonorUse::Always && role != PointRole::Marker)
+        text += tr(", donor");
+    else if (use == DonorUse::Never)
+        text = text.isEmpty() ? tr("not a donor") : text + tr(", not a donor");
+    return text;
+}
+
+QString MarkerListModel::roleToolTip(PointRole role, DonorUse use)
+{
+    QString what;
+    switch (role) {
+    case PointRole::Marker:
+        what = tr("physical marker");
+        break;
+    case PointRole::ModelOutput:
+        what = tr("model output (an angle, force, moment, power or scalar stored as a point)");
+        break;
+    case PointRole::Virtual:
+        what = tr("virtual point (computed from other markers)");
+        break;
+    case PointRole::Unlabeled:
+        what = tr("unlabeled trajectory");
+        break;
+    case PointRole::Constant:
+        what = tr("constant point (never moves)");
+        break;
+    case PointRole::Duplicate:
+        what = tr("duplicate (a bit-identical copy of an earlier point)");
+        break;
+    }
+    QString donor;
+    if (use == DonorUse::Always)
+        donor = tr("used as a donor (included by you)");
+    else if (use == DonorUse::Never)
+        donor = tr("never used as a donor (excluded by you)");
+    else if (role == PointRole::Marker)
+        donor = tr("used as a donor");
+    else
+        donor = tr("never used as a donor unless included");
+    return what + QStringLiteral(": ") + donor;
 }
 
 int MarkerListModel::rowCount(const QModelIndex& parent) const
@@ -83,6 +130,8 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
             return hasGaps ? QVariant(static_cast<qlonglong>(s.longestGap)) : QVariant(QString());
         case Filled:
             return r.filledSamples ? QVariant(static_cast<qulonglong>(r.filledSamples)) : QVariant(QString());
+        case Role:
+            return roleText(r.role, r.donorUse);
         }
         break;
     case SortRole:
@@ -97,12 +146,14 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
             return static_cast<qlonglong>(s.longestGap);
         case Filled:
             return static_cast<qulonglong>(r.filledSamples);
+        case Role:
+            return roleText(r.role, r.donorUse);
         }
         break;
     case MarkerIndexRole:
         return index.row();
     case Qt::ForegroundRole:
-        if (r.modelOutput)
+        if (r.role != PointRole::Marker)
             return QBrush(QColor(110, 110, 140));
         if (s.neverSeen)
             return QBrush(QColor(128, 128, 128));
@@ -110,28 +161,33 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
             return QBrush(QColor(176, 0, 0));
         break;
     case Qt::FontRole:
-        if (hasGaps || r.modelOutput) {
+        if (hasGaps || r.role != PointRole::Marker) {
             QFont f;
-            f.setBold(hasGaps && !r.modelOutput);
-            f.setItalic(r.modelOutput);
+            f.setBold(hasGaps && r.role == PointRole::Marker);
+            f.setItalic(r.role != PointRole::Marker);
             return f;
         }
         break;
     case Qt::TextAlignmentRole:
-        if (index.column() != Label)
+        if (index.column() != Label && index.column() != Role)
             return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
         break;
-    case Qt::ToolTipRole:
-        if (r.modelOutput)
-            return tr("A model output (computed point), not a measured marker; never used as a donor");
+    case Qt::ToolTipRole: {
+        QString gaps;
         if (s.neverSeen)
-            return tr("Missing in every frame");
-        if (hasGaps)
-            return tr("%1 missing samples in %2 gaps, longest %3 frames")
-                .arg(s.missing)
-                .arg(s.gapCount)
-                .arg(s.longestGap);
-        return tr("Complete");
+            gaps = tr("Missing in every frame");
+        else if (hasGaps)
+            gaps = tr("%1 missing samples in %2 gaps, longest %3 frames").arg(s.missing).arg(s.gapCount).arg(s.longestGap);
+        else
+            gaps = tr("Complete");
+        // The role first where it matters: a point that is not a plain donor marker.
+        if (r.role != PointRole::Marker || r.donorUse != DonorUse::ByRole || index.column() == Role) {
+            QString what = roleToolTip(r.role, r.donorUse);
+            what[0] = what[0].toUpper();
+            return what + QLatin1Char('\n') + gaps;
+        }
+        return gaps;
+    }
     default:
         break;
     }
@@ -153,6 +209,8 @@ QVariant MarkerListModel::headerData(int section, Qt::Orientation orientation, i
         return tr("Longest");
     case Filled:
         return tr("Filled");
+    case Role:
+        return tr("Role");
     }
     return {};
 }

@@ -2,8 +2,10 @@
 #pragma once
 
 #include <trajfill/gaps/gaps.h>
+#include <trajfill/model/point_role.h>
 
 #include <QAbstractTableModel>
+#include <QString>
 
 #include <vector>
 
@@ -11,13 +13,15 @@ namespace trajfill::ui {
 
 class Document;
 
-/// One row per marker: label, gap count, missing %, longest gap, filled. Numbers are
+/// One row per marker: label, gap count, missing %, longest gap, filled, role. Numbers are
 /// recomputed for one row when its trajectory changes. SortRole gives numbers for sorting.
+/// The Role column is empty for physical markers (the common case stays quiet) and names the
+/// role of other points (toString(PointRole)) and the user's donor override, if any.
 class MarkerListModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { Label, Gaps, Missing, Longest, Filled, ColumnCount };
+    enum Column { Label, Gaps, Missing, Longest, Filled, Role, ColumnCount };
     static constexpr int SortRole = Qt::UserRole + 1;
     static constexpr int MarkerIndexRole = Qt::UserRole + 2;
 
@@ -30,13 +34,19 @@ public:
 
     const GapSummary& summary(int row) const { return m_rows[static_cast<std::size_t>(row)].summary; }
     bool filled(int row) const { return m_rows[static_cast<std::size_t>(row)].filledSamples > 0; }
+    PointRole role(int row) const { return m_rows[static_cast<std::size_t>(row)].role; }
+    /// The Role column's text: "" for a plain marker, else e.g. "virtual", "virtual, donor".
+    static QString roleText(PointRole role, DonorUse use);
+    /// One sentence on what the point is and whether fills use it as a donor.
+    static QString roleToolTip(PointRole role, DonorUse use);
 
 private:
     struct Row
     {
         GapSummary summary;
         std::size_t filledSamples = 0;
-        bool modelOutput = false; ///< a computed point (angle, bone, centre of mass), not a marker
+        PointRole role = PointRole::Marker;
+        DonorUse donorUse = DonorUse::ByRole;
     };
     void reset();
     void refreshRow(int marker);
