@@ -140,7 +140,9 @@ private slots:
                     apply = b;
             QVERIFY(apply);
             apply->click();
-            QCOMPARE(w.document()->undoStack()->count(), 1);
+            // auto applies its answer when its worker delivers it (the editor previews a fast
+            // method meanwhile); the others at once.
+            QTRY_COMPARE_WITH_TIMEOUT(w.document()->undoStack()->count(), 1, 30000);
             const Trajectory& tr = w.document()->trial().markers[0].traj;
             QVERIFY(test::sameBits(std::vector<double>(tr.x.begin() + 240, tr.x.begin() + 260), expected->patch.x));
             QVERIFY(test::sameBits(std::vector<double>(tr.z.begin() + 240, tr.z.begin() + 260), expected->patch.z));

@@ -38,6 +38,11 @@ FillController::FillController(Document* document, QObject* parent) : QObject(pa
 {
     connect(document, &Document::trajectoryChanged, this, &FillController::onTrajectoryChanged);
     connect(document, &Document::markersReset, this, &FillController::clearGap);
+    // A donor included or excluded by the user changes what an inter-marker fill may use.
+    connect(document, &Document::donorUseChanged, this, [this](int) {
+        if (m_gap)
+            recompute();
+    });
     connect(&m_watcher, &QFutureWatcher<std::shared_ptr<Work>>::finished, this, &FillController::onWorkerFinished);
 }
 
@@ -79,16 +84,61 @@ void FillController::clearGap()
 {
     ++m_generation;
     m_computing = false;
+    m_provisional = false;
+    m_applyPending = false;
     m_gap.reset();
     m_preview.reset();
     m_refusal.clear();
     emit previewChanged();
 }
 
-void FillController::recompute()
+const std::vector<std::string>& FillController::provisionalMethods()
+{
+    static const std::vector<std::string> ids { "rigid-body", "cubic-spline", "linear" };
+    return ids;
+}
+
+void FillController::computeProvisional(const Trial& trial, const FillRequest& request)
+{
+    // Fast methods with their default parameters (auto's parameters are not theirs); the
+    // first that fills stands in until auto's answer arrives.
+    QElapsedTimer timer;
+    timer.start();
+    for (const std::string& id : provisionalMethods()) {
+        const FillMethod* fm = builtinFillMethods().find(id);
+        if (!fm)
+            continue;
+        FillRequest req;
+        req.trial = &trial;
+        req.marker = request.marker;
+        req.gap = request.gap;
+        Result<FillOutcome> r = fm->fill(req);
+        if (!r.ok())
+            continue;
+        FillOutcome outcome = std::move(r).value();
+        if (outcome.chosenMethod.empty())
+            outcome.chosenMethod = id;
+        std::string note = "provisional (" + id + ") while auto measures the methods on test gaps...";
+        if (!outcome.note.empty())
+            note += " " + outcome.note;
+        if (m_applyPending)
+            note += " Apply requested: auto's fill is applied as soon as it arrives.";
+        outcome.note = std::move(note);
+        outcome.estimate.reset();
+        m_preview = std::move(outcome);
+        m_provisional = true;
+        break;
+    }
+    m_lastMs = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+}
+
+void FillController::recompute(bool keepPendingApply)
 {
     ++m_generation;
     m_computing = false;
+    m_provisional = false;
+    if (!keepPendingApply)
+        m_applyPending = false;
     m_preview.reset();
     m_refusal.clear();
     if (m_gap && m_document->hasTrial() && m_marker < m_document->trial().markers.size()) {
@@ -109,8 +159,10 @@ void FillController::recompute()
                 req.gap = *m_gap;
                 req.params = m_params;
                 const std::size_t samples = trial.frameCount() * trial.markers.size();
-                if (samples > m_asyncThreshold) {
-                    // Large trial: compute on a worker from a snapshot; the GUI stays responsive.
+                const bool slow = m_methodId == QLatin1String("auto");
+                if (slow || samples > m_asyncThreshold) {
+                    // Large trial or auto: compute on a worker from a snapshot; the GUI stays
+                    // responsive. Auto shows a fast method's fill meanwhile.
                     auto work = std::make_shared<Work>();
                     work->generation = m_generation;
                     work->trial = m_document->snapshot();
@@ -123,6 +175,8 @@ void FillController::recompute()
                         work->milliseconds = static_cast<double>(timer.nsecsElapsed()) / 1e6;
                         return work;
                     }));
+                    if (slow)
+                        computeProvisional(trial, req);
                 } else {
                     req.trial = &trial;
                     QElapsedTimer timer;
@@ -152,19 +206,41 @@ void FillController::onWorkerFinished()
     if (work->generation != m_generation || !work->result)
         return;
     if (!sameTrial) {
-        recompute();
+        recompute(true);
         return;
     }
     m_computing = false;
+    m_provisional = false;
     m_lastMs = work->milliseconds;
+    m_preview.reset();
     if (work->result->ok())
         m_preview = std::move(*work->result).value();
     else
         m_refusal = QString::fromStdString(work->result->error().message);
+    const bool apply = m_applyPending && m_preview;
+    m_applyPending = false;
     emit previewChanged();
+    if (apply)
+        applyNow();
 }
 
 bool FillController::applyPreview()
+{
+    if (!m_preview || !m_gap)
+        return false;
+    if (m_provisional && m_computing) {
+        // Never apply the stand-in: apply auto's answer when it arrives (onWorkerFinished).
+        if (m_applyPending)
+            return true;
+        m_applyPending = true;
+        m_preview->note += " Apply requested: auto's fill is applied as soon as it arrives.";
+        emit previewChanged();
+        return true;
+    }
+    return applyNow();
+}
+
+bool FillController::applyNow()
 {
     if (!m_preview || !m_gap)
         return false;
@@ -176,6 +252,11 @@ bool FillController::applyPreview()
     rec.method = m_preview->chosenMethod.empty() ? m_methodId.toStdString() : m_preview->chosenMethod;
     rec.params = m_params.all();
     rec.note = m_preview->note;
+    if (m_preview->estimate) {
+        rec.estimatedErrorMm = m_preview->estimate->meanMm;
+        rec.estimatedErrorSdMm = m_preview->estimate->sdMm;
+        rec.estimateTests = m_preview->estimate->tests;
+    }
     patch.records = { rec };
     patch.recordsApplied = false;
     const QString text = tr("Fill %1 %2 (%3)")
@@ -184,8 +265,11 @@ bool FillController::applyPreview()
     m_applying = true;
     m_document->undoStack()->push(new ApplyFillCommand(m_document, std::move(patch), text));
     m_applying = false;
-    m_document->setRefusal(m_marker, *m_gap, {});
+    const std::size_t marker = m_marker;
+    const FrameRange gap = *m_gap;
+    m_document->setRefusal(m_marker, gap, {});
     clearGap();
+    emit previewApplied(marker, gap);
     return true;
 }
 

@@ -20,6 +20,11 @@ class Document;
 /// Preview, then apply. Holds the chosen method and parameters and the selected gap, computes
 /// the preview with the same FillMethod::fill() that apply uses, and on apply pushes exactly
 /// that patch. The preview is dropped whenever the target or a donor changes.
+///
+/// `auto` (slow: it measures every method on test gaps) always computes on a worker; until
+/// its answer arrives a fast method (rigid-body, else cubic-spline, else linear) is shown as a
+/// provisional preview (isProvisional()). Applying while auto computes applies auto's answer
+/// when it arrives, never the provisional fill.
 class FillController : public QObject
 {
     Q_OBJECT
@@ -45,14 +50,23 @@ public:
     const FillOutcome* preview() const { return m_preview ? &*m_preview : nullptr; }
     /// Why the method refused the selected gap (empty when it did not).
     QString refusal() const { return m_refusal; }
-    /// True while a preview is being computed on a worker thread (large trials).
+    /// True while a preview is being computed on a worker thread (large trials, auto).
     bool isComputing() const { return m_computing; }
+    /// True while preview() is a fast method's stand-in shown until auto's answer arrives.
+    bool isProvisional() const { return m_provisional; }
+    /// True after applyPreview() was asked while auto computed: its answer is applied on arrival.
+    bool isApplyPending() const { return m_applyPending; }
+    /// The methods tried in order for the provisional preview of auto.
+    static const std::vector<std::string>& provisionalMethods();
     /// Trials with more samples than this compute previews off the GUI thread (0 = always).
     void setAsyncThreshold(std::size_t samples) { m_asyncThreshold = samples; }
     /// Wall time of the last preview computation in milliseconds.
     double lastPreviewMs() const { return m_lastMs; }
 
     /// Push the previewed patch as one undo step. False when there is nothing to apply.
+    /// While auto computes (isProvisional()), remembers the request and returns true: auto's
+    /// answer is applied as soon as it arrives, unless the gap, method or parameters change
+    /// first (then the request is dropped).
     bool applyPreview();
 
     /// Fill every gap of these markers (all when empty) no longer than maxGapFrames (0 = no
@@ -64,9 +78,15 @@ public:
 
 signals:
     void previewChanged();
+    /// A fill was pushed by applyPreview() (at once, or when auto's answer arrived).
+    void previewApplied(std::size_t marker, trajfill::FrameRange gap);
 
 private:
-    void recompute();
+    /// keepPendingApply: a recomputation of the same request (the trial changed under the
+    /// worker) keeps a pending apply.
+    void recompute(bool keepPendingApply = false);
+    void computeProvisional(const Trial& trial, const FillRequest& request);
+    bool applyNow();
     void onWorkerFinished();
     void onTrajectoryChanged(int marker, qint64 begin, qint64 end);
 
@@ -80,6 +100,8 @@ private:
     double m_lastMs = 0.0;
     bool m_applying = false;
     bool m_computing = false;
+    bool m_provisional = false;
+    bool m_applyPending = false;
     std::size_t m_asyncThreshold = 250000;
     quint64 m_generation = 0;
     struct Work

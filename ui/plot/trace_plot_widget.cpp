@@ -23,6 +23,7 @@ namespace {
 const QColor kMeasured(0, 150, 0);
 const QColor kFilled(30, 80, 200);
 const QColor kPreview(220, 0, 0);
+const QColor kErrorBand(220, 0, 0, 50);
 const QColor kGapBand(255, 120, 120, 55);
 const QColor kFilledBand(80, 130, 255, 40);
 const QColor kSelectedBand(255, 200, 0, 90);
@@ -132,6 +133,15 @@ void TracePlotWidget::buildLayout()
         m_rects[static_cast<std::size_t>(c)] = rect;
 
         auto i = static_cast<std::size_t>(c);
+        // The error band first, so every curve is drawn over it.
+        m_bandLower[i] = m_plot->addGraph(bottom, left);
+        m_bandLower[i]->setPen(QPen(QColor(220, 0, 0, 90), 0.8));
+        m_bandLower[i]->setName(tr("estimated error"));
+        m_bandUpper[i] = m_plot->addGraph(bottom, left);
+        m_bandUpper[i]->setPen(QPen(QColor(220, 0, 0, 90), 0.8));
+        m_bandUpper[i]->setBrush(kErrorBand);
+        m_bandUpper[i]->setChannelFillGraph(m_bandLower[i]);
+        m_bandUpper[i]->setName(tr("\u00b1 estimated error"));
         m_real[i] = m_plot->addGraph(bottom, left);
         m_real[i]->setPen(QPen(kMeasured, 1.6));
         m_real[i]->setName(tr("measured"));
@@ -371,10 +381,20 @@ double TracePlotWidget::stripValueAt(std::int64_t index) const
     return m_stripValues[static_cast<std::size_t>(index) * m_stripValues.size() / n];
 }
 
+double TracePlotWidget::mmToUnits(double mm, const std::string& units)
+{
+    if (units == "m")
+        return mm / 1000.0;
+    if (units == "cm")
+        return mm / 10.0;
+    return mm;
+}
+
 void TracePlotWidget::setPreview(const FillOutcome* outcome)
 {
     m_hasPreview = outcome != nullptr;
     m_contextFrames.clear();
+    m_bandMm = outcome && outcome->estimate && std::isfinite(outcome->estimate->meanMm) ? std::max(0.0, outcome->estimate->meanMm) : 0.0;
     if (outcome) {
         m_previewMarker = outcome->patch.marker;
         m_previewRange = outcome->patch.range;
@@ -418,10 +438,28 @@ void TracePlotWidget::rebuildPreview()
         return d;
     };
     const bool show = m_hasPreview && markerOk && m_previewMarker == static_cast<std::size_t>(m_marker);
+    // The band: +- the estimated mean error around the filled frames (not the frames it joins).
+    const double half = errorBandHalfWidth();
+    if (half > 0.0)
+        m_bandUpper[0]->addToLegend(m_plot->legend);
+    else
+        m_bandUpper[0]->removeFromLegend(m_plot->legend);
     for (int c = 0; c < 3; ++c) {
         const auto i = static_cast<std::size_t>(c);
         const std::vector<double>& v = c == 0 ? m_px : (c == 1 ? m_py : m_pz);
         m_preview[i]->data()->set(show ? curve(m_previewRange, v, c) : QVector<QCPGraphData>(), true);
+        QVector<QCPGraphData> upper, lower;
+        if (half > 0.0) {
+            upper.reserve(static_cast<qsizetype>(v.size()));
+            lower.reserve(static_cast<qsizetype>(v.size()));
+            for (std::size_t k = 0; k < v.size(); ++k) {
+                const double key = keyOf(m_previewRange.begin + static_cast<std::int64_t>(k));
+                upper.append(QCPGraphData(key, v[k] + half));
+                lower.append(QCPGraphData(key, v[k] - half));
+            }
+        }
+        m_bandUpper[i]->data()->set(upper, true);
+        m_bandLower[i]->data()->set(lower, true);
         QVector<QCPGraphData> ctx;
         if (show) {
             const Trajectory& tr = t.markers[static_cast<std::size_t>(m_marker)].traj;
@@ -551,6 +589,19 @@ int TracePlotWidget::previewPointCount() const
     return m_preview[0]->dataCount();
 }
 
+int TracePlotWidget::errorBandPointCount() const
+{
+    return m_bandUpper[0]->dataCount();
+}
+
+double TracePlotWidget::errorBandHalfWidth() const
+{
+    const Trial& t = m_document->trial();
+    const bool show = m_hasPreview && m_bandMm > 0.0 && m_document->hasTrial() && m_marker >= 0
+        && static_cast<std::size_t>(m_marker) < t.markers.size() && m_previewMarker == static_cast<std::size_t>(m_marker);
+    return show ? mmToUnits(m_bandMm, t.units) : 0.0;
+}
+
 int TracePlotWidget::contextPointCount() const
 {
     return m_context[0]->dataCount();
@@ -676,19 +727,19 @@ void TracePlotWidget::rescaleY()
                 mx = std::max(mx, v[static_cast<std::size_t>(f)]);
             }
         }
-        auto include = [&](FrameRange r, const std::vector<double>& p) {
+        auto include = [&](FrameRange r, const std::vector<double>& p, double margin) {
             for (std::size_t k = 0; k < p.size(); ++k) {
                 const std::int64_t f = r.begin + static_cast<std::int64_t>(k);
                 if (f >= a && f < b) {
-                    mn = std::min(mn, p[k]);
-                    mx = std::max(mx, p[k]);
+                    mn = std::min(mn, p[k] - margin);
+                    mx = std::max(mx, p[k] + margin);
                 }
             }
         };
         if (m_hasPreview && m_previewMarker == static_cast<std::size_t>(m_marker))
-            include(m_previewRange, c == 0 ? m_px : (c == 1 ? m_py : m_pz));
+            include(m_previewRange, c == 0 ? m_px : (c == 1 ? m_py : m_pz), errorBandHalfWidth());
         for (const Overlay& o : m_overlays)
-            include(o.range, c == 0 ? o.x : (c == 1 ? o.y : o.z));
+            include(o.range, c == 0 ? o.x : (c == 1 ? o.y : o.z), 0.0);
         if (!std::isfinite(mn))
             continue;
         const double pad = std::max(1.0, (mx - mn) * 0.08);

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -34,7 +35,8 @@ class Document;
 /// The x, y and z traces of one marker in three stacked axis rects sharing one time axis
 /// (frames below, seconds above), with a strip on top showing where any marker is missing.
 /// Gaps are shaded bands, filled stretches dashed, the preview red over the measured green,
-/// context frames circled. The widget never edits the document; clicks go out as signals.
+/// context frames circled, and a translucent red band of +- the estimated error around a
+/// preview that carries one (auto). The widget never edits the document; clicks go out as signals.
 class TracePlotWidget : public QWidget
 {
     Q_OBJECT
@@ -54,7 +56,8 @@ public:
     void setMarker(int marker);
     int marker() const { return m_marker; }
 
-    /// Draw this outcome as the preview (nullptr clears it).
+    /// Draw this outcome as the preview (nullptr clears it), with a band of +- its estimated
+    /// error (FillOutcome::estimate, mean) when it has one.
     void setPreview(const FillOutcome* outcome);
     void setOverlays(const std::vector<Overlay>& overlays);
     void setSelectedGap(FrameRange gap);
@@ -92,6 +95,12 @@ public:
     int gapBandCount() const;
     int eventLineCount() const;
     int previewPointCount() const;
+    /// Samples of the error band drawn on the x plot (0 when no band is shown).
+    int errorBandPointCount() const;
+    /// Half-width of the error band in the trial's units (0 when no band is shown).
+    double errorBandHalfWidth() const;
+    /// The estimated error in mm converted to the trial's units ("m", "cm", else mm).
+    static double mmToUnits(double mm, const std::string& units);
     int overlayGraphCount() const { return static_cast<int>(m_overlayGraphs.size()); }
     int contextPointCount() const;
     /// Fraction of markers missing in the strip's cell holding this frame (0..1).
@@ -127,6 +136,8 @@ private:
     std::array<QCPGraph*, 3> m_real {};
     std::array<QCPGraph*, 3> m_filled {};
     std::array<QCPGraph*, 3> m_preview {};
+    std::array<QCPGraph*, 3> m_bandUpper {}; ///< filled down to m_bandLower (setChannelFillGraph)
+    std::array<QCPGraph*, 3> m_bandLower {};
     std::array<QCPGraph*, 3> m_context {};
     std::array<QCPGraph*, 3> m_isolated {};
     std::array<QCPItemStraightLine*, 3> m_cursorLines {};
@@ -151,6 +162,7 @@ private:
     std::size_t m_previewMarker = 0;
     FrameRange m_previewRange;
     std::vector<double> m_px, m_py, m_pz;
+    double m_bandMm = 0.0; ///< the preview's estimated error (mean, mm); 0 = no band
     std::vector<std::int64_t> m_contextFrames;
     std::vector<Overlay> m_overlays;
 };
