@@ -107,15 +107,28 @@ int measure(const QStringList& files, const QString& method)
             QApplication::processEvents();
             t.restart();
             w.selectGap(target->marker, target->range);
-            QApplication::processEvents();
-            while (w.fillController()->isComputing()) // large trials compute off the GUI thread
+            QApplication::processEvents(); // the queued replot draws the first preview
+            const auto* fc = w.fillController();
+            // The first preview drawn: auto's provisional stand-in, or the final one.
+            const double firstMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
+            const bool provisional = fc->isProvisional();
+            const double firstFillMs = fc->lastPreviewMs();
+            const QString firstMethod = fc->preview() ? QString::fromStdString(fc->preview()->chosenMethod) : QStringLiteral("none");
+            while (w.fillController()->isComputing()) // large trials and auto compute off the GUI thread
                 QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
             QApplication::processEvents();
             const double totalMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
-            const auto* fc = w.fillController();
-            std::printf("  select %s%lld-frame gap -> preview drawn %.2f ms (fill %.3f ms, method %s%s)\n",
+            if (provisional)
+                std::printf("  select %s%lld-frame gap -> first preview drawn %.2f ms (provisional %s, fill %.3f ms on the GUI thread)\n",
+                            punched ? "punched " : "", static_cast<long long>(target->range.size()), firstMs,
+                            qPrintable(firstMethod), firstFillMs);
+            std::printf("  select %s%lld-frame gap -> preview drawn %.2f ms (fill %.3f ms, method %s%s%s)\n",
                         punched ? "punched " : "", static_cast<long long>(target->range.size()), totalMs, fc->lastPreviewMs(),
-                        qPrintable(fc->methodId()), fc->preview() ? "" : qPrintable(QStringLiteral(", refused: ") + fc->refusal()));
+                        qPrintable(fc->methodId()),
+                        fc->preview() && !fc->preview()->chosenMethod.empty() && fc->methodId() == QLatin1String("auto")
+                            ? qPrintable(QStringLiteral(" -> ") + QString::fromStdString(fc->preview()->chosenMethod))
+                            : "",
+                        fc->preview() ? "" : qPrintable(QStringLiteral(", refused: ") + fc->refusal()));
         }
         w.document()->close();
     }
