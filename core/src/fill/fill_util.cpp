@@ -1,9 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fill/fill_util.h"
 
+#include <trajfill/fill/work_count.h>
+
 #include <cmath>
 
+namespace trajfill {
+namespace {
+thread_local std::uint64_t t_framesVisited = 0;
+}
+std::uint64_t fillFramesVisited() { return t_framesVisited; }
+void resetFillFramesVisited() { t_framesVisited = 0; }
+} // namespace trajfill
+
 namespace trajfill::fillutil {
+
+void countFrames(std::int64_t n)
+{
+    if (n > 0)
+        t_framesVisited += static_cast<std::uint64_t>(n);
+}
 
 Status checkRequest(const FillRequest& req)
 {
@@ -86,6 +102,7 @@ Trial workingCopy(const Trial& trial)
 
 Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end)
 {
+    countFrames(end - begin);
     Trial work;
     work.frameRate = trial.frameRate;
     work.firstFrame = trial.firstFrame + begin;
@@ -181,6 +198,7 @@ DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std:
 
 std::vector<std::int64_t> contextWindow(const Trajectory& target, FrameRange gap, std::int64_t reach)
 {
+    countFrames(2 * reach);
     std::vector<std::int64_t> out;
     const auto n = static_cast<std::int64_t>(target.frameCount());
     for (std::int64_t f = std::max<std::int64_t>(0, gap.begin - reach); f < gap.begin; ++f)

@@ -37,6 +37,8 @@
 // fill; they only feed the PCA. Cost O(n_c p^2 + p^3) for the PCA (n_c <= 2 x window) and
 // O((g + 2 window) (d^3 + p d)) for the filter and smoother, whatever the trial's length.
 #include "fill/fill_util.h"
+
+#include <trajfill/fill/work_count.h>
 #include "fill/methods.h"
 
 #include <trajfill/fill/donors.h>
@@ -112,6 +114,7 @@ public:
         const auto frames = static_cast<std::int64_t>(target.frameCount());
         const std::int64_t lo = std::max<std::int64_t>(0, req.gap.begin - window);
         const std::int64_t hi = std::min(frames, req.gap.end + window);
+        countFrames(hi - lo);
         auto targetSeen = [&](std::int64_t f) { return !req.gap.contains(f) && target.isValid(f); };
 
         // 1. Markers and training frames.

@@ -33,6 +33,7 @@
 #include "fill/methods.h"
 
 #include <trajfill/fill/donors.h>
+#include <trajfill/fill/work_count.h>
 
 #include <Eigen/Dense>
 
@@ -41,6 +42,7 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <limits>
 #include <map>
 
 namespace trajfill {
@@ -238,6 +240,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     const std::int64_t wEnd = o.window > 0 ? std::min(frames, req.gap.end + o.window) : frames;
 
     // Frames of the window where the target is seen (outside the gap, by definition of a gap).
+    countFrames(wEnd - wBegin);
     std::vector<std::int64_t> targetFrames;
     for (std::int64_t f = wBegin; f < wEnd; ++f)
         if (target.isValid(f) && !req.gap.contains(f))
@@ -277,10 +280,33 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         meanDist += d.dist;
     if (!donors.empty())
         meanDist /= static_cast<double>(donors.size());
-    std::erase_if(donors, [&](const Donor& d) {
-        return (d.gapped && d.dist > o.distal * meanDist)
-            || std::exp(-d.dist * d.dist / (2.0 * o.sigma * o.sigma)) < o.minWeight;
-    });
+    std::vector<Donor> faint; // left out for their small weight; taken back if too few are seen
+    {
+        std::vector<Donor> kept;
+        for (const auto& d : donors) {
+            if (d.gapped && d.dist > o.distal * meanDist)
+                continue;
+            if (std::exp(-d.dist * d.dist / (2.0 * o.sigma * o.sigma)) < o.minWeight)
+                faint.push_back(d);
+            else
+                kept.push_back(d);
+        }
+        donors = std::move(kept);
+        std::sort(faint.begin(), faint.end(), [](const Donor& a, const Donor& b) { return a.dist < b.dist; });
+    }
+    // Every gap frame needs 3 donors seen: take back the nearest faint donors while one has fewer.
+    auto fewestSeen = [&] {
+        int least = std::numeric_limits<int>::max();
+        for (std::int64_t f = req.gap.begin; f < req.gap.end; ++f) {
+            int seen = 0;
+            for (const auto& d : donors)
+                seen += trial.markers[d.m].traj.isValid(f) ? 1 : 0;
+            least = std::min(least, seen);
+        }
+        return least;
+    };
+    for (std::size_t k = 0; k < faint.size() && fewestSeen() < 3; ++k)
+        donors.push_back(faint[k]);
 
     // 2. Training frames; drop the donor missing most often until there are enough. With many
     //    more usable frames than max-train, an even stride of them is checked (3x max-train).

@@ -195,12 +195,11 @@ public:
             const auto s = distanceStats(t, d, window);
             if (s.count < 3)
                 continue;
-            // Donors missing inside the gap rank after complete ones of similar rigidity.
+            // Donors missing inside the gap rank after every complete one.
             std::int64_t missing = 0;
             for (std::int64_t f = gap.begin; f < gap.end; ++f)
                 missing += d.isValid(f) ? 0 : 1;
-            const double penalty = 1.0 + static_cast<double>(missing) / static_cast<double>(gap.size());
-            cands.push_back({ s.sd * penalty, s.mean, m });
+            cands.push_back({ missing > 0 ? 1e12 + s.sd : s.sd, s.mean, m });
         }
         std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
             if (a.sd != b.sd)

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The fill engine on long and messy trials: cost per gap independent of trial length (counted in
+// frames visited, not timed), co-occurring gaps in neighbouring markers of a real walk, and auto
+// filling what any method can fill.
+#include <trajfill/fill/batch.h>
+#include <trajfill/fill/donors.h>
+#include <trajfill/fill/fill_method.h>
+#include <trajfill/fill/work_count.h>
+#include <trajfill/io/formats.h>
+
+#include "trial_builders.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace trajfill;
+
+namespace {
+
+/// Eight markers on a walking-like body: a common translation plus per-marker periodic motion.
+Trial bodyTrial(std::size_t frames)
+{
+    std::vector<std::string> labels;
+    for (int m = 0; m < 8; ++m)
+        labels.push_back("M" + std::to_string(m + 1));
+    return test::makeTrial(frames, labels, [](std::size_t m, std::size_t i) {
+        const double t = static_cast<double>(i) / 100.0;
+        const double md = static_cast<double>(m);
+        return std::array<double, 3> { 1000.0 * std::sin(0.05 * t) + 80.0 * md + 30.0 * std::sin(6.0 * t + md),
+                                       200.0 * md + 20.0 * std::cos(6.0 * t + 0.5 * md),
+                                       900.0 + 40.0 * md + 15.0 * std::sin(12.0 * t + md) };
+    });
+}
+
+Trial load(const std::string& path)
+{
+    auto r = readTrialFile(path);
+    EXPECT_TRUE(r) << path;
+    return r ? std::move(r->trial) : Trial {};
+}
+
+} // namespace
+
+TEST(FillScaling, WorkPerGapDoesNotGrowWithTrialLength)
+{
+    // The same 40-frame gap in the middle of a 30,000- and a 120,000-frame trial: every method
+    // visits the same number of frames.
+    for (const char* id : { "pca", "local-pca", "rigid-body", "pattern", "kalman", "woltring", "cubic-spline", "auto" }) {
+        std::uint64_t visited[2] = { 0, 0 };
+        int k = 0;
+        for (const std::size_t n : { std::size_t(30000), std::size_t(120000) }) {
+            Trial t = bodyTrial(n);
+            const std::int64_t mid = static_cast<std::int64_t>(n / 2);
+            test::punch(t, 2, mid, mid + 40);
+            const FillMethod* m = builtinFillMethods().find(id);
+            ASSERT_NE(m, nullptr) << id;
+            resetFillFramesVisited();
+            auto r = m->fill({ &t, 2, { mid, mid + 40 }, {} });
+            ASSERT_TRUE(r) << id << ": " << r.error().message;
+            visited[k++] = fillFramesVisited();
+        }
+        EXPECT_EQ(visited[0], visited[1]) << id;
+        EXPECT_LT(visited[0], 120000u) << id; // bounded: less than the long trial itself
+    }
+}
+
+TEST(FillCoGaps, ThreeNeighbouringMarkersBlankedTogetherOnARealWalkAreAllFilled)
+{
+    // LKNE, LTHI and LTIB hidden together for 40 frames (a hand over the thigh): PCA, local PCA,
+    // rigid body and auto fill each of them from what is still seen; the PCA family and auto close
+    // to the truth.
+    const Trial truth = load(std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d");
+    Trial t = truth;
+    std::vector<std::size_t> blanked;
+    for (const char* l : { "LKNE", "LTHI", "LTIB" }) {
+        const int m = t.findMarkerByName(l);
+        ASSERT_GE(m, 0) << l;
+        blanked.push_back(static_cast<std::size_t>(m));
+    }
+    const FrameRange gap { 150, 190 };
+    for (const std::size_t m : blanked)
+        for (std::int64_t f = gap.begin; f < gap.end; ++f)
+            ASSERT_TRUE(t.markers[m].traj.isValid(f)) << "the real trial must hold the truth";
+    for (const std::size_t m : blanked)
+        test::punch(t, m, gap.begin, gap.end);
+    for (const char* id : { "pca", "local-pca", "rigid-body", "auto" }) {
+        const FillMethod* method = builtinFillMethods().find(id);
+        for (const std::size_t m : blanked) {
+            auto r = method->fill({ &t, m, gap, {} });
+            ASSERT_TRUE(r) << id << " " << t.markers[m].label << ": " << r.error().message;
+            double sum = 0.0;
+            for (std::size_t i = 0; i < r->patch.x.size(); ++i) {
+                const auto f = static_cast<std::size_t>(gap.begin) + i;
+                const auto& tr = truth.markers[m].traj;
+                sum += std::sqrt(std::pow(r->patch.x[i] - tr.x[f], 2) + std::pow(r->patch.y[i] - tr.y[f], 2)
+                                 + std::pow(r->patch.z[i] - tr.z[f], 2));
+            }
+            const double mean = sum / static_cast<double>(r->patch.x.size());
+            if (id == std::string("rigid-body"))
+                continue; // fills, but no rigid segment is left seen around the knee: only PCA-like methods are judged
+            // Linear interpolation errs by ~50-100 mm over 400 ms of a knee in swing; the donors
+            // still seen (hip, shank and foot markers) must do far better.
+            EXPECT_LT(mean, 25.0) << id << " " << t.markers[m].label << " (" << r->note << ")";
+        }
+    }
+}
+
+TEST(FillCoGaps, BatchPcaRefusesNoGapOfTheGeneratedCoGapPattern)
+{
+    // Many markers with overlapping gaps: every interior gap of every marker is filled by pca.
+    Trial t = bodyTrial(3000);
+    for (std::size_t m = 0; m < 8; ++m)
+        for (std::int64_t s = 100 + 37 * static_cast<std::int64_t>(m); s + 60 < 2900; s += 400)
+            test::punch(t, m, s, s + 30 + 5 * static_cast<std::int64_t>(m));
+    BatchFillOptions o;
+    o.method = "pca";
+    auto r = planBatchFill(t, o);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_GT(r->filled, 40);
+    for (const auto& g : r->gaps)
+        EXPECT_NE(g.status, GapFillStatus::Refused) << g.markerLabel << " " << g.message;
+    // The thread count does not change the result.
+    o.threads = 1;
+    auto one = planBatchFill(t, o);
+    ASSERT_TRUE(one);
+    ASSERT_EQ(one->patches.size(), r->patches.size());
+    for (std::size_t i = 0; i < r->patches.size(); ++i)
+        EXPECT_EQ(one->patches[i].x, r->patches[i].x) << i;
+}
+
+TEST(AutoFill, EveryFillCarriesItsEstimateIntoTheRecord)
+{
+    Trial t = bodyTrial(2000);
+    test::punch(t, 3, 1000, 1030);
+    BatchFillOptions o;
+    o.method = "auto";
+    auto r = planBatchFill(t, o);
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->patches.size(), 1u);
+    const FillRecord& rec = r->patches[0].records.at(0);
+    EXPECT_GT(rec.estimateTests, 0);
+    EXPECT_GE(rec.estimatedErrorMm, 0.0);
+    EXPECT_NE(rec.note.find("\u00b1"), std::string::npos) << rec.note;
+}
