@@ -23,7 +23,7 @@ namespace {
 const QColor kMeasured(0, 150, 0);
 const QColor kFilled(30, 80, 200);
 const QColor kPreview(220, 0, 0);
-const QColor kErrorBand(220, 0, 0, 50);
+const QColor kErrorBand(220, 0, 0, 75);
 const QColor kGapBand(255, 120, 120, 55);
 const QColor kFilledBand(80, 130, 255, 40);
 const QColor kSelectedBand(255, 200, 0, 90);
@@ -404,6 +404,9 @@ void TracePlotWidget::setPreview(const FillOutcome* outcome)
         m_contextFrames = outcome->contextFrames;
     }
     rebuildPreview();
+    // A preview that arrives after the zoom (auto, from its worker) must not leave the plots.
+    if (outcome)
+        rescaleY();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
