@@ -2,12 +2,15 @@
 // Fill speed: gaps per second per method (10-frame gaps in LANK of the bundled Plug-in Gait walk,
 // 100 Hz, 193 points), and the whole founding-paper experiment (3 markers x 5 lengths x 50 gaps).
 #include <trajfill/eval/evaluation.h>
+#include <trajfill/fill/batch.h>
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/io/formats.h>
 
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <optional>
 
 using namespace trajfill;
@@ -106,8 +109,70 @@ void paperOnly(benchmark::State& state)
     }
 }
 
+/// Long generated trials (docs/fill-methods.md, "Speed on long trials"): TRAJFILL_BENCH_LONG names
+/// C3D files made by ../shared/tools/make_big_c3d.py, separated by ':'. Each is read once.
+const Trial* longTrial(std::size_t index, std::string& name)
+{
+    static std::map<std::size_t, std::optional<Trial>> cache;
+    const char* env = std::getenv("TRAJFILL_BENCH_LONG");
+    if (!env)
+        return nullptr;
+    std::string list(env);
+    std::size_t start = 0;
+    for (std::size_t k = 0; k < index && start != std::string::npos; ++k) {
+        start = list.find(':', start);
+        if (start != std::string::npos)
+            ++start;
+    }
+    if (start == std::string::npos || start >= list.size())
+        return nullptr;
+    name = list.substr(start, list.find(':', start) - start);
+    auto& slot = cache[index];
+    if (!slot) {
+        auto r = readTrialFile(name);
+        if (!r) {
+            std::fprintf(stderr, "fill_bench: %s\n", r.error().describe().c_str());
+            return nullptr;
+        }
+        slot = std::move(r).value().trial;
+    }
+    return &*slot;
+}
+
+/// Plan the fill of every gap of a long trial with one method (all cores), as trajfill-cli fill does.
+void fillLongTrial(benchmark::State& state, const std::string& id)
+{
+    std::string name;
+    const Trial* t = longTrial(static_cast<std::size_t>(state.range(0)), name);
+    if (!t) {
+        state.SkipWithError("set TRAJFILL_BENCH_LONG=a.c3d:b.c3d (python3 ../shared/tools/make_big_c3d.py SRC OUT "
+                            "--frames N --markers first:35 --gaps 0.02 --gap-min 5 --gap-max 100 --seed 1)");
+        return;
+    }
+    BatchFillOptions o;
+    o.method = id;
+    int gaps = 0, filled = 0;
+    for (auto _ : state) {
+        auto r = planBatchFill(*t, o);
+        if (!r) {
+            state.SkipWithError(r.error().message.c_str());
+            return;
+        }
+        gaps = static_cast<int>(r->gaps.size());
+        filled = r->filled;
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["frames"] = static_cast<double>(t->frameCount());
+    state.counters["gaps"] = gaps;
+    state.counters["filled"] = filled;
+    state.SetLabel(name);
+}
+
 } // namespace
 
+BENCHMARK_CAPTURE(fillLongTrial, pca, std::string("pca"))->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(fillLongTrial, rigid_body, std::string("rigid-body"))->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(fillLongTrial, auto_choice, std::string("auto"))->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(fillGaps, linear, std::string("linear"));
 BENCHMARK_CAPTURE(fillGaps, lagrange2, std::string("lagrange2"));
 BENCHMARK_CAPTURE(fillGaps, lagrange5, std::string("lagrange5"));
@@ -118,6 +183,9 @@ BENCHMARK_CAPTURE(fillGaps, makima, std::string("makima"));
 BENCHMARK_CAPTURE(fillGaps, pattern, std::string("pattern"));
 BENCHMARK_CAPTURE(fillGaps, rigid_body, std::string("rigid-body"));
 BENCHMARK_CAPTURE(fillGaps, pca, std::string("pca"));
+BENCHMARK_CAPTURE(fillGaps, local_pca, std::string("local-pca"));
+BENCHMARK_CAPTURE(fillGaps, kalman, std::string("kalman"));
+BENCHMARK_CAPTURE(fillGaps, woltring, std::string("woltring"));
 BENCHMARK_CAPTURE(fillGaps, auto_choice, std::string("auto"));
 BENCHMARK(paperOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(paperExperiment, without_pca, false)->Unit(benchmark::kMillisecond);
