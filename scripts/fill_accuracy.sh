@@ -14,7 +14,8 @@ TRIALS=(btkdata/PiG/PiG_Motion-FlatFoot-Hole.c3d btkdata/PiG/PiG_Motion3_FF.c3d 
         cmu-walk/07_01.c3d cmu-walk/16_07.c3d kineticstoolkit/walkingOptiTrack.c3d
         pycgm-sampledata/Movement_trial.c3d opensim-trc/motion_capture_walk.trc)
 METHODS=$("$BUILD/app/trajfill-cli" methods | awk '/^[a-z0-9-]+ /{print $1}' | grep -vx -e auto -e lagrange | paste -sd, -)
-for k in 1 3; do
+KS=${KS:-1 3}
+for k in $KS; do
   for t in "${TRIALS[@]}"; do
     name=$(basename "${t%.*}")
     "$BUILD/app/trajfill-cli" evaluate "$SHARED/$t" --gap-lengths 10,20,50,100 --gaps-per-length "$GAPS" \
