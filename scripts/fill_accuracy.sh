@@ -11,7 +11,7 @@ GAPS=${3:-10}
 SHARED=../shared/data
 mkdir -p "$OUT"
 TRIALS=(btkdata/PiG/PiG_Motion-FlatFoot-Hole.c3d btkdata/PiG/PiG_Motion3_FF.c3d btkdata/others/Gait.c3d
-        cmu-walk/07_01.c3d cmu-walk/16_07.c3d kineticstoolkit/walkingOptiTrack.c3d
+        cmu-walk/07_01.c3d kineticstoolkit/walkingOptiTrack.c3d
         pycgm-sampledata/Movement_trial.c3d opensim-trc/motion_capture_walk.trc)
 METHODS=$("$BUILD/app/trajfill-cli" methods | awk '/^[a-z0-9-]+ /{print $1}' | grep -vx -e auto -e lagrange | paste -sd, -)
 KS=${KS:-1 3}

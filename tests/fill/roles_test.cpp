@@ -88,6 +88,16 @@ TEST(PointRoles, BitIdenticalCopiesAreDuplicates)
     EXPECT_EQ(duplicates, 4);
 }
 
+TEST(PointRoles, CmuSkeletonPointsAreVirtual)
+{
+    const Trial t = load(std::string(TRAJFILL_TEST_DATA_DIR) + "/c3d/16_07.c3d");
+    EXPECT_EQ(ruleOf("Justin_Nancy:PEL0"), "cmu-bone");
+    EXPECT_EQ(roleOf(t, "PEL0"), PointRole::Virtual);
+    EXPECT_EQ(roleOf(t, "LHJ0"), PointRole::Virtual);
+    EXPECT_EQ(roleOf(t, "LANK"), PointRole::Marker);
+    EXPECT_EQ(roleOf(t, "LFWT"), PointRole::Marker);
+}
+
 TEST(PointRoles, UnlabelledTrajectoriesInATrc)
 {
     const Trial t = load(rolesDir() + "Knee.trc");

@@ -65,6 +65,24 @@ bool jointCentre(std::string_view l)
 /// The labels of the trial (bare), for rules that look at a point's siblings.
 using LabelSet = std::set<std::string, std::less<>>;
 
+bool cmuBoneName(std::string_view l)
+{
+    return l.size() == 4 && isUpper(l[0]) && isUpper(l[1]) && isUpper(l[2]) && l[3] == '0';
+}
+
+/// CMU's skeleton points ("PEL0", "LFE0"): only with at least three of them in the trial.
+bool cmuBone(std::string_view l, const std::set<std::string, std::less<>>* labels)
+{
+    if (!cmuBoneName(l))
+        return false;
+    if (!labels)
+        return true;
+    int n = 0;
+    for (const auto& o : *labels)
+        n += cmuBoneName(o) ? 1 : 0;
+    return n >= 3;
+}
+
 struct Rule
 {
     RoleNameRule info;
@@ -106,6 +124,9 @@ const std::vector<Rule>& rules()
           } },
         { { "pig-bone", PointRole::Virtual, "Plug-in Gait bone points: segment code + O/A/L/P, with the segment's O and another of its points present (\"LFEO\", \"PELA\")" },
           [](std::string_view l, const LabelSet* labels) { return pigBoneWithSiblings(l, labels); } },
+        { { "cmu-bone", PointRole::Virtual,
+            "CMU skeleton points: three capitals and a zero (\"PEL0\", \"LHJ0\", \"LFE0\"), with two more such points in the trial" },
+          [](std::string_view l, const LabelSet* labels) { return cmuBone(l, labels); } },
         { { "cgm2", PointRole::Virtual, "pyCGM2 computed points: names containing _CGM (\"LFEMUR_CGM_2.4O\", \"LHJC_CGM_2.4\")" },
           [](std::string_view l, const LabelSet*) { return contains(l, "_CGM"); } },
         { { "joint-centre", PointRole::Virtual, "joint centres: ending in JC, JC plus a number, or containing JC_ (\"LHJC\", \"R_HJC\", \"RHJC2\")" },
