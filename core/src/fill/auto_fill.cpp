@@ -191,7 +191,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     }
 
     const FillRegistry& reg = builtinFillMethods();
-    const double toMm = trial.units == "m" ? 1000.0 : trial.units == "cm" ? 10.0 : 1.0;
+    const double toMm = 1.0 / unitScale(trial.units);
     const char* unit = (trial.units == "m" || trial.units == "cm" || trial.units == "mm") ? "mm" : trial.units.c_str();
 
     // 4. Every candidate on every test gap. Same-marker tests are punched together; each

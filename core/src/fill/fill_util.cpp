@@ -210,6 +210,15 @@ std::vector<std::int64_t> contextWindow(const Trajectory& target, FrameRange gap
     return out;
 }
 
+double unitScale(const std::string& units)
+{
+    if (units == "m")
+        return 0.001;
+    if (units == "cm")
+        return 0.1;
+    return 1.0;
+}
+
 bool allFinite(const std::vector<double>& v)
 {
     for (const double d : v)

@@ -82,6 +82,10 @@ DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std:
 /// where the target is valid.
 std::vector<std::int64_t> contextWindow(const Trajectory& target, FrameRange gap, std::int64_t reach);
 
+/// Trial units per millimetre: 0.001 for "m", 0.1 for "cm", else 1 (mm or unknown). Parameters
+/// given in mm (weight scales, noise variances) are multiplied by it.
+double unitScale(const std::string& units);
+
 /// Checks that every sample is finite; a method that produced non-finite values refuses.
 bool allFinite(const std::vector<double>& v);
 

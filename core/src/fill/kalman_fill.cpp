@@ -57,15 +57,6 @@ using namespace fillutil;
 
 constexpr std::size_t kMinTrain = 30; // fewest complete frames the PCA is trained on
 
-double unitScale(const std::string& units)
-{
-    if (units == "m")
-        return 0.001;
-    if (units == "cm")
-        return 0.1;
-    return 1.0;
-}
-
 class KalmanFill final : public FillMethod
 {
 public:

@@ -50,15 +50,6 @@ namespace {
 
 using namespace fillutil;
 
-double unitScale(const std::string& units)
-{
-    if (units == "m")
-        return 0.001;
-    if (units == "cm")
-        return 0.1;
-    return 1.0;
-}
-
 /// Number of axes reaching `fraction` of the singular-value sum (eigenvalues ascending, as Eigen
 /// returns them; singular values are their square roots).
 int componentsNeeded(const Eigen::VectorXd& ev, double fraction)

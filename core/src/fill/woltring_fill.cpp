@@ -56,15 +56,6 @@ constexpr int kM = 3;       // half-order: quintic spline
 constexpr int kMinSide = 5; // fewest seed frames accepted per side
 constexpr int kMaxSide = 500;
 
-double unitScale(const std::string& units)
-{
-    if (units == "m")
-        return 0.001;
-    if (units == "cm")
-        return 0.1;
-    return 1.0;
-}
-
 /// Quadratic B-spline on knots k[0] < k[1] < k[2] < k[3], normalised so its integral is 1.
 double bspline3(const double* k, double x)
 {
