@@ -5,7 +5,9 @@
 //  2. Test gaps of the gap's length L: up to `test-gaps` stretches of the same marker with
 //     floor(L/2)+5 valid frames either side, spread evenly over the window (not only the nearest,
 //     which may all fall in one slow phase of the movement), apart from one another and from the
-//     real gap. They are punched all at once, so the inter-marker methods train once for all.
+//     real gap. They are punched all at once, so the inter-marker methods train once for all, and
+//     each copies the real gap's co-missing pattern (markers missing in the gap are blanked at the
+//     same offsets in the test gap), so donors missing in the real gap are missing in the tests.
 //  3. Cross-marker tests: while there are fewer than `test-gaps`, the gap's own frames are punched,
 //     one marker at a time, into the nearest donor candidates seen around them. A marker in a short
 //     trial with no complete stretch is thus still tested, on the motion of its neighbours.
@@ -231,12 +233,34 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         for (std::int64_t f = tg.range.begin; f < tg.range.end; ++f)
             valid[static_cast<std::size_t>(f)] = v;
     };
+    // Same-marker test gaps copy the real gap's co-missing pattern: a marker missing at gap frame
+    // begin+i is blanked at test frame s+i too, so inter-marker methods are tested without the
+    // donors they will lack in the real gap (the samples blanked are restored afterwards).
+    std::vector<std::pair<std::size_t, std::size_t>> coBlanked; // (marker, frame) set missing for the tests
+    for (std::size_t m = 0; m < work.markers.size(); ++m) {
+        if (m == req.marker || !isDonorCandidate(work.markers[m]))
+            continue;
+        auto& valid = work.markers[m].traj.valid;
+        for (std::int64_t i = 0; i < len; ++i) {
+            if (valid[static_cast<std::size_t>(gap.begin + i)])
+                continue;
+            for (std::size_t t = 0; t < sameMarkerTests; ++t) {
+                const auto f = static_cast<std::size_t>(tests[t].range.begin + i);
+                if (valid[f]) {
+                    valid[f] = 0;
+                    coBlanked.emplace_back(m, f);
+                }
+            }
+        }
+    }
     for (std::size_t i = 0; i < sameMarkerTests; ++i)
         punch(tests[i], 0);
     for (std::size_t i = 0; i < sameMarkerTests; ++i)
         runTest(tests[i]);
     for (std::size_t i = 0; i < sameMarkerTests; ++i)
         punch(tests[i], 1);
+    for (const auto& [m, f] : coBlanked)
+        work.markers[m].traj.valid[f] = 1;
     for (std::size_t i = sameMarkerTests; i < tests.size(); ++i) {
         punch(tests[i], 0);
         runTest(tests[i]);
