@@ -12,6 +12,7 @@ ap.add_argument('--auto', default='auto')
 ap.add_argument('--ref', default='pca')
 ap.add_argument('--multi', default='pca,local-pca,rigid-body,kalman,pattern')
 ap.add_argument('--min-length', type=int, default=20)
+ap.add_argument('--markdown', action='store_true', help='also print the per-trial rows as a Markdown table')
 a = ap.parse_args()
 multi = set(a.multi.split(','))
 
@@ -22,6 +23,7 @@ def gmean(v):
 pooled = collections.defaultdict(list)   # method -> errors of every row with length >= min
 mm3 = collections.Counter(); rows50 = collections.Counter()
 worst = []
+md = []
 for path in a.files:
     rows = list(csv.DictReader(open(path)))
     by = collections.defaultdict(lambda: collections.defaultdict(dict))  # length -> marker -> method -> mean
@@ -49,6 +51,8 @@ for path in a.files:
                 worst.append((ratio, path, L))
         if a.auto in g and a.ref in g:
             line += f'  auto/{a.ref}={g[a.auto] / g[a.ref]:.3f}'
+        if a.auto in g and best:
+            md.append(f"| {path.split('/')[-1].rsplit('.', 1)[0]} | {L} | {len(markers)} | {best} {g[best]:.2f} | {g.get(a.ref, float('nan')):.2f} | {g[a.auto]:.2f} | {g[a.auto] / g[best]:.2f} |")
         failtxt = ', '.join(f'{m}:{n}' for (l, m), n in fails.items() if l == L)
         if failtxt:
             line += f'  refusals[{failtxt}]'
@@ -74,3 +78,8 @@ if rows50:
 if worst:
     worst.sort(reverse=True)
     print('== worst auto/best rows (>= min length):', ', '.join(f'{r:.3f} {p.split("/")[-1]} L={L}' for r, p, L in worst[:5]))
+if a.markdown and md:
+    print()
+    print('| trial | gap (frames) | markers | best fixed method (mm) | pca (mm) | auto (mm) | auto / best |')
+    print('|---|---|---|---|---|---|---|')
+    print('\n'.join(md))

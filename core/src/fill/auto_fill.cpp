@@ -105,12 +105,16 @@ public:
     Result<FillOutcome> fill(const FillRequest& req) const override;
 };
 
-/// Parameters auto passes to a candidate: the PCA family trains on the whole window.
+/// Parameters auto passes to a candidate: the PCA family trains on the whole window; woltring
+/// interpolates (its GCV search was a seventh of auto's time, and below 32 frames, where it can win,
+/// GCV interpolates anyway).
 ParamValues candidateParams(const FillMethod& m)
 {
     ParamValues p;
     if (m.id() == "pca" || m.id() == "local-pca")
         p.set("window", "0");
+    if (m.id() == "woltring")
+        p.set("mode", "interpolate");
     return p;
 }
 
@@ -132,7 +136,9 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     // 1. The window.
     const std::int64_t wBegin = std::max<std::int64_t>(0, req.gap.begin - search - len - ctx);
     const std::int64_t wEnd = std::min(frames, req.gap.end + search + len + ctx);
-    Trial work = windowCopy(trial, wBegin, wEnd);
+    // The window copy is kept per thread: its arrays keep their storage from gap to gap.
+    thread_local Trial work;
+    windowCopy(trial, wBegin, wEnd, work);
     const FrameRange gap { req.gap.begin - wBegin, req.gap.end - wBegin };
     const auto wFrames = wEnd - wBegin;
     Trajectory& wt = work.markers[req.marker].traj;

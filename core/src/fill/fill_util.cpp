@@ -102,8 +102,14 @@ Trial workingCopy(const Trial& trial)
 
 Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end)
 {
-    countFrames(end - begin);
     Trial work;
+    windowCopy(trial, begin, end, work);
+    return work;
+}
+
+void windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end, Trial& work)
+{
+    countFrames(end - begin);
     work.frameRate = trial.frameRate;
     work.firstFrame = trial.firstFrame + begin;
     work.units = trial.units;
@@ -121,7 +127,6 @@ Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end)
         dst.traj.valid.assign(src.traj.valid.begin() + b, src.traj.valid.begin() + e);
     }
     work.setFrameCountHint(static_cast<std::size_t>(end - begin));
-    return work;
 }
 
 std::string framesText(const Trial& trial, std::int64_t begin, std::int64_t end)

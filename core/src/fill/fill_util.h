@@ -48,6 +48,8 @@ Trial workingCopy(const Trial& trial);
 /// units; frame numbering kept: firstFrame moves by `begin`). No residuals, analog, events or C3D
 /// parameters. Lets a method work on a bounded window of a long trial.
 Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end);
+/// The same into `work`, reusing its storage.
+void windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end, Trial& work);
 
 /// "needs 3 valid frames before the gap; there is 1" (side = "before"/"after").
 Error notEnoughContext(int need, std::size_t have, const char* side);
