@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli.h"
 
+#include <trajfill/util/allocator.h>
+
 #include <iostream>
 
 int main(int argc, char** argv)
 {
+    trajfill::tuneAllocatorForFills();
     std::vector<std::string> args(argv, argv + argc);
     return trajfill::cli::run(args, std::cout, std::cerr);
 }

@@ -17,6 +17,7 @@
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
 
+#include <trajfill/util/allocator.h>
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
@@ -139,6 +140,7 @@ int measure(const QStringList& files, const QString& method)
 
 int main(int argc, char** argv)
 {
+    trajfill::tuneAllocatorForFills();
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("TrajFill"));
     QApplication::setApplicationName(QStringLiteral("TrajFill"));
