@@ -5,6 +5,7 @@
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/io/formats.h>
+#include <trajfill/util/allocator.h>
 
 #include <benchmark/benchmark.h>
 
@@ -16,6 +17,9 @@
 using namespace trajfill;
 
 namespace {
+
+// The allocator settings trajfill-cli and the editor run with.
+const bool g_allocatorTuned = (tuneAllocatorForFills(), true);
 
 const Trial* pigWalk()
 {
