@@ -128,6 +128,8 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
         };
         unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
         threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, todo.size()))));
+        if (options.progress && !options.progress(0.0))
+            return makeError(ErrorCode::Cancelled, "filling was cancelled");
         std::vector<std::thread> pool;
         for (unsigned k = 1; k < threads; ++k)
             pool.emplace_back(worker);
