@@ -408,6 +408,7 @@ void MainWindow::buildFillPanel(QWidget* panel)
     connect(m_method, &QComboBox::currentIndexChanged, this, &MainWindow::onMethodChanged);
     connect(m_paramForm, &ParamForm::changed, this, [this] { m_fill->setParams(m_paramForm->values()); });
     connect(m_applyButton, &QPushButton::clicked, this, &MainWindow::applyPreview);
+    connect(m_fill, &FillController::previewApplied, this, &MainWindow::onPreviewApplied);
     connect(m_maxGap, &QSpinBox::valueChanged, this, &MainWindow::updateMaxGapLabel);
     connect(fillMarker, &QPushButton::clicked, this, [this] { fillAll(0); });
     connect(fillSelected, &QPushButton::clicked, this, [this] { fillAll(1); });
@@ -1087,6 +1088,15 @@ bool MainWindow::applyPreview()
     const FrameRange gap = m_fill->gap();
     if (!m_fill->applyPreview())
         return false;
+    // Applied at once: onPreviewApplied has reported it. Deferred (auto still measuring): say so.
+    if (m_fill->isApplyPending())
+        report(tr("Filling %1 %2 with auto's answer as soon as it is measured...")
+                   .arg(QString::fromStdString(m_document->trial().markers[marker].label), frames(m_document->trial(), gap)));
+    return true;
+}
+
+void MainWindow::onPreviewApplied(std::size_t marker, FrameRange gap)
+{
     report(tr("Filled %1 %2.").arg(QString::fromStdString(m_document->trial().markers[marker].label), frames(m_document->trial(), gap)));
     // Keep the filled stretch selected so the user sees the result.
     m_plot->setSelectedGap(gap);
@@ -1097,7 +1107,6 @@ bool MainWindow::applyPreview()
                                                      QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         m_selecting = false;
     }
-    return true;
 }
 
 std::vector<std::size_t> MainWindow::selectedMarkers() const

@@ -115,6 +115,8 @@ private:
     void updateRecentMenu();
     void addRecent(const QString& path);
     void report(const QString& message, bool error = false);
+    /// A fill was applied (at once, or when auto's deferred answer arrived): say so, keep it selected.
+    void onPreviewApplied(std::size_t marker, trajfill::FrameRange gap);
     void updateWarnings();
     void fitListDocks();
 

@@ -260,6 +260,24 @@ private slots:
         QVERIFY(w.tracePlot()->errorBandHalfWidth() > 0.0);
     }
 
+    void spaceWhileAutoMeasuresSaysSoThenFilled()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setMethod(QStringLiteral("auto"));
+        w.document()->setTrial(rigidCluster(), QStringLiteral("synthetic.c3d"));
+        w.selectGap(0, { 300, 340 });
+        QVERIFY(w.fillController()->isComputing());
+        QVERIFY(w.applyPreview()); // as Space does, while auto still measures
+        QVERIFY2(w.lastMessage().contains(QStringLiteral("as soon as it is measured")), qPrintable(w.lastMessage()));
+        QVERIFY(!w.lastMessage().startsWith(QStringLiteral("Filled")));
+        QTRY_VERIFY_WITH_TIMEOUT(w.lastMessage().startsWith(QStringLiteral("Filled")), 30000);
+        QVERIFY(w.document()->trial().markers[0].traj.isValid(320));
+    }
+
     void roleColumnAndDonorMenu()
     {
         MainWindow w;
