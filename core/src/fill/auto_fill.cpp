@@ -55,6 +55,22 @@ struct Candidate
     double mean = 0.0;
 };
 
+/// Mean 3D distance between a fill stored as x.., y.., z.. (3 L values) and the truth from frame `first`.
+double meanError(const std::vector<double>& xyz, const Trajectory& truth, std::size_t first)
+{
+    const std::size_t len = xyz.size() / 3;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < len; ++i) {
+        const std::size_t f = first + i;
+        sum += std::sqrt(std::pow(xyz[i] - truth.x[f], 2) + std::pow(xyz[len + i] - truth.y[f], 2)
+                         + std::pow(xyz[2 * len + i] - truth.z[f], 2));
+    }
+    return sum / static_cast<double>(len);
+}
+
+/// A single-marker method (it needs no donors).
+bool isInterpolator(const FillMethod& m, std::int64_t len) { return m.requirements({}, len).donorsNeeded == 0; }
+
 double meanOf(const std::vector<double>& v)
 {
     double s = 0.0;
@@ -220,17 +236,10 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                 out[c] = true;
                 continue;
             }
-            double sum = 0.0;
-            std::vector<double> f(3 * static_cast<std::size_t>(len));
-            for (std::size_t i = 0; i < static_cast<std::size_t>(len); ++i) {
-                const auto fr = static_cast<std::size_t>(tg.range.begin + wBegin) + i;
-                sum += std::sqrt(std::pow(res->patch.x[i] - truth.x[fr], 2) + std::pow(res->patch.y[i] - truth.y[fr], 2)
-                                 + std::pow(res->patch.z[i] - truth.z[fr], 2));
-                f[i] = res->patch.x[i];
-                f[static_cast<std::size_t>(len) + i] = res->patch.y[i];
-                f[2 * static_cast<std::size_t>(len) + i] = res->patch.z[i];
-            }
-            cands[c].gapErrors.push_back(sum / static_cast<double>(len));
+            std::vector<double> f(res->patch.x);
+            f.insert(f.end(), res->patch.y.begin(), res->patch.y.end());
+            f.insert(f.end(), res->patch.z.begin(), res->patch.z.end());
+            cands[c].gapErrors.push_back(meanError(f, truth, static_cast<std::size_t>(tg.range.begin + wBegin)));
             cands[c].fills.push_back(std::move(f));
         }
     };
@@ -278,7 +287,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     for (std::size_t c = 0; c < cands.size(); ++c) {
         if (out[c] || tests.empty())
             continue;
-        const bool interpolator = cands[c].method->requirements({}, len).donorsNeeded == 0;
+        const bool interpolator = isInterpolator(*cands[c].method, len);
         if (interpolator && len > 10 && tests.size() < 3)
             continue;
         cands[c].mean = meanOf(cands[c].gapErrors);
@@ -338,17 +347,14 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     };
     auto scoreCombo = [&](Combo& cb) {
         for (std::size_t t = 0; t < tests.size(); ++t) {
-            const Trajectory& truth = trial.markers[tests[t].marker].traj;
-            double sum = 0.0;
-            for (std::size_t i = 0; i < static_cast<std::size_t>(len); ++i) {
-                double p[3] = { 0, 0, 0 };
+            const auto n = static_cast<std::size_t>(len);
+            std::vector<double> blend(3 * n, 0.0);
+            for (std::size_t i = 0; i < n; ++i)
                 for (std::size_t k = 0; k < cb.members.size(); ++k)
                     for (std::size_t d = 0; d < 3; ++d)
-                        p[d] += weightAt(cb, k, i) * cands[cb.members[k]].fills[t][d * static_cast<std::size_t>(len) + i];
-                const auto fr = static_cast<std::size_t>(tests[t].range.begin + wBegin) + i;
-                sum += std::sqrt(std::pow(p[0] - truth.x[fr], 2) + std::pow(p[1] - truth.y[fr], 2) + std::pow(p[2] - truth.z[fr], 2));
-            }
-            cb.errors.push_back(sum / static_cast<double>(len));
+                        blend[d * n + i] += weightAt(cb, k, i) * cands[cb.members[k]].fills[t][d * n + i];
+            cb.errors.push_back(meanError(blend, trial.markers[tests[t].marker].traj,
+                                          static_cast<std::size_t>(tests[t].range.begin + wBegin)));
         }
     };
     std::vector<Combo> combos;
@@ -375,10 +381,10 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
             combos.push_back(std::move(avg));
         }
         const auto interp = std::find_if(ranked.begin(), ranked.end(), [&](std::size_t c) {
-            return cands[c].method->requirements({}, len).donorsNeeded == 0;
+            return isInterpolator(*cands[c].method, len);
         });
         const auto inter = std::find_if(ranked.begin(), ranked.end(), [&](std::size_t c) {
-            return cands[c].method->requirements({}, len).donorsNeeded > 0;
+            return !isInterpolator(*cands[c].method, len);
         });
         if (interp != ranked.end() && inter != ranked.end() && len >= 4) {
             for (const double frac : { 0.125, 0.25, 0.5 }) {
