@@ -6,7 +6,9 @@
 
 namespace trajfill::ui {
 
-Document::Document(QObject* parent) : QObject(parent), m_undoStack(new QUndoStack(this))
+Document::Document(QObject* parent)
+    : QObject(parent)
+    , m_undoStack(new QUndoStack(this))
 {
     connect(m_undoStack, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }

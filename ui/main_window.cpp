@@ -25,9 +25,9 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QCoreApplication>
-#include <QDir>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -46,11 +46,11 @@
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
 #include <QStackedWidget>
-#include <QScrollBar>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableView>
@@ -118,7 +118,8 @@ void addDonorContextMenu(QTableView* view, QSortFilterProxyModel* proxy, Documen
         }
         const Trial& t = document->trial();
         const DonorUse current = t.markers[markers.front()].donorUse;
-        const bool same = std::all_of(markers.begin(), markers.end(), [&](std::size_t m) { return t.markers[m].donorUse == current; });
+        const bool same = std::all_of(
+            markers.begin(), markers.end(), [&](std::size_t m) { return t.markers[m].donorUse == current; });
         QMenu menu(view);
         auto* group = new QActionGroup(&menu);
         auto add = [&](const QString& text, const char* name, DonorUse use) {
@@ -167,7 +168,7 @@ MainWindow::MainWindow(QWidget* parent)
         l->addStretch();
         auto* title = new QLabel(tr("<h2>TrajFill</h2><p>Open a C3D, TRC, Mokka text or CSV trial to find and fill "
                                     "the gaps in its marker trajectories.</p>"),
-                                 welcome);
+            welcome);
         title->setAlignment(Qt::AlignCenter);
         l->addWidget(title);
         auto* row = new QHBoxLayout;
@@ -242,7 +243,8 @@ MainWindow::MainWindow(QWidget* parent)
             return;
         m_selecting = true;
         const QModelIndex pi = m_gapProxy->mapFromSource(m_gapModel->index(row, 0));
-        m_gapView->selectionModel()->setCurrentIndex(pi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        m_gapView->selectionModel()->setCurrentIndex(
+            pi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         m_selecting = false;
     });
 
@@ -287,9 +289,9 @@ void MainWindow::buildDocks()
         l->addWidget(m_markerView);
         addDonorContextMenu(m_markerView, m_markerProxy, m_document);
         connect(m_filter, &QLineEdit::textChanged, m_markerProxy,
-                qOverload<const QString&>(&QSortFilterProxyModel::setFilterFixedString));
+            qOverload<const QString&>(&QSortFilterProxyModel::setFilterFixedString));
         connect(m_markerView->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-                &MainWindow::onMarkerSelected);
+            &MainWindow::onMarkerSelected);
     }
     auto* markerDock = new QDockWidget(tr("Markers"), this);
     markerDock->setObjectName(QStringLiteral("markersDock"));
@@ -316,9 +318,8 @@ void MainWindow::buildDocks()
         l->addWidget(m_gapView);
         connect(m_gapView->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &MainWindow::onGapSelected);
         connect(m_gapView, &QTableView::doubleClicked, this, &MainWindow::onGapActivated);
-        connect(m_allGaps, &QCheckBox::toggled, this, [this](bool all) {
-            m_gapModel->setMarker(all ? -1 : std::max(0, m_currentMarker));
-        });
+        connect(m_allGaps, &QCheckBox::toggled, this,
+            [this](bool all) { m_gapModel->setMarker(all ? -1 : std::max(0, m_currentMarker)); });
     }
     auto* gapDock = new QDockWidget(tr("Gaps"), this);
     gapDock->setObjectName(QStringLiteral("gapsDock"));
@@ -438,10 +439,10 @@ void MainWindow::buildActions()
     }));
     file->addSeparator();
     file->addAction(make(QStringLiteral("actionSave"), tr("&Save"), { QKeySequence::Save }, [this] { save(); }));
-    file->addAction(make(QStringLiteral("actionSaveAs"), tr("Save &As..."), { QKeySequence(QStringLiteral("Ctrl+Shift+S")) },
-                         [this] { saveAs(); }));
-    file->addAction(make(QStringLiteral("actionExport"), tr("&Export Filled Text File..."), { QKeySequence(QStringLiteral("Ctrl+E")) },
-                         [this] { exportText(); }));
+    file->addAction(make(QStringLiteral("actionSaveAs"), tr("Save &As..."),
+        { QKeySequence(QStringLiteral("Ctrl+Shift+S")) }, [this] { saveAs(); }));
+    file->addAction(make(QStringLiteral("actionExport"), tr("&Export Filled Text File..."),
+        { QKeySequence(QStringLiteral("Ctrl+E")) }, [this] { exportText(); }));
     file->addSeparator();
     file->addAction(make(QStringLiteral("actionQuit"), tr("&Quit"), { QKeySequence::Quit }, [this] { close(); }));
 
@@ -457,37 +458,42 @@ void MainWindow::buildActions()
 
     QMenu* fill = menuBar()->addMenu(tr("F&ill"));
     fill->addAction(make(QStringLiteral("actionApply"), tr("&Apply Preview"),
-                         { QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter) },
-                         [this] { applyPreview(); }));
-    fill->addAction(make(QStringLiteral("actionNextGap"), tr("&Next Gap"), { QKeySequence(Qt::Key_N) }, [this] { nextGap(1); }));
-    fill->addAction(make(QStringLiteral("actionPrevGap"), tr("&Previous Gap"), { QKeySequence(Qt::Key_P) },
-                         [this] { nextGap(-1); }));
+        { QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter) },
+        [this] { applyPreview(); }));
+    fill->addAction(
+        make(QStringLiteral("actionNextGap"), tr("&Next Gap"), { QKeySequence(Qt::Key_N) }, [this] { nextGap(1); }));
+    fill->addAction(make(
+        QStringLiteral("actionPrevGap"), tr("&Previous Gap"), { QKeySequence(Qt::Key_P) }, [this] { nextGap(-1); }));
     fill->addSeparator();
     fill->addAction(make(QStringLiteral("actionFillMarker"), tr("Fill All Gaps of This &Marker"),
-                         { QKeySequence(QStringLiteral("Ctrl+M")) }, [this] { fillAll(0); }));
-    fill->addAction(make(QStringLiteral("actionFillSelected"), tr("Fill Gaps of &Selected Markers"), {}, [this] { fillAll(1); }));
+        { QKeySequence(QStringLiteral("Ctrl+M")) }, [this] { fillAll(0); }));
+    fill->addAction(
+        make(QStringLiteral("actionFillSelected"), tr("Fill Gaps of &Selected Markers"), {}, [this] { fillAll(1); }));
     fill->addAction(make(QStringLiteral("actionFillTrial"), tr("Fill All Gaps of the &Trial"),
-                         { QKeySequence(QStringLiteral("Ctrl+Shift+F")) }, [this] { fillAll(2); }));
+        { QKeySequence(QStringLiteral("Ctrl+Shift+F")) }, [this] { fillAll(2); }));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(make(QStringLiteral("actionFit"), tr("&Fit View"), { QKeySequence(Qt::Key_F) }, [this] { m_plot->fitView(); }));
-    view->addAction(make(QStringLiteral("actionZoomGap"), tr("&Zoom to Selected Gap"), { QKeySequence(Qt::Key_Z) }, [this] {
-        if (m_fill->hasGap())
-            m_plot->zoomToFrames(m_fill->gap());
-    }));
+    view->addAction(
+        make(QStringLiteral("actionFit"), tr("&Fit View"), { QKeySequence(Qt::Key_F) }, [this] { m_plot->fitView(); }));
+    view->addAction(
+        make(QStringLiteral("actionZoomGap"), tr("&Zoom to Selected Gap"), { QKeySequence(Qt::Key_Z) }, [this] {
+            if (m_fill->hasGap())
+                m_plot->zoomToFrames(m_fill->gap());
+        }));
     auto* all = make(QStringLiteral("actionAllGaps"), tr("Gaps of &All Markers"), { QKeySequence(Qt::Key_A) },
-                     [this](bool on) { m_allGaps->setChecked(on); });
+        [this](bool on) { m_allGaps->setChecked(on); });
     all->setCheckable(true);
     connect(m_allGaps, &QCheckBox::toggled, all, &QAction::setChecked);
     view->addAction(all);
     auto* compare = make(QStringLiteral("actionCompare"), tr("&Compare Methods"), { QKeySequence(Qt::Key_C) },
-                         [this](bool on) { showCompare(on); });
+        [this](bool on) { showCompare(on); });
     compare->setCheckable(true);
     view->addAction(compare);
     fill->addSeparator();
-    fill->addAction(make(QStringLiteral("actionEvaluate"), tr("&Evaluate Methods..."), { QKeySequence(QStringLiteral("Ctrl+Shift+E")) },
-                         [this] { openEvaluation(); }));
-    auto* warnings = make(QStringLiteral("actionReaderWarnings"), tr("Reader &Warnings..."), {}, [this] { showReaderWarnings(); });
+    fill->addAction(make(QStringLiteral("actionEvaluate"), tr("&Evaluate Methods..."),
+        { QKeySequence(QStringLiteral("Ctrl+Shift+E")) }, [this] { openEvaluation(); }));
+    auto* warnings =
+        make(QStringLiteral("actionReaderWarnings"), tr("Reader &Warnings..."), {}, [this] { showReaderWarnings(); });
     warnings->setEnabled(false);
     view->addAction(warnings);
     view->addSeparator();
@@ -587,7 +593,8 @@ void MainWindow::updateWarnings()
     if (!m_warningsButton)
         return;
     m_warningsButton->setVisible(!m_warnings.isEmpty());
-    m_warningsButton->setText(m_warnings.size() == 1 ? tr("1 reader warning") : tr("%1 reader warnings").arg(m_warnings.size()));
+    m_warningsButton->setText(
+        m_warnings.size() == 1 ? tr("1 reader warning") : tr("%1 reader warnings").arg(m_warnings.size()));
     m_warningsButton->setToolTip(m_warnings.join(QLatin1Char('\n')));
 }
 
@@ -602,7 +609,8 @@ QDialog* MainWindow::showReaderWarnings()
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setWindowTitle(tr("Reader warnings - %1").arg(m_document->displayName()));
     auto* l = new QVBoxLayout(dialog);
-    l->addWidget(new QLabel(tr("Reading %1 gave %2 warning(s):").arg(m_document->displayName()).arg(m_warnings.size()), dialog));
+    l->addWidget(
+        new QLabel(tr("Reading %1 gave %2 warning(s):").arg(m_document->displayName()).arg(m_warnings.size()), dialog));
     auto* text = new QPlainTextEdit(dialog);
     text->setObjectName(QStringLiteral("readerWarningsText"));
     text->setReadOnly(true);
@@ -633,8 +641,10 @@ void MainWindow::fitListDocks()
         for (int c = 0; c < columns; ++c) {
             // The columns as resized to their contents; the stretched last one does not shrink
             // below the header's default section size.
-            const int hint = std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
-            w += c + 1 < columns ? std::max(hint, v->columnWidth(c)) : std::max(hint, v->horizontalHeader()->defaultSectionSize());
+            const int hint = std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c),
+                v->horizontalHeader()->sectionSizeHint(c));
+            w += c + 1 < columns ? std::max(hint, v->columnWidth(c))
+                                 : std::max(hint, v->horizontalHeader()->defaultSectionSize());
         }
         return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
     };
@@ -678,8 +688,8 @@ bool MainWindow::maybeSave()
     int answer = QMessageBox::Discard;
     if (m_interactive) {
         answer = QMessageBox::question(this, tr("Unsaved changes"),
-                                       tr("%1 has unsaved changes. Save them first?").arg(m_document->displayName()),
-                                       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+            tr("%1 has unsaved changes. Save them first?").arg(m_document->displayName()),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     } else if (m_unsavedAnswer) {
         answer = m_unsavedAnswer();
     }
@@ -708,7 +718,8 @@ bool MainWindow::openFile(const QString& path)
     m_pendingPath = path;
     statusBar()->showMessage(tr("Loading %1...").arg(QFileInfo(path).fileName()));
     if (m_interactive) {
-        m_progress = new QProgressDialog(tr("Reading %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, this);
+        m_progress =
+            new QProgressDialog(tr("Reading %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, this);
         m_progress->setWindowModality(Qt::WindowModal);
         m_progress->setMinimumDuration(400);
         m_progress->setAutoClose(false);
@@ -753,8 +764,9 @@ void MainWindow::onLoadFinished()
         QString first = m_warnings.front().simplified();
         if (first.size() > 140)
             first = first.left(139) + QChar(0x2026);
-        msg += m_warnings.size() == 1 ? tr(" 1 warning: %1").arg(first)
-                                      : tr(" %1 warnings, the first: %2 (View > Reader Warnings lists all)").arg(m_warnings.size()).arg(first);
+        msg += m_warnings.size() == 1
+            ? tr(" 1 warning: %1").arg(first)
+            : tr(" %1 warnings, the first: %2 (View > Reader Warnings lists all)").arg(m_warnings.size()).arg(first);
         for (const QString& w : m_warnings)
             msg += QStringLiteral("\n") + w;
     }
@@ -768,7 +780,8 @@ bool MainWindow::save()
     if (!m_document->hasTrial())
         return false;
     const QString path = m_document->path();
-    const bool c3d = m_document->trial().source.format == "c3d" || QFileInfo(path).suffix().compare(QLatin1String("c3d"), Qt::CaseInsensitive) == 0;
+    const bool c3d = m_document->trial().source.format == "c3d"
+        || QFileInfo(path).suffix().compare(QLatin1String("c3d"), Qt::CaseInsensitive) == 0;
     if (path.isEmpty() || !c3d)
         return saveAs();
     return saveTo(path);
@@ -780,8 +793,10 @@ bool MainWindow::saveAs()
         return false;
     QString suggestion = m_document->path();
     if (QFileInfo(suggestion).suffix().compare(QLatin1String("c3d"), Qt::CaseInsensitive) != 0)
-        suggestion = QFileInfo(suggestion).path() + QLatin1Char('/') + QFileInfo(suggestion).completeBaseName() + QStringLiteral(".c3d");
-    QString path = QFileDialog::getSaveFileName(this, tr("Save trial as C3D"), suggestion, saveFilter(QStringLiteral("c3d")));
+        suggestion = QFileInfo(suggestion).path() + QLatin1Char('/') + QFileInfo(suggestion).completeBaseName()
+            + QStringLiteral(".c3d");
+    QString path =
+        QFileDialog::getSaveFileName(this, tr("Save trial as C3D"), suggestion, saveFilter(QStringLiteral("c3d")));
     if (path.isEmpty())
         return false;
     if (QFileInfo(path).suffix().isEmpty())
@@ -797,26 +812,34 @@ void MainWindow::exportText()
     if (dialog.exec() != QDialog::Accepted)
         return;
     const QString id = dialog.formatId();
-    const QString base = QFileInfo(m_document->path()).path() + QLatin1Char('/') + QFileInfo(m_document->path()).completeBaseName();
-    QString path = QFileDialog::getSaveFileName(this, tr("Export"), base + QStringLiteral("_filled.") + defaultExtension(id),
-                                                saveFilter(id));
+    const QString base =
+        QFileInfo(m_document->path()).path() + QLatin1Char('/') + QFileInfo(m_document->path()).completeBaseName();
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Export"), base + QStringLiteral("_filled.") + defaultExtension(id), saveFilter(id));
     if (path.isEmpty())
         return;
     const WriteOptions opts = dialog.options();
     const Status st = writeTrialFile(m_document->trial(), path.toStdString(), id.toStdString(), opts);
     if (!st.ok()) {
-        report(tr("Could not export %1:\n%2").arg(QFileInfo(path).fileName(), QString::fromStdString(st.error().describe())), true);
+        report(tr("Could not export %1:\n%2")
+                   .arg(QFileInfo(path).fileName(), QString::fromStdString(st.error().describe())),
+            true);
         return;
     }
     Result<ReadOutcome> back = readTrialFile(path.toStdString());
     if (!back.ok()) {
-        report(tr("Exported %1, but it cannot be read back: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(back.error().describe())), true);
+        report(tr("Exported %1, but it cannot be read back: %2")
+                   .arg(QFileInfo(path).fileName(), QString::fromStdString(back.error().describe())),
+            true);
         return;
     }
-    const CompareReport cmp = compareTrials(m_document->trial(), back->trial, verifyOptions(m_document->trial(), id, opts));
-    report(cmp.same() ? tr("Exported and verified %1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary()))
-                      : tr("Exported %1; reading it back shows %2").arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary())),
-           !cmp.same());
+    const CompareReport cmp =
+        compareTrials(m_document->trial(), back->trial, verifyOptions(m_document->trial(), id, opts));
+    report(cmp.same()
+            ? tr("Exported and verified %1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary()))
+            : tr("Exported %1; reading it back shows %2")
+                  .arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary())),
+        !cmp.same());
 }
 
 bool MainWindow::saveTo(const QString& path, const QString& formatId, bool exportOnly)
@@ -836,12 +859,16 @@ bool MainWindow::saveTo(const QString& path, const QString& formatId, bool expor
     QString msg;
     Result<ReadOutcome> back = readTrialFile(path.toStdString());
     if (!back.ok()) {
-        msg = tr("Saved %1, but it cannot be read back: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(back.error().describe()));
+        msg = tr("Saved %1, but it cannot be read back: %2")
+                  .arg(QFileInfo(path).fileName(), QString::fromStdString(back.error().describe()));
     } else {
-        const CompareReport cmp = compareTrials(m_document->trial(), back->trial, verifyOptions(m_document->trial(), formatId, opts));
+        const CompareReport cmp =
+            compareTrials(m_document->trial(), back->trial, verifyOptions(m_document->trial(), formatId, opts));
         verified = cmp.same();
-        msg = verified ? tr("Saved and verified %1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary()))
-                       : tr("Saved %1, but reading it back shows %2").arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary()));
+        msg = verified
+            ? tr("Saved and verified %1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary()))
+            : tr("Saved %1, but reading it back shows %2")
+                  .arg(QFileInfo(path).fileName(), QString::fromStdString(cmp.summary()));
     }
     if (!exportOnly && formatId == QLatin1String("c3d")) {
         m_document->setPath(path);
@@ -865,7 +892,8 @@ void MainWindow::closeEvent(QCloseEvent* event)
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 {
-    if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty() && event->mimeData()->urls().front().isLocalFile())
+    if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty()
+        && event->mimeData()->urls().front().isLocalFile())
         event->acceptProposedAction();
 }
 
@@ -889,9 +917,9 @@ void MainWindow::onTrialReset()
     m_warnings.clear();
     updateWarnings();
     m_plot->setMessage({});
-    for (const QString& name : { QStringLiteral("actionSave"), QStringLiteral("actionSaveAs"), QStringLiteral("actionExport"),
-                                 QStringLiteral("actionFillMarker"), QStringLiteral("actionFillSelected"),
-                                 QStringLiteral("actionFillTrial") })
+    for (const QString& name : { QStringLiteral("actionSave"), QStringLiteral("actionSaveAs"),
+             QStringLiteral("actionExport"), QStringLiteral("actionFillMarker"), QStringLiteral("actionFillSelected"),
+             QStringLiteral("actionFillTrial") })
         if (QAction* a = action(name))
             a->setEnabled(has);
     onMethodChanged();
@@ -916,7 +944,8 @@ void MainWindow::selectMarker(int marker)
         m_filter->clear();
     }
     const QModelIndex pj = m_markerProxy->mapFromSource(m_markerModel->index(marker, 0));
-    m_markerView->selectionModel()->setCurrentIndex(pj, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    m_markerView->selectionModel()->setCurrentIndex(
+        pj, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     m_markerView->scrollTo(pj);
     if (m_currentMarker != marker)
         onMarkerSelected();
@@ -967,7 +996,8 @@ void MainWindow::selectGap(std::size_t marker, FrameRange range)
     const int row = m_gapModel->findRow(marker, range);
     if (row >= 0) {
         const QModelIndex pi = m_gapProxy->mapFromSource(m_gapModel->index(row, 0));
-        m_gapView->selectionModel()->setCurrentIndex(pi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        m_gapView->selectionModel()->setCurrentIndex(
+            pi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         m_gapView->scrollTo(pi);
     }
     m_selecting = false;
@@ -1008,8 +1038,10 @@ void MainWindow::nextGap(int direction)
         report(tr("The trial has no gaps."));
         return;
     }
-    const std::size_t marker = m_fill->hasGap() ? m_fill->gapMarker() : static_cast<std::size_t>(std::max(0, m_currentMarker));
-    const std::int64_t frame = m_fill->hasGap() ? m_fill->gap().begin : std::max<std::int64_t>(-1, m_plot->cursorFrame());
+    const std::size_t marker =
+        m_fill->hasGap() ? m_fill->gapMarker() : static_cast<std::size_t>(std::max(0, m_currentMarker));
+    const std::int64_t frame =
+        m_fill->hasGap() ? m_fill->gap().begin : std::max<std::int64_t>(-1, m_plot->cursorFrame());
     auto key = [](std::size_t m, std::int64_t f) { return std::pair<std::size_t, std::int64_t>(m, f); };
     const auto here = key(marker, frame);
     const Gap* pick = nullptr;
@@ -1041,8 +1073,9 @@ void MainWindow::onPreviewChanged()
     m_plot->setPreview(p);
     if (p) {
         QString text = tr("<b>Preview</b>: %1, %2 of %3<br>computed in %4 ms")
-                           .arg(QString::fromStdString(p->chosenMethod.empty() ? m_fill->methodId().toStdString() : p->chosenMethod),
-                                frames(t, p->patch.range), QString::fromStdString(t.markers[p->patch.marker].label))
+                           .arg(QString::fromStdString(
+                                    p->chosenMethod.empty() ? m_fill->methodId().toStdString() : p->chosenMethod),
+                               frames(t, p->patch.range), QString::fromStdString(t.markers[p->patch.marker].label))
                            .arg(m_fill->lastPreviewMs(), 0, 'f', 2);
         if (!p->note.empty())
             text += QStringLiteral("<br>") + QString::fromStdString(p->note).toHtmlEscaped();
@@ -1091,20 +1124,23 @@ bool MainWindow::applyPreview()
     // Applied at once: onPreviewApplied has reported it. Deferred (auto still measuring): say so.
     if (m_fill->isApplyPending())
         report(tr("Filling %1 %2 with auto's answer as soon as it is measured...")
-                   .arg(QString::fromStdString(m_document->trial().markers[marker].label), frames(m_document->trial(), gap)));
+                   .arg(QString::fromStdString(m_document->trial().markers[marker].label),
+                       frames(m_document->trial(), gap)));
     return true;
 }
 
 void MainWindow::onPreviewApplied(std::size_t marker, FrameRange gap)
 {
-    report(tr("Filled %1 %2.").arg(QString::fromStdString(m_document->trial().markers[marker].label), frames(m_document->trial(), gap)));
+    report(
+        tr("Filled %1 %2.")
+            .arg(QString::fromStdString(m_document->trial().markers[marker].label), frames(m_document->trial(), gap)));
     // Keep the filled stretch selected so the user sees the result.
     m_plot->setSelectedGap(gap);
     const int row = m_gapModel->findRow(marker, gap);
     if (row >= 0) {
         m_selecting = true;
         m_gapView->selectionModel()->setCurrentIndex(m_gapProxy->mapFromSource(m_gapModel->index(row, 0)),
-                                                     QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+            QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         m_selecting = false;
     }
 }

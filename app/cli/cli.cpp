@@ -2,7 +2,6 @@
 #include "cli.h"
 
 #include <CLI/CLI.hpp>
-
 #include <ostream>
 
 namespace trajfill::cli {
@@ -14,7 +13,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     ctx.err = &err;
 
     CLI::App app { "TrajFill: fill gaps in motion-capture marker trajectories (C3D, TRC, Mokka text, CSV)",
-                   "trajfill-cli" };
+        "trajfill-cli" };
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string(TRAJFILL_VERSION));
     app.footer("Exit status: 0 success, 1 bad usage, 2 unreadable input, 3 the operation failed.\n"

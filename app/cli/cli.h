@@ -26,7 +26,7 @@ struct Context
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 // Each command group adds its subcommands; the callbacks set ctx.exitCode.
-void addInfoCommands(CLI::App& app, Context& ctx);    // info, gaps, convert
-void addFillCommands(CLI::App& app, Context& ctx);    // fill, evaluate, paper
+void addInfoCommands(CLI::App& app, Context& ctx); // info, gaps, convert
+void addFillCommands(CLI::App& app, Context& ctx); // fill, evaluate, paper
 
 } // namespace trajfill::cli

@@ -2,14 +2,13 @@
 // trajfill-cli fill | evaluate | paper
 #include "cli.h"
 
-#include <trajfill/model/roles.h>
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/io/formats.h>
+#include <trajfill/model/roles.h>
 
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,8 +64,8 @@ bool usageError(Context& ctx, const std::string& message)
 }
 
 /// Resolve comma-separated labels to marker indexes; false (exit 1) on an unknown label.
-bool resolveMarkers(const Trial& t, const std::string& list, const std::string& file, std::vector<std::size_t>& out,
-                    Context& ctx)
+bool resolveMarkers(
+    const Trial& t, const std::string& list, const std::string& file, std::vector<std::size_t>& out, Context& ctx)
 {
     for (const auto& label : splitList(list)) {
         const int m = t.findMarkerByName(label);
@@ -78,10 +77,11 @@ bool resolveMarkers(const Trial& t, const std::string& list, const std::string& 
 }
 
 /// --include-donors / --exclude-donors: the user's override of the donor rule (roles).
-bool applyDonorOverrides(Trial& t, const std::string& include, const std::string& exclude, const std::string& file,
-                         Context& ctx)
+bool applyDonorOverrides(
+    Trial& t, const std::string& include, const std::string& exclude, const std::string& file, Context& ctx)
 {
-    for (const auto& [list, use] : { std::pair { include, DonorUse::Always }, std::pair { exclude, DonorUse::Never } }) {
+    for (const auto& [list, use] :
+        { std::pair { include, DonorUse::Always }, std::pair { exclude, DonorUse::Never } }) {
         const auto unknown = setDonorUse(t, splitList(list), use);
         if (!unknown.empty())
             return usageError(ctx, file + ": no marker named '" + unknown.front() + "'");
@@ -103,17 +103,19 @@ bool parseParams(const FillMethod& method, const std::vector<std::string>& items
             std::string known;
             for (const auto& p : specs)
                 known += (known.empty() ? "" : ", ") + p.key;
-            return usageError(ctx, "method " + method.id() + " has no parameter '" + key + "'"
-                                       + (known.empty() ? " (it takes none)" : " (it takes: " + known + ")"));
+            return usageError(ctx,
+                "method " + method.id() + " has no parameter '" + key + "'"
+                    + (known.empty() ? " (it takes none)" : " (it takes: " + known + ")"));
         }
         if (it->kind == ParamSpec::Kind::Int || it->kind == ParamSpec::Kind::Double) {
             char* end = nullptr;
             const double v = std::strtod(value.c_str(), &end);
             const bool integral = it->kind == ParamSpec::Kind::Double || std::floor(v) == v;
             if (value.empty() || *end != '\0' || !integral || v < it->min || v > it->max)
-                return usageError(ctx, "parameter " + key + " must be " + (it->kind == ParamSpec::Kind::Int ? "an integer" : "a number")
-                                           + " from " + fmt(it->min, it->kind == ParamSpec::Kind::Int ? 0 : 4) + " to "
-                                           + fmt(it->max, it->kind == ParamSpec::Kind::Int ? 0 : 4));
+                return usageError(ctx,
+                    "parameter " + key + " must be " + (it->kind == ParamSpec::Kind::Int ? "an integer" : "a number")
+                        + " from " + fmt(it->min, it->kind == ParamSpec::Kind::Int ? 0 : 4) + " to "
+                        + fmt(it->max, it->kind == ParamSpec::Kind::Int ? 0 : 4));
         }
         if (it->kind == ParamSpec::Kind::Choice
             && std::find(it->choices.begin(), it->choices.end(), value) == it->choices.end()) {
@@ -128,8 +130,8 @@ bool parseParams(const FillMethod& method, const std::vector<std::string>& items
 }
 
 /// Marker-valued parameters must name markers of the trial ("auto" and empty mean automatic).
-bool checkMarkerParams(const FillMethod& method, const ParamValues& values, const Trial& t, const std::string& file,
-                       Context& ctx)
+bool checkMarkerParams(
+    const FillMethod& method, const ParamValues& values, const Trial& t, const std::string& file, Context& ctx)
 {
     for (const auto& spec : method.parameters()) {
         if (spec.kind != ParamSpec::Kind::Marker && spec.kind != ParamSpec::Kind::MarkerList)
@@ -333,7 +335,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
                     case ParamSpec::Kind::Marker: out << "LABEL|auto"; break;
                     case ParamSpec::Kind::MarkerList: out << "LABEL,LABEL,..."; break;
                     }
-                    out << "  default " << (p.defaultValue.empty() ? "(automatic)" : p.defaultValue) << ": " << p.help << "\n";
+                    out << "  default " << (p.defaultValue.empty() ? "(automatic)" : p.defaultValue) << ": " << p.help
+                        << "\n";
                 }
             }
         });
@@ -350,7 +353,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
         };
         auto o = std::make_shared<Opts>();
         cmd->add_option("IN", o->in, "input trial")->required();
-        cmd->add_option("OUT", o->out, "output file; its extension chooses the format (.c3d, .trc, .txt, .csv)")->required();
+        cmd->add_option("OUT", o->out, "output file; its extension chooses the format (.c3d, .trc, .txt, .csv)")
+            ->required();
         cmd->add_option("--method", o->method, "fill method id (list them with 'trajfill-cli methods')")->required();
         cmd->add_option("--max-gap", o->maxGap, "leave gaps longer than this many frames missing (0 = no limit)")
             ->check(CLI::NonNegativeNumber);
@@ -358,11 +362,11 @@ void addFillCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--param", o->params, "method parameter key=value (repeatable)");
         cmd->add_flag("--hold-ends", o->holdEnds, "fill gaps at the trial's start or end with the nearest valid value");
         cmd->add_option("--include-donors", o->includeDonors,
-                        "also use these points as donors though their role excludes them, comma-separated");
+            "also use these points as donors though their role excludes them, comma-separated");
         cmd->add_option("--exclude-donors", o->excludeDonors, "never use these markers as donors, comma-separated");
         cmd->add_flag("--fill-suspect", o->fillSuspect,
-                      "also fill gaps whose edges look discontinuous (a label swap, a fragment of another marker); "
-                      "they are listed as suspect and left missing otherwise");
+            "also fill gaps whose edges look discontinuous (a label swap, a fragment of another marker); "
+            "they are listed as suspect and left missing otherwise");
         cmd->callback([o, &ctx] {
             const FillMethod* method = builtinFillMethods().find(o->method);
             if (!method) {
@@ -429,8 +433,9 @@ void addFillCommands(CLI::App& app, Context& ctx)
         });
     }
     {
-        auto* cmd = app.add_subcommand("evaluate", "Punch gaps into complete stretches and measure every method "
-                                                   "against the removed samples");
+        auto* cmd = app.add_subcommand("evaluate",
+            "Punch gaps into complete stretches and measure every method "
+            "against the removed samples");
         struct Opts
         {
             std::string file, markers, lengths = "5,10,20,50", methods, csv, includeDonors, excludeDonors;
@@ -446,14 +451,14 @@ void addFillCommands(CLI::App& app, Context& ctx)
             ->check(CLI::Range(1, 100000));
         cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)");
         cmd->add_option("--simultaneous", o->simultaneous,
-                        "markers missing at once: each gap also blanks the K-1 physical markers nearest to the "
-                        "target over the same frames (Gloersen & Federolf 2016; default 1 = the target only)")
+               "markers missing at once: each gap also blanks the K-1 physical markers nearest to the "
+               "target over the same frames (Gloersen & Federolf 2016; default 1 = the target only)")
             ->check(CLI::Range(1, 1000));
         cmd->add_option("--methods", o->methods,
-                        "methods, comma-separated; parameters as id:key=value, e.g. lagrange:degree=3 or "
-                        "rigid-body:donors=LASI+RASI+LPSI (default: every method but auto)");
+            "methods, comma-separated; parameters as id:key=value, e.g. lagrange:degree=3 or "
+            "rigid-body:donors=LASI+RASI+LPSI (default: every method but auto)");
         cmd->add_option("--include-donors", o->includeDonors,
-                        "also use these points as donors though their role excludes them, comma-separated");
+            "also use these points as donors though their role excludes them, comma-separated");
         cmd->add_option("--exclude-donors", o->excludeDonors, "never use these markers as donors, comma-separated");
         cmd->add_option("--csv", o->csv, "also write the statistics as CSV");
         cmd->callback([o, &ctx] {
@@ -506,8 +511,9 @@ void addFillCommands(CLI::App& app, Context& ctx)
             const auto frames = static_cast<std::int64_t>(trial->frameCount());
             for (const auto l : cfg.gapLengths)
                 if (l > frames) {
-                    usageError(ctx, o->file + ": gap length " + std::to_string(l) + " is longer than the trial's "
-                                        + std::to_string(frames) + " frames");
+                    usageError(ctx,
+                        o->file + ": gap length " + std::to_string(l) + " is longer than the trial's "
+                            + std::to_string(frames) + " frames");
                     return;
                 }
             auto r = evaluateFillMethods(*trial, cfg);
@@ -523,8 +529,9 @@ void addFillCommands(CLI::App& app, Context& ctx)
         });
     }
     {
-        auto* cmd = app.add_subcommand("paper", "The founding paper's experiment (Pedziol & Skublewska-Paszkowska 2016) "
-                                                "on the bundled Plug-in Gait walk, with our methods beside theirs");
+        auto* cmd = app.add_subcommand("paper",
+            "The founding paper's experiment (Pedziol & Skublewska-Paszkowska 2016) "
+            "on the bundled Plug-in Gait walk, with our methods beside theirs");
         struct Opts
         {
             std::string file, csv;
@@ -535,7 +542,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)");
         cmd->add_option("--csv", o->csv, "also write the statistics as CSV");
         cmd->callback([o, &ctx] {
-            const std::string path = o->file.empty() ? std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d" : o->file;
+            const std::string path =
+                o->file.empty() ? std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d" : o->file;
             auto trial = loadTrial(path, ctx);
             if (!trial)
                 return;
@@ -546,8 +554,8 @@ void addFillCommands(CLI::App& app, Context& ctx)
             cfg.gapsPerLength = 50;
             cfg.keepGapDetails = false;
             cfg.seed = o->seed;
-            for (const char* id : { "linear", "lagrange2", "lagrange5", "polynomial", "cubic-spline", "pchip",
-                                    "makima", "pattern", "rigid-body", "pca" })
+            for (const char* id : { "linear", "lagrange2", "lagrange5", "polynomial", "cubic-spline", "pchip", "makima",
+                     "pattern", "rigid-body", "pca" })
                 cfg.methods.push_back({ id, {}, "" });
             const auto t0 = std::chrono::steady_clock::now();
             auto r = evaluateFillMethods(*trial, cfg);

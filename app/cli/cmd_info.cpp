@@ -3,14 +3,13 @@
 #include "cli.h"
 #include "json.h"
 
-#include <trajfill/model/roles.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/suspect.h>
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
+#include <trajfill/model/roles.h>
 
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <iomanip>
@@ -148,12 +147,13 @@ void printInfo(const ReadOutcome& ro, bool json, Context& ctx)
         for (const auto& m : t.markers)
             w = std::max(w, m.label.size());
         out << "\n  " << std::left << std::setw(static_cast<int>(w)) << "label" << std::right << std::setw(9)
-            << "missing" << std::setw(9) << "%" << std::setw(7) << "gaps" << std::setw(9) << "longest" << "  role\n";
+            << "missing" << std::setw(9) << "%" << std::setw(7) << "gaps" << std::setw(9) << "longest"
+            << "  role\n";
         for (std::size_t m = 0; m < t.markers.size(); ++m) {
             const auto& s = summaries[m];
             out << "  " << std::left << std::setw(static_cast<int>(w)) << t.markers[m].label << std::right
-                << std::setw(9) << s.missing << std::setw(9) << fmt(s.missingPercent(), 1) << std::setw(7)
-                << s.gapCount << std::setw(9) << s.longestGap << "  " << toString(t.markers[m].role)
+                << std::setw(9) << s.missing << std::setw(9) << fmt(s.missingPercent(), 1) << std::setw(7) << s.gapCount
+                << std::setw(9) << s.longestGap << "  " << toString(t.markers[m].role)
                 << (s.neverSeen ? ", never seen" : "") << "\n";
         }
     }
@@ -213,16 +213,21 @@ void printGaps(const Trial& t, const std::string& marker, bool json, Context& ct
     for (const auto& m : t.markers)
         w = std::max(w, m.label.size());
     out << std::left << std::setw(static_cast<int>(w)) << "marker" << std::right << std::setw(8) << "first"
-        << std::setw(8) << "last" << std::setw(8) << "frames" << std::setw(10) << "ms" << "  edge\n";
+        << std::setw(8) << "last" << std::setw(8) << "frames" << std::setw(10) << "ms"
+        << "  edge\n";
     for (std::size_t i = 0; i < gaps.size(); ++i) {
         const Gap& g = gaps[i];
         out << std::left << std::setw(static_cast<int>(w)) << t.markers[g.marker].label << std::right << std::setw(8)
             << t.toFileFrame(g.range.begin) << std::setw(8) << t.toFileFrame(g.range.end - 1) << std::setw(8)
             << g.length() << std::setw(10) << fmt(g.lengthMs(t.frameRate), 1) << "  "
-            << (g.atStart && g.atEnd ? "whole trial" : g.atStart ? "start" : g.atEnd ? "end" : "")
+            << (g.atStart && g.atEnd ? "whole trial"
+                       : g.atStart   ? "start"
+                       : g.atEnd     ? "end"
+                                     : "")
             << (suspect[i].empty() ? "" : "suspect: " + suspect[i]) << "\n";
     }
-    const auto nSuspect = static_cast<std::size_t>(std::count_if(suspect.begin(), suspect.end(), [](const std::string& s) { return !s.empty(); }));
+    const auto nSuspect = static_cast<std::size_t>(
+        std::count_if(suspect.begin(), suspect.end(), [](const std::string& s) { return !s.empty(); }));
     out << gaps.size() << " gap" << (gaps.size() == 1 ? "" : "s") << "\n";
     if (nSuspect > 0)
         out << nSuspect << " suspect (the edges look discontinuous; fill leaves them unless --fill-suspect)\n";
@@ -231,7 +236,11 @@ void printGaps(const Trial& t, const std::string& marker, bool json, Context& ct
 std::optional<std::string> separatorFromName(const std::string& s)
 {
     static const std::map<std::string, std::string> names {
-        { "comma", "," }, { "tab", "\t" }, { "semicolon", ";" }, { "space", " " }, { "\\t", "\t" },
+        { "comma", "," },
+        { "tab", "\t" },
+        { "semicolon", ";" },
+        { "space", " " },
+        { "\\t", "\t" },
     };
     if (auto it = names.find(s); it != names.end())
         return it->second;
@@ -245,7 +254,8 @@ std::optional<std::string> separatorFromName(const std::string& s)
 void addInfoCommands(CLI::App& app, Context& ctx)
 {
     {
-        auto* cmd = app.add_subcommand("info", "Describe a trial: format, rate, frames, analog, events, and per marker the missing samples and gaps");
+        auto* cmd = app.add_subcommand("info",
+            "Describe a trial: format, rate, frames, analog, events, and per marker the missing samples and gaps");
         auto file = std::make_shared<std::string>();
         auto json = std::make_shared<bool>(false);
         cmd->add_option("FILE", *file, "C3D, TRC, Mokka text or CSV file")->required();
@@ -278,7 +288,8 @@ void addInfoCommands(CLI::App& app, Context& ctx)
         cmd->add_option("IN", *in, "input trial")->required();
         cmd->add_option("OUT", *outPath, "output file (format from --to or the extension)")->required();
         cmd->add_option("--to", *to, "output format")->check(CLI::IsMember({ "c3d", "trc", "mokka", "csv" }));
-        cmd->add_option("--separator", *sep, "text separator: comma, tab, semicolon, space or any string (default comma)");
+        cmd->add_option(
+            "--separator", *sep, "text separator: comma, tab, semicolon, space or any string (default comma)");
         cmd->add_option("--missing", *missing, "missing samples in text: empty cells or 0,0,0")
             ->check(CLI::IsMember({ "empty", "zero" }));
         cmd->callback([in, outPath, to, sep, missing, &ctx] {

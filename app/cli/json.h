@@ -14,12 +14,37 @@ namespace trajfill::cli {
 class JsonWriter
 {
 public:
-    explicit JsonWriter(std::ostream& out) : m_out(out) { }
+    explicit JsonWriter(std::ostream& out)
+        : m_out(out)
+    {
+    }
 
-    JsonWriter& beginObject() { value(); m_out << '{'; m_first.push_back(true); return *this; }
-    JsonWriter& endObject() { m_first.pop_back(); m_out << '}'; return *this; }
-    JsonWriter& beginArray() { value(); m_out << '['; m_first.push_back(true); return *this; }
-    JsonWriter& endArray() { m_first.pop_back(); m_out << ']'; return *this; }
+    JsonWriter& beginObject()
+    {
+        value();
+        m_out << '{';
+        m_first.push_back(true);
+        return *this;
+    }
+    JsonWriter& endObject()
+    {
+        m_first.pop_back();
+        m_out << '}';
+        return *this;
+    }
+    JsonWriter& beginArray()
+    {
+        value();
+        m_out << '[';
+        m_first.push_back(true);
+        return *this;
+    }
+    JsonWriter& endArray()
+    {
+        m_first.pop_back();
+        m_out << ']';
+        return *this;
+    }
 
     JsonWriter& key(const std::string& k)
     {
@@ -30,7 +55,12 @@ public:
         return *this;
     }
 
-    JsonWriter& str(const std::string& s) { value(); string(s); return *this; }
+    JsonWriter& str(const std::string& s)
+    {
+        value();
+        string(s);
+        return *this;
+    }
     JsonWriter& num(double v)
     {
         value();
@@ -43,9 +73,24 @@ public:
         }
         return *this;
     }
-    JsonWriter& integer(std::int64_t v) { value(); m_out << v; return *this; }
-    JsonWriter& boolean(bool v) { value(); m_out << (v ? "true" : "false"); return *this; }
-    JsonWriter& null() { value(); m_out << "null"; return *this; }
+    JsonWriter& integer(std::int64_t v)
+    {
+        value();
+        m_out << v;
+        return *this;
+    }
+    JsonWriter& boolean(bool v)
+    {
+        value();
+        m_out << (v ? "true" : "false");
+        return *this;
+    }
+    JsonWriter& null()
+    {
+        value();
+        m_out << "null";
+        return *this;
+    }
 
     template <typename T>
     JsonWriter& field(const std::string& k, const T& v);
@@ -96,12 +141,24 @@ private:
 };
 
 template <>
-inline JsonWriter& JsonWriter::field(const std::string& k, const std::string& v) { return key(k).str(v); }
+inline JsonWriter& JsonWriter::field(const std::string& k, const std::string& v)
+{
+    return key(k).str(v);
+}
 template <>
-inline JsonWriter& JsonWriter::field(const std::string& k, const double& v) { return key(k).num(v); }
+inline JsonWriter& JsonWriter::field(const std::string& k, const double& v)
+{
+    return key(k).num(v);
+}
 template <>
-inline JsonWriter& JsonWriter::field(const std::string& k, const std::int64_t& v) { return key(k).integer(v); }
+inline JsonWriter& JsonWriter::field(const std::string& k, const std::int64_t& v)
+{
+    return key(k).integer(v);
+}
 template <>
-inline JsonWriter& JsonWriter::field(const std::string& k, const bool& v) { return key(k).boolean(v); }
+inline JsonWriter& JsonWriter::field(const std::string& k, const bool& v)
+{
+    return key(k).boolean(v);
+}
 
 } // namespace trajfill::cli

@@ -6,7 +6,8 @@
 //                                            open FILE (default: the sample), select the first
 //                                            interior gap (or the N-th gap of LABEL), preview it,
 //                                            save the window as a PNG, quit
-//   trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]             print load time, window build time and preview
+//   trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]             print load time, window build time and
+//   preview
 //                                            latency for each FILE (default: the sample);
 //                                            --synthetic N first writes a 40-marker N-frame C3D
 #include "compare/compare_view.h"
@@ -17,9 +18,9 @@
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
 
-#include <trajfill/util/allocator.h>
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
+#include <trajfill/util/allocator.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -99,11 +100,12 @@ int measure(const QStringList& files, const QString& method)
         QApplication::processEvents(); // the queued replot draws the traces
         const double showMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
         std::printf("%s: %zu markers x %zu frames, %zu gaps\n  read %.1f ms, show (models + plots drawn) %.1f ms\n",
-                    qPrintable(QFileInfo(file).fileName()), markers, frames, gapCount, r.milliseconds, showMs);
+            qPrintable(QFileInfo(file).fileName()), markers, frames, gapCount, r.milliseconds, showMs);
         const double fullMs = w.tracePlot()->measureReplotMs();
         if (target) {
             w.tracePlot()->zoomToFrames(target->range);
-            std::printf("  replot: whole trial %.1f ms, zoomed to a gap %.1f ms\n", fullMs, w.tracePlot()->measureReplotMs());
+            std::printf(
+                "  replot: whole trial %.1f ms, zoomed to a gap %.1f ms\n", fullMs, w.tracePlot()->measureReplotMs());
             w.tracePlot()->fitView();
             QApplication::processEvents();
             t.restart();
@@ -114,22 +116,24 @@ int measure(const QStringList& files, const QString& method)
             const double firstMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
             const bool provisional = fc->isProvisional();
             const double firstFillMs = fc->lastPreviewMs();
-            const QString firstMethod = fc->preview() ? QString::fromStdString(fc->preview()->chosenMethod) : QStringLiteral("none");
+            const QString firstMethod =
+                fc->preview() ? QString::fromStdString(fc->preview()->chosenMethod) : QStringLiteral("none");
             while (w.fillController()->isComputing()) // large trials and auto compute off the GUI thread
                 QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
             QApplication::processEvents();
             const double totalMs = static_cast<double>(t.nsecsElapsed()) / 1e6;
             if (provisional)
-                std::printf("  select %s%lld-frame gap -> first preview drawn %.2f ms (provisional %s, fill %.3f ms on the GUI thread)\n",
-                            punched ? "punched " : "", static_cast<long long>(target->range.size()), firstMs,
-                            qPrintable(firstMethod), firstFillMs);
+                std::printf("  select %s%lld-frame gap -> first preview drawn %.2f ms (provisional %s, fill %.3f ms on "
+                            "the GUI thread)\n",
+                    punched ? "punched " : "", static_cast<long long>(target->range.size()), firstMs,
+                    qPrintable(firstMethod), firstFillMs);
             std::printf("  select %s%lld-frame gap -> preview drawn %.2f ms (fill %.3f ms, method %s%s%s)\n",
-                        punched ? "punched " : "", static_cast<long long>(target->range.size()), totalMs, fc->lastPreviewMs(),
-                        qPrintable(fc->methodId()),
-                        fc->preview() && !fc->preview()->chosenMethod.empty() && fc->methodId() == QLatin1String("auto")
-                            ? qPrintable(QStringLiteral(" -> ") + QString::fromStdString(fc->preview()->chosenMethod))
-                            : "",
-                        fc->preview() ? "" : qPrintable(QStringLiteral(", refused: ") + fc->refusal()));
+                punched ? "punched " : "", static_cast<long long>(target->range.size()), totalMs, fc->lastPreviewMs(),
+                qPrintable(fc->methodId()),
+                fc->preview() && !fc->preview()->chosenMethod.empty() && fc->methodId() == QLatin1String("auto")
+                    ? qPrintable(QStringLiteral(" -> ") + QString::fromStdString(fc->preview()->chosenMethod))
+                    : "",
+                fc->preview() ? "" : qPrintable(QStringLiteral(", refused: ") + fc->refusal()));
         }
         w.document()->close();
     }
@@ -180,9 +184,10 @@ int main(int argc, char** argv)
             if (wh.size() == 2)
                 size = QSize(wh[0].toInt(), wh[1].toInt());
         } else if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
-            std::printf("usage: trajfill [FILE]\n       trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate]\n"
-                        "                [--punch LABEL:FIRST:COUNT] [--gap LABEL:N] [--size WxH] [FILE]\n"
-                        "       trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]\n");
+            std::printf(
+                "usage: trajfill [FILE]\n       trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate]\n"
+                "                [--punch LABEL:FIRST:COUNT] [--gap LABEL:N] [--size WxH] [FILE]\n"
+                "       trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]\n");
             return 0;
         } else {
             files << a;
@@ -243,7 +248,8 @@ int main(int argc, char** argv)
                     QApplication::exit(1);
                     return;
                 }
-                const auto gaps = trajfill::findGaps(t.markers[static_cast<std::size_t>(m)].traj, static_cast<std::size_t>(m));
+                const auto gaps =
+                    trajfill::findGaps(t.markers[static_cast<std::size_t>(m)].traj, static_cast<std::size_t>(m));
                 if (n < 1 || static_cast<std::size_t>(n) > gaps.size()) {
                     std::fprintf(stderr, "--gap: %s has %zu gaps, not %lld\n", qPrintable(label), gaps.size(), n);
                     QApplication::exit(1);
@@ -266,7 +272,8 @@ int main(int argc, char** argv)
                     ev->selectCell(20, 0, 0); // 20-frame gaps, first marker, first method
                     QTimer::singleShot(400, ev, [&, ev] {
                         const bool saved = ev->grab().save(screenshot);
-                        std::fprintf(saved ? stdout : stderr, "%s %s\n", saved ? "wrote" : "could not write", qPrintable(screenshot));
+                        std::fprintf(saved ? stdout : stderr, "%s %s\n", saved ? "wrote" : "could not write",
+                            qPrintable(screenshot));
                         QApplication::exit(saved ? 0 : 1);
                     });
                 });
@@ -278,7 +285,8 @@ int main(int argc, char** argv)
                     QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
                 QApplication::processEvents();
                 const bool saved = target->grab().save(screenshot);
-                std::fprintf(saved ? stdout : stderr, "%s %s\n", saved ? "wrote" : "could not write", qPrintable(screenshot));
+                std::fprintf(
+                    saved ? stdout : stderr, "%s %s\n", saved ? "wrote" : "could not write", qPrintable(screenshot));
                 QApplication::exit(saved ? 0 : 1);
             });
         });

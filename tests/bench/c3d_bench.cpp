@@ -9,13 +9,11 @@
 #include <trajfill/io/formats.h>
 
 #include <benchmark/benchmark.h>
-
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
-
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -166,11 +164,13 @@ int main(int argc, char** argv)
             decoded += (t.x.size() + t.y.size() + t.z.size()) * sizeof(double) + t.valid.size()
                 + t.residual.size() * sizeof(float) + t.cameraMask.size();
         }
-        struct rusage ru {};
+        struct rusage ru
+        {
+        };
         ::getrusage(RUSAGE_SELF, &ru);
         std::printf("frames %zu markers %zu decoded_MB %.1f file_MB %.1f peak_rss_MB %.1f\n", r->trial.frameCount(),
-                    r->trial.markers.size(), static_cast<double>(decoded) / 1e6,
-                    static_cast<double>(fs::file_size(argv[2])) / 1e6, static_cast<double>(ru.ru_maxrss) / 1024.0);
+            r->trial.markers.size(), static_cast<double>(decoded) / 1e6,
+            static_cast<double>(fs::file_size(argv[2])) / 1e6, static_cast<double>(ru.ru_maxrss) / 1024.0);
         return 0;
     }
     if (argc == 4 && std::strcmp(argv[1], "--make") == 0) {

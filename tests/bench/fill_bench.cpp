@@ -8,7 +8,6 @@
 #include <trajfill/util/allocator.h>
 
 #include <benchmark/benchmark.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -78,7 +77,7 @@ void paperExperiment(benchmark::State& state, bool withPca)
     c.gapsPerLength = 50;
     c.seed = 1;
     for (const char* id : { "linear", "lagrange2", "lagrange5", "polynomial", "cubic-spline", "pchip", "makima",
-                            "pattern", "rigid-body" })
+             "pattern", "rigid-body" })
         c.methods.push_back({ id, {}, "" });
     if (withPca)
         c.methods.push_back({ "pca", {}, "" });
@@ -90,7 +89,8 @@ void paperExperiment(benchmark::State& state, bool withPca)
         }
         benchmark::DoNotOptimize(r);
     }
-    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 750 * static_cast<std::int64_t>(c.methods.size()));
+    state.SetItemsProcessed(
+        static_cast<std::int64_t>(state.iterations()) * 750 * static_cast<std::int64_t>(c.methods.size()));
 }
 
 void paperOnly(benchmark::State& state)
@@ -175,8 +175,14 @@ void fillLongTrial(benchmark::State& state, const std::string& id)
 } // namespace
 
 BENCHMARK_CAPTURE(fillLongTrial, pca, std::string("pca"))->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(fillLongTrial, rigid_body, std::string("rigid-body"))->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(fillLongTrial, auto_choice, std::string("auto"))->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(fillLongTrial, rigid_body, std::string("rigid-body"))
+    ->DenseRange(0, 1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(fillLongTrial, auto_choice, std::string("auto"))
+    ->DenseRange(0, 1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(fillGaps, linear, std::string("linear"));
 BENCHMARK_CAPTURE(fillGaps, lagrange2, std::string("lagrange2"));
 BENCHMARK_CAPTURE(fillGaps, lagrange5, std::string("lagrange5"));

@@ -3,13 +3,11 @@
 // samples missing). Bytes per second are those of the text file.
 #include <trajfill/io/formats.h>
 
-#include <trial_builders.h>
-
-#include <benchmark/benchmark.h>
-
 #include <array>
+#include <benchmark/benchmark.h>
 #include <functional>
 #include <string>
+#include <trial_builders.h>
 #include <vector>
 
 using namespace trajfill;
@@ -22,7 +20,8 @@ const Trial& bigTrial()
         Trial tr = test::makeHelix(100000, 35, 100.0);
         for (std::size_t m = 0; m < tr.markers.size(); ++m)
             for (std::int64_t g = 0; g < 20; ++g)
-                test::punch(tr, m, 4000 * g + static_cast<std::int64_t>(m) * 7, 4000 * g + static_cast<std::int64_t>(m) * 7 + 100);
+                test::punch(tr, m, 4000 * g + static_cast<std::int64_t>(m) * 7,
+                    4000 * g + static_cast<std::int64_t>(m) * 7 + 100);
         return tr;
     }();
     return t;

@@ -7,15 +7,13 @@
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
-#include <trial_builders.h>
-
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <iterator>
 #include <limits>
 #include <sstream>
+#include <trial_builders.h>
 
 namespace fs = std::filesystem;
 using namespace trajfill;
@@ -96,16 +94,15 @@ TEST_P(C3dFacts, MatchesIndependentReader)
 }
 
 INSTANTIATE_TEST_SUITE_P(RealFiles, C3dFacts,
-                         ::testing::Values("Eb015pi.c3d", "Eb015pr.c3d", "Eb015vi.c3d", "Eb015vr.c3d", "dec_int.c3d",
-                                           "dec_real.c3d", "pc_int.c3d", "pc_real.c3d", "gait-raw.c3d",
-                                           "kyowadengyo.c3d", "emgwl.c3d", "16_07.c3d"),
-                         [](const auto& testParam) {
-                             std::string n = testParam.param;
-                             for (auto& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return n;
-                         });
+    ::testing::Values("Eb015pi.c3d", "Eb015pr.c3d", "Eb015vi.c3d", "Eb015vr.c3d", "dec_int.c3d", "dec_real.c3d",
+        "pc_int.c3d", "pc_real.c3d", "gait-raw.c3d", "kyowadengyo.c3d", "emgwl.c3d", "16_07.c3d"),
+    [](const auto& testParam) {
+        std::string n = testParam.param;
+        for (auto& c : n)
+            if (!std::isalnum(static_cast<unsigned char>(c)))
+                c = '_';
+        return n;
+    });
 
 // The six encodings of sample01 (and sample02) hold one trial: same labels, same validity,
 // same coordinates (exactly between float files, within the int16 step between int and float).
@@ -152,7 +149,7 @@ TEST_P(C3dVariants, SameTrialWhateverTheEncoding)
         ASSERT_EQ(a.trial.analog.channels[ch].size(), b.trial.analog.channels[ch].size());
         for (std::size_t s = 0; s < a.trial.analog.channels[ch].size(); ++s)
             ASSERT_NEAR(a.trial.analog.channels[ch][s], b.trial.analog.channels[ch][s],
-                        1e-4 * (1.0 + std::fabs(a.trial.analog.channels[ch][s])))
+                1e-4 * (1.0 + std::fabs(a.trial.analog.channels[ch][s])))
                 << "channel " << ch << " sample " << s;
     }
     EXPECT_EQ(b.trial.events.size(), c.events);
@@ -164,18 +161,17 @@ TEST_P(C3dVariants, SameTrialWhateverTheEncoding)
 
 // Scale 0.08333 (sample01): int16 values are within half a step of the float file. Scale 0.2812
 // (sample02): the files were converted separately and some samples differ by one int16 step.
-INSTANTIATE_TEST_SUITE_P(
-    Sample01And02, C3dVariants,
+INSTANTIATE_TEST_SUITE_P(Sample01And02, C3dVariants,
     ::testing::Values(VariantCase { "Eb015pr.c3d", "Eb015vr.c3d", 1e-4, "DEC float", 3 },
-                      VariantCase { "Eb015pr.c3d", "Eb015sr.c3d", 1e-4, "MIPS float", 3 },
-                      VariantCase { "Eb015pi.c3d", "Eb015vi.c3d", 1e-9, "DEC int16", 3 },
-                      VariantCase { "Eb015pi.c3d", "Eb015si.c3d", 1e-9, "MIPS int16", 3 },
-                      VariantCase { "Eb015pr.c3d", "Eb015pi.c3d", 0.0834 / 2 + 1e-3, "Intel int16", 3 },
-                      VariantCase { "pc_real.c3d", "dec_real.c3d", 1e-4, "DEC float", 9 },
-                      VariantCase { "pc_real.c3d", "sgi_real.c3d", 1e-4, "MIPS float", 9 },
-                      VariantCase { "pc_int.c3d", "dec_int.c3d", 0.2813, "DEC int16", 8 },
-                      VariantCase { "pc_int.c3d", "sgi_int.c3d", 1e-9, "MIPS int16", 9 },
-                      VariantCase { "pc_real.c3d", "pc_int.c3d", 0.2813, "Intel int16", 9 }));
+        VariantCase { "Eb015pr.c3d", "Eb015sr.c3d", 1e-4, "MIPS float", 3 },
+        VariantCase { "Eb015pi.c3d", "Eb015vi.c3d", 1e-9, "DEC int16", 3 },
+        VariantCase { "Eb015pi.c3d", "Eb015si.c3d", 1e-9, "MIPS int16", 3 },
+        VariantCase { "Eb015pr.c3d", "Eb015pi.c3d", 0.0834 / 2 + 1e-3, "Intel int16", 3 },
+        VariantCase { "pc_real.c3d", "dec_real.c3d", 1e-4, "DEC float", 9 },
+        VariantCase { "pc_real.c3d", "sgi_real.c3d", 1e-4, "MIPS float", 9 },
+        VariantCase { "pc_int.c3d", "dec_int.c3d", 0.2813, "DEC int16", 8 },
+        VariantCase { "pc_int.c3d", "sgi_int.c3d", 1e-9, "MIPS int16", 9 },
+        VariantCase { "pc_real.c3d", "pc_int.c3d", 0.2813, "Intel int16", 9 }));
 
 TEST(C3dReader, MipsFilesMatchWhatEzc3dSawInTheirIntelSiblings)
 {
@@ -226,7 +222,8 @@ TEST(C3dReader, RealGapsAreMissingSamples)
     // PROVENANCE sample03: real gaps LASI 28 fr/1 seg, RASI 28 fr/1 seg, LANK 16 fr/1 seg.
     const auto o = readOk("gait-raw.c3d");
     const Trial& t = o.trial;
-    for (const auto& [label, missing] : std::vector<std::pair<std::string, std::size_t>> { { "LASI", 28 }, { "RASI", 28 }, { "LANK", 16 } }) {
+    for (const auto& [label, missing] :
+        std::vector<std::pair<std::string, std::size_t>> { { "LASI", 28 }, { "RASI", 28 }, { "LANK", 16 } }) {
         const int m = t.findMarker(label);
         ASSERT_GE(m, 0) << label;
         const auto& tr = t.markers[static_cast<std::size_t>(m)].traj;
@@ -248,7 +245,8 @@ TEST(C3dReader, MoreThan255PointsUseLabels2)
     EXPECT_TRUE(haveLabels2);
     const Json& labels = excerpt()["files"]["16_07.c3d"]["labels"];
     EXPECT_EQ(o.trial.markers[300].label, labels[300].str);
-    EXPECT_NE(o.trial.markers[0].label.find(':'), std::string::npos) << "subject prefix kept: " << o.trial.markers[0].label;
+    EXPECT_NE(o.trial.markers[0].label.find(':'), std::string::npos)
+        << "subject prefix kept: " << o.trial.markers[0].label;
 }
 
 TEST(C3dReader, AnalogOnlyFile)
@@ -414,7 +412,9 @@ TEST(C3dReader, ThreeMissingSampleConventionsAllReadAsMissing)
     const Trial t = makeHelix(10, 3);
     std::vector<std::byte> bytes;
     ASSERT_TRUE(c3d().write(t, bytes, {}).ok());
-    const std::size_t dataStart = (static_cast<std::size_t>(static_cast<unsigned>(bytes[16]) | (static_cast<unsigned>(bytes[17]) << 8)) - 1) * 512;
+    const std::size_t dataStart =
+        (static_cast<std::size_t>(static_cast<unsigned>(bytes[16]) | (static_cast<unsigned>(bytes[17]) << 8)) - 1)
+        * 512;
     const std::size_t frameBytes = 3 * 16;
     auto putFloat = [&](std::size_t at, float v) { std::memcpy(bytes.data() + at, &v, 4); };
     putFloat(dataStart + 2 * frameBytes + 0 * 16, std::numeric_limits<float>::quiet_NaN());

@@ -8,11 +8,10 @@
 #include <trajfill/io/formats.h>
 #include <trajfill/model/compare.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <gtest/gtest.h>
 #include <map>
 #include <set>
 #include <string>
@@ -25,7 +24,8 @@ inline void checkAgainstFacts(const Trial& t, const Json& f, const std::string& 
     EXPECT_EQ(t.frameCount(), static_cast<std::size_t>(f["frames"].num)) << who;
     // ezc3d reports a header first frame of 0 as 1.
     const auto ff = static_cast<std::int64_t>(f["first_frame"].num);
-    EXPECT_TRUE(t.firstFrame == ff || (t.firstFrame == 0 && ff == 1)) << who << " first frame " << t.firstFrame << " vs " << ff;
+    EXPECT_TRUE(t.firstFrame == ff || (t.firstFrame == 0 && ff == 1))
+        << who << " first frame " << t.firstFrame << " vs " << ff;
     // ezc3d reports POINT:RATE; a file with POINT:RATE 0 (analog-only) gets the header's rate from us.
     const double rate = f["frame_rate"].num;
     if (rate > 0) {
@@ -42,7 +42,8 @@ inline void checkAgainstFacts(const Trial& t, const Json& f, const std::string& 
     const Json& zero = f["valid_zero"];
     for (std::size_t m = 0; m < t.markers.size(); ++m) {
         const auto missing = t.frameCount() - t.markers[m].traj.validCount();
-        EXPECT_EQ(missing, static_cast<std::size_t>(invalid[m].num + zero[m].num)) << who << " point " << t.markers[m].label;
+        EXPECT_EQ(missing, static_cast<std::size_t>(invalid[m].num + zero[m].num))
+            << who << " point " << t.markers[m].label;
     }
     const Json& sf = f["sample_frames"];
     for (const auto& [fk, rows] : sf.obj) {
@@ -54,12 +55,14 @@ inline void checkAgainstFacts(const Trial& t, const Json& f, const std::string& 
             // 0,0,0 at 4 decimals: exactly zero (missing for us) or merely tiny (valid for us).
             const bool zeroed = !v.isNull() && v[0].num == 0 && v[1].num == 0 && v[2].num == 0;
             if (v.isNull()) {
-                EXPECT_FALSE(tr.isValid(static_cast<std::int64_t>(fi))) << who << " " << t.markers[m].label << " frame " << fi;
+                EXPECT_FALSE(tr.isValid(static_cast<std::int64_t>(fi)))
+                    << who << " " << t.markers[m].label << " frame " << fi;
                 continue;
             }
             if (zeroed && !tr.isValid(static_cast<std::int64_t>(fi)))
                 continue;
-            ASSERT_TRUE(tr.isValid(static_cast<std::int64_t>(fi))) << who << " " << t.markers[m].label << " frame " << fi;
+            ASSERT_TRUE(tr.isValid(static_cast<std::int64_t>(fi)))
+                << who << " " << t.markers[m].label << " frame " << fi;
             const double xyz[3] = { tr.x[fi], tr.y[fi], tr.z[fi] };
             for (int a = 0; a < 3; ++a)
                 EXPECT_NEAR(xyz[a], v[static_cast<std::size_t>(a)].num, coordTol + 1e-6 * std::fabs(xyz[a]))
@@ -114,9 +117,8 @@ inline std::string itemKey(const C3dMeta& meta, const C3dMeta::Item& it)
 inline void compareParameterSections(const C3dMeta& before, const C3dMeta& after, const std::string& who)
 {
     const std::set<std::string> mayChange = { "POINT:SCALE", "POINT:DATA_START" };
-    const std::set<std::string> mayAdd = { "POINT", "ANALOG", "EVENT", "TRIAL", "POINT:USED", "POINT:SCALE", "POINT:RATE",
-                                           "POINT:DATA_START", "POINT:FRAMES", "POINT:LABELS", "POINT:UNITS",
-                                           "ANALOG:USED", "ANALOG:RATE" };
+    const std::set<std::string> mayAdd = { "POINT", "ANALOG", "EVENT", "TRIAL", "POINT:USED", "POINT:SCALE",
+        "POINT:RATE", "POINT:DATA_START", "POINT:FRAMES", "POINT:LABELS", "POINT:UNITS", "ANALOG:USED", "ANALOG:RATE" };
     std::map<std::string, int> seenBefore, seenAfter;
     std::map<std::string, std::size_t> posAfter;
     for (std::size_t i = 0; i < after.items.size(); ++i) {
@@ -143,7 +145,8 @@ inline void compareParameterSections(const C3dMeta& before, const C3dMeta& after
         if ((k == "POINT:FRAMES" || k == "POINT:USED") && !o.data.empty())
             continue;
         // Points the file left unnamed got a name from the reader.
-        if (k == "POINT:LABELS" && trajfillStrings(it) < static_cast<std::size_t>(intelU16(findItem(before, "POINT", "USED"))))
+        if (k == "POINT:LABELS"
+            && trajfillStrings(it) < static_cast<std::size_t>(intelU16(findItem(before, "POINT", "USED"))))
             continue;
         EXPECT_EQ(it.type, o.type) << who << ": " << k;
         EXPECT_EQ(it.dims, o.dims) << who << ": " << k;
@@ -166,7 +169,7 @@ inline void roundTrip(const Trial& t, const std::string& who, Trial* back = null
     auto again = c3d->read(bytes, who + " (written back)", {});
     ASSERT_TRUE(again.ok()) << who << ": " << again.error().describe();
     CompareOptions o;
-    o.absTolerance = 1e-4;            // float storage of the coordinates
+    o.absTolerance = 1e-4; // float storage of the coordinates
     o.relTolerance = 1e-6;
     o.compareParameters = false; // below, allowing for parameters that occur twice in a group
     const auto report = compareTrials(t, again->trial, o);
@@ -196,6 +199,5 @@ inline void roundTrip(const Trial& t, const std::string& who, Trial* back = null
     if (back)
         *back = std::move(again->trial);
 }
-
 
 } // namespace trajfill::test

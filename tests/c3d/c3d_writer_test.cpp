@@ -6,13 +6,10 @@
 #include <trajfill/io/formats.h>
 #include <trajfill/model/compare.h>
 
-#include <trial_builders.h>
-
-#include <gtest/gtest.h>
-
 #include <cstring>
 #include <filesystem>
-
+#include <gtest/gtest.h>
+#include <trial_builders.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -95,17 +92,16 @@ TEST_P(C3dRoundTrip, ReadsBackAsTheSameTrial)
 }
 
 INSTANTIATE_TEST_SUITE_P(RealFiles, C3dRoundTrip,
-                         ::testing::Values("Eb015pi.c3d", "Eb015pr.c3d", "Eb015si.c3d", "Eb015sr.c3d", "Eb015vi.c3d",
-                                           "Eb015vr.c3d", "pc_int.c3d", "sgi_real.c3d", "dec_int.c3d", "gait-raw.c3d",
-                                           "bad_parameter_section.c3d", "kyowadengyo.c3d", "Dance.c3d", "emgwl.c3d",
-                                           "16_07.c3d"),
-                         [](const auto& testParam) {
-                             std::string n = testParam.param;
-                             for (auto& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return n;
-                         });
+    ::testing::Values("Eb015pi.c3d", "Eb015pr.c3d", "Eb015si.c3d", "Eb015sr.c3d", "Eb015vi.c3d", "Eb015vr.c3d",
+        "pc_int.c3d", "sgi_real.c3d", "dec_int.c3d", "gait-raw.c3d", "bad_parameter_section.c3d", "kyowadengyo.c3d",
+        "Dance.c3d", "emgwl.c3d", "16_07.c3d"),
+    [](const auto& testParam) {
+        std::string n = testParam.param;
+        for (auto& c : n)
+            if (!std::isalnum(static_cast<unsigned char>(c)))
+                c = '_';
+        return n;
+    });
 
 TEST(C3dWriter, BundledSampleKeepsEventsAndAnalogBitForBit)
 {

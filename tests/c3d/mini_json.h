@@ -90,7 +90,9 @@ private:
             case 'b': out.push_back('\b'); break;
             case 'f': out.push_back('\f'); break;
             case 'u': {
-                auto hex4 = [&](std::size_t at) { return static_cast<std::uint32_t>(std::stoul(s.substr(at, 4), nullptr, 16)); };
+                auto hex4 = [&](std::size_t at) {
+                    return static_cast<std::uint32_t>(std::stoul(s.substr(at, 4), nullptr, 16));
+                };
                 std::uint32_t cp = hex4(p);
                 p += 4;
                 if (cp >= 0xD800 && cp < 0xDC00 && p + 6 <= s.size() && s[p] == '\\' && s[p + 1] == 'u') {

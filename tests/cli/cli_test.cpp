@@ -8,11 +8,10 @@
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 
 using namespace trajfill;
@@ -113,8 +112,8 @@ TEST_F(CliTest, FillWritesFilledSamplesAndKeepsTheRest)
     ASSERT_TRUE(writeTrialFile(gapped, path("gapped.c3d")));
     const Trial reread = readOrFail(path("gapped.c3d"));
 
-    const CliRun r = runCli({ "fill", path("gapped.c3d"), path("filled.c3d"), "--method", "cubic-spline", "--max-gap", "20",
-                        "--markers", "LANK,LWRA" });
+    const CliRun r = runCli({ "fill", path("gapped.c3d"), path("filled.c3d"), "--method", "cubic-spline", "--max-gap",
+        "20", "--markers", "LANK,LWRA" });
     ASSERT_EQ(r.status, 0) << r.err;
     // LANK 100..109 is frames 243-252 in the file's numbering (first frame 143).
     EXPECT_NE(r.out.find("LANK    frames 243-252 (100 ms)"), std::string::npos) << r.out;
@@ -197,10 +196,11 @@ TEST_F(CliTest, FillUsageAndInputErrors)
 
 TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
 {
-    const CliRun r = runCli({ "evaluate", kPig, "--markers", "LBHD,LWRA,LANK", "--gap-lengths", "5,10", "--gaps-per-length",
-                        "20", "--seed", "3", "--methods", "linear,lagrange2,lagrange:degree=3", "--csv", path("e.csv") });
+    const CliRun r =
+        runCli({ "evaluate", kPig, "--markers", "LBHD,LWRA,LANK", "--gap-lengths", "5,10", "--gaps-per-length", "20",
+            "--seed", "3", "--methods", "linear,lagrange2,lagrange:degree=3", "--csv", path("e.csv") });
     const CliRun rb = runCli({ "evaluate", kPig, "--markers", "LANK", "--gap-lengths", "20", "--gaps-per-length", "5",
-                               "--methods", "rigid-body:donors=LTIB+LHEE+LTOE" });
+        "--methods", "rigid-body:donors=LTIB+LHEE+LTOE" });
     EXPECT_EQ(rb.status, 0) << rb.err;
     EXPECT_NE(rb.out.find("rigid-body(donors=LTIB,LHEE,LTOE)"), std::string::npos) << rb.out;
     ASSERT_EQ(r.status, 0) << r.err;
@@ -211,7 +211,8 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
     std::ifstream csv(path("e.csv"));
     std::string header;
     std::getline(csv, header);
-    EXPECT_EQ(header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous");
+    EXPECT_EQ(
+        header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous");
     std::vector<std::vector<std::string>> rows;
     for (std::string line; std::getline(csv, line);) {
         std::vector<std::string> cells;
@@ -225,7 +226,7 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
     const Trial t = readOrFail(kPig);
     EvalConfig cfg;
     cfg.markers = { static_cast<std::size_t>(t.findMarker("LBHD")), static_cast<std::size_t>(t.findMarker("LWRA")),
-                    static_cast<std::size_t>(t.findMarker("LANK")) };
+        static_cast<std::size_t>(t.findMarker("LANK")) };
     cfg.gapLengths = { 5, 10 };
     cfg.gapsPerLength = 20;
     cfg.seed = 3;
@@ -243,8 +244,8 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
             found = true;
             EXPECT_EQ(row[3], "100");
             EXPECT_NEAR(std::stod(row[6]), lank10->meanMm, 1e-5 * lank10->meanMm);
-            EXPECT_LE(std::stod(row[6]), std::stod(row[7]));  // mean <= rmse
-            EXPECT_LE(std::stod(row[8]), std::stod(row[9]));  // median <= p95
+            EXPECT_LE(std::stod(row[6]), std::stod(row[7])); // mean <= rmse
+            EXPECT_LE(std::stod(row[8]), std::stod(row[9])); // median <= p95
             EXPECT_LE(std::stod(row[9]), std::stod(row[10])); // p95 <= max
         }
     }
@@ -253,8 +254,8 @@ TEST_F(CliTest, EvaluatePrintsTable1LayoutAndWritesCsv)
 
 TEST_F(CliTest, EvaluateSimultaneousBlanksTheNearestMarkersAndSaysSo)
 {
-    const CliRun r = runCli({ "evaluate", kPig, "--markers", "LANK,LWRA", "--gap-lengths", "10,20", "--gaps-per-length", "8",
-                              "--seed", "5", "--simultaneous", "3", "--methods", "linear,pattern,pca", "--csv", path("s.csv") });
+    const CliRun r = runCli({ "evaluate", kPig, "--markers", "LANK,LWRA", "--gap-lengths", "10,20", "--gaps-per-length",
+        "8", "--seed", "5", "--simultaneous", "3", "--methods", "linear,pattern,pca", "--csv", path("s.csv") });
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("Simultaneous: 3 markers missing at once"), std::string::npos) << r.out;
     // The co-blanked markers are named per target: the core's nearest physical markers.
@@ -269,7 +270,8 @@ TEST_F(CliTest, EvaluateSimultaneousBlanksTheNearestMarkersAndSaysSo)
     std::ifstream csv(path("s.csv"));
     std::string header;
     std::getline(csv, header);
-    EXPECT_EQ(header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous");
+    EXPECT_EQ(
+        header, "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous");
     int rows = 0;
     for (std::string line; std::getline(csv, line); ++rows) {
         ASSERT_GE(line.size(), 2u);
@@ -325,7 +327,7 @@ TEST_F(CliTest, PaperRunsTheFoundingExperimentOnTheBundledWalk)
     const CliRun r = runCli({ "paper", "--csv", path("paper.csv") });
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* s : { "LBHD", "LWRA", "LANK", "lagrange2", "lagrange5", "cubic-spline", "rigid-body", "pca",
-                           "Gap 10 frames (100 ms)", "100 Hz", "seed 1", "paper linear 6.45" })
+             "Gap 10 frames (100 ms)", "100 Hz", "seed 1", "paper linear 6.45" })
         EXPECT_NE(r.out.find(s), std::string::npos) << s;
     EXPECT_TRUE(fs::exists(path("paper.csv")));
     // A trial without the paper's markers is a usage error; an unreadable one is 2.
@@ -341,8 +343,8 @@ TEST_F(CliTest, EvaluateOnASharedCmuWalkWithSubjectPrefixes)
     // CMU labels carry a subject prefix ("liu:LANK"); the bare names still find them. 120 Hz.
     // (The full `paper` run on this file is the same code path as on the bundled walk; a small
     // evaluation keeps the test quick in sanitizer builds.)
-    const CliRun r = runCli({ "evaluate", cmu, "--markers", "LBHD,LWRA,LANK", "--gap-lengths", "10", "--gaps-per-length",
-                              "10", "--methods", "linear,cubic-spline" });
+    const CliRun r = runCli({ "evaluate", cmu, "--markers", "LBHD,LWRA,LANK", "--gap-lengths", "10",
+        "--gaps-per-length", "10", "--methods", "linear,cubic-spline" });
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("120 Hz"), std::string::npos);
     EXPECT_NE(r.out.find("Gap 10 frames (83 ms)"), std::string::npos) << r.out;
@@ -385,19 +387,22 @@ TEST_F(CliTest, FillListsSuspectGapsWithTheirReasonAndFillsThemOnlyWhenAsked)
     EXPECT_NE(g.out.find("1 gap\n1 suspect"), std::string::npos) << g.out;
     const CliRun j = runCli({ "gaps", path("swapped.c3d"), "--marker", "RANK", "--json" });
     ASSERT_EQ(j.status, 0) << j.err;
-    EXPECT_NE(j.out.find("\"at_end\":false,\"suspect\":true,\"suspect_reason\":\"swap with RTIB"), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("\"at_end\":false,\"suspect\":true,\"suspect_reason\":\"swap with RTIB"), std::string::npos)
+        << j.out;
 
-    const CliRun r = runCli({ "fill", path("swapped.c3d"), path("out.c3d"), "--method", "cubic-spline", "--markers", "RANK" });
+    const CliRun r =
+        runCli({ "fill", path("swapped.c3d"), path("out.c3d"), "--method", "cubic-spline", "--markers", "RANK" });
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("frames 59-62 (80 ms)"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("suspect, not filled: swap with RTIB after the gap: exchanging them removes the jump"), std::string::npos)
+    EXPECT_NE(r.out.find("suspect, not filled: swap with RTIB after the gap: exchanging them removes the jump"),
+        std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("1 gaps: 0 filled"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find(", 1 suspect (not filled)\n"), std::string::npos) << r.out;
     EXPECT_FALSE(readOrFail(path("out.c3d")).markers[static_cast<std::size_t>(rank)].traj.isValid(59));
 
-    const CliRun f = runCli({ "fill", path("swapped.c3d"), path("out2.c3d"), "--method", "cubic-spline", "--markers", "RANK",
-                              "--fill-suspect" });
+    const CliRun f = runCli({ "fill", path("swapped.c3d"), path("out2.c3d"), "--method", "cubic-spline", "--markers",
+        "RANK", "--fill-suspect" });
     ASSERT_EQ(f.status, 0) << f.err;
     EXPECT_NE(f.out.find("filled by cubic-spline (suspect: swap with RTIB"), std::string::npos) << f.out;
     EXPECT_NE(f.out.find("1 gaps: 1 filled"), std::string::npos) << f.out;
@@ -433,10 +438,10 @@ TEST_F(CliTest, DonorOverridesReachTheFill)
     // Blank RKNE's neighbours one by one is not needed: excluding donors shows in the fill note.
     const std::string out = path("out.c3d");
     const auto base = runCli({ "evaluate", kPig, "--markers", "LKNE", "--gap-lengths", "20", "--gaps-per-length", "3",
-                               "--methods", "rigid-body" });
+        "--methods", "rigid-body" });
     ASSERT_EQ(base.status, 0) << base.err;
     const auto excl = runCli({ "evaluate", kPig, "--markers", "LKNE", "--gap-lengths", "20", "--gaps-per-length", "3",
-                               "--methods", "rigid-body", "--exclude-donors", "LTHI,LTIB,LASI,LPSI" });
+        "--methods", "rigid-body", "--exclude-donors", "LTHI,LTIB,LASI,LPSI" });
     ASSERT_EQ(excl.status, 0) << excl.err;
     EXPECT_NE(base.out, excl.out); // other donors, other errors
     const auto bad = runCli({ "evaluate", kPig, "--exclude-donors", "NOPE", "--gap-lengths", "20" });

@@ -6,12 +6,11 @@
 #include <trajfill/io/formats.h>
 #include <trajfill/model/compare.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <set>
 #include <sstream>

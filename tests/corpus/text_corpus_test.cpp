@@ -5,13 +5,12 @@
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -176,7 +175,7 @@ TEST(TextCorpus, EveryTextFileMatchesItsProvenanceRow)
             }
             if (const auto hdr = numberAfter(pm, "NumMarkers="); hdr && *hdr != *labels) {
                 const bool warned = std::any_of(r->warnings.begin(), r->warnings.end(),
-                                                [](const std::string& w) { return w.find("NumMarkers") != std::string::npos; });
+                    [](const std::string& w) { return w.find("NumMarkers") != std::string::npos; });
                 EXPECT_TRUE(warned) << "header NumMarkers disagrees with the labels and must be reported";
             }
 

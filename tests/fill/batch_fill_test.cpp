@@ -12,11 +12,11 @@ namespace {
 Trial gappy()
 {
     Trial t = test::makeHelix(100, 2);
-    test::punch(t, 0, 0, 5);    // trial start
-    test::punch(t, 0, 20, 24);  // 4 frames
-    test::punch(t, 0, 50, 80);  // 30 frames
+    test::punch(t, 0, 0, 5); // trial start
+    test::punch(t, 0, 20, 24); // 4 frames
+    test::punch(t, 0, 50, 80); // 30 frames
     test::punch(t, 0, 95, 100); // trial end
-    test::punch(t, 1, 10, 11);  // 1 frame
+    test::punch(t, 1, 10, 11); // 1 frame
     return t;
 }
 

@@ -5,10 +5,9 @@
 #include <trajfill/fill/donors.h>
 #include <trajfill/model/patch.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <memory>
 #include <set>
 #include <string>
@@ -95,7 +94,8 @@ TEST(Evaluation, GapsNeverOverlapRealHolesAndLeaveContext)
             for (std::int64_t f = g.begin - ctx; f < g.end + ctx; ++f) {
                 ASSERT_GE(f, 0);
                 ASSERT_LT(f, 300);
-                ASSERT_TRUE(t.markers[0].traj.isValid(f)) << "gap " << g.begin << "+" << len << " touches hole at " << f;
+                ASSERT_TRUE(t.markers[0].traj.isValid(f))
+                    << "gap " << g.begin << "+" << len << " touches hole at " << f;
             }
         }
     }
@@ -324,7 +324,7 @@ public:
         const auto n = static_cast<std::size_t>(req.gap.size());
         FillOutcome out;
         out.patch = TrajectoryPatch::filled(req.marker, req.gap, std::vector<double>(n, t.x[b]),
-                                            std::vector<double>(n, t.y[b]), std::vector<double>(n, t.z[b]));
+            std::vector<double>(n, t.y[b]), std::vector<double>(n, t.z[b]));
         out.chosenMethod = id();
         return out;
     }
@@ -367,7 +367,8 @@ TEST(EvaluationSimultaneous, NearestMarkersArePhysicalAndOrderedByMeanDistance)
     const Trial star = offsetMarkers(300, true);
     const auto phys = physicalMarkers(star);
     const bool starPhysical = std::find(phys.begin(), phys.end(), 5u) != phys.end();
-    EXPECT_EQ(nearestMarkers(star, 0, 2), starPhysical ? (std::vector<std::size_t> { 5, 2 }) : (std::vector<std::size_t> { 2, 4 }));
+    EXPECT_EQ(nearestMarkers(star, 0, 2),
+        starPhysical ? (std::vector<std::size_t> { 5, 2 }) : (std::vector<std::size_t> { 2, 4 }));
     // A marker never valid together with the target is no candidate.
     Trial u = t;
     test::punch(u, 2, 0, 300);
@@ -470,7 +471,8 @@ TEST(EvaluationSimultaneous, DonorMethodsLoseTheirDonors)
         for (const std::int64_t len : cfg.gapLengths) {
             EXPECT_EQ(one->find(m, 1, len)->failures, 0) << one->find(m, 1, len)->firstRefusal;
             EXPECT_EQ(three->find(m, 0, len)->failures, 0);
-            EXPECT_EQ(three->find(m, 0, len)->meanMm, one->find(m, 0, len)->meanMm); // the same gaps: M valid throughout
+            EXPECT_EQ(
+                three->find(m, 0, len)->meanMm, one->find(m, 0, len)->meanMm); // the same gaps: M valid throughout
             EXPECT_EQ(three->find(m, 1, len)->failures, three->find(m, 1, len)->gaps);
             EXPECT_EQ(three->find(m, 2, len)->failures, three->find(m, 2, len)->gaps);
         }

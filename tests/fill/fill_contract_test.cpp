@@ -6,10 +6,9 @@
 
 #include <trajfill/fill/fill_method.h>
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 
@@ -24,8 +23,8 @@ Trial clusterTrial(std::size_t frames = 200)
         const double ang = 0.8 * std::sin(t);
         const double ox[6] = { 0, 80, 0, 0, 60, -50 }, oy[6] = { 0, 0, 70, 0, 40, 30 }, oz[6] = { 0, 0, 0, 90, 20, 60 };
         const double c = std::cos(ang), s = std::sin(ang);
-        return std::array<double, 3> { 1000.0 * t + c * ox[m] - s * oy[m], 200.0 * std::sin(2 * t) + s * ox[m] + c * oy[m],
-                                       900.0 + 30.0 * std::cos(3 * t) + oz[m] };
+        return std::array<double, 3> { 1000.0 * t + c * ox[m] - s * oy[m],
+            200.0 * std::sin(2 * t) + s * ox[m] + c * oy[m], 900.0 + 30.0 * std::cos(3 * t) + oz[m] };
     });
 }
 
@@ -75,9 +74,9 @@ TEST_P(FillContract, FillsExactlyTheGapWithFiniteValidSamples)
     const Trial truth = clusterTrial();
     double worst = 0;
     for (std::size_t i = 0; i < 12; ++i)
-        worst = std::max(worst, std::hypot(r->patch.x[i] - truth.markers[0].traj.x[100 + i],
-                                           r->patch.y[i] - truth.markers[0].traj.y[100 + i],
-                                           r->patch.z[i] - truth.markers[0].traj.z[100 + i]));
+        worst = std::max(worst,
+            std::hypot(r->patch.x[i] - truth.markers[0].traj.x[100 + i],
+                r->patch.y[i] - truth.markers[0].traj.y[100 + i], r->patch.z[i] - truth.markers[0].traj.z[100 + i]));
     EXPECT_LT(worst, 60.0) << GetParam();
 }
 
@@ -97,8 +96,10 @@ TEST_P(FillContract, LeavesEverythingOutsideTheGapUntouched)
         for (std::int64_t f = 0; f < 200; ++f) {
             const bool inGap = mk == 2 && f >= 60 && f < 75;
             if (!inGap) {
-                ASSERT_EQ(applied.markers[mk].traj.x[static_cast<std::size_t>(f)], t.markers[mk].traj.x[static_cast<std::size_t>(f)]);
-                ASSERT_EQ(applied.markers[mk].traj.valid[static_cast<std::size_t>(f)], t.markers[mk].traj.valid[static_cast<std::size_t>(f)]);
+                ASSERT_EQ(applied.markers[mk].traj.x[static_cast<std::size_t>(f)],
+                    t.markers[mk].traj.x[static_cast<std::size_t>(f)]);
+                ASSERT_EQ(applied.markers[mk].traj.valid[static_cast<std::size_t>(f)],
+                    t.markers[mk].traj.valid[static_cast<std::size_t>(f)]);
             } else {
                 ASSERT_TRUE(applied.markers[mk].traj.isValid(f));
             }
@@ -133,7 +134,7 @@ TEST_P(FillContract, RefusesWithAReasonWhenContextIsMissing)
     ASSERT_FALSE(r) << GetParam() << " filled a gap it cannot fill";
     EXPECT_FALSE(r.error().message.empty());
     EXPECT_TRUE(r.error().code == ErrorCode::NotEnoughContext || r.error().code == ErrorCode::NotEnoughDonors
-                || r.error().code == ErrorCode::Refused)
+        || r.error().code == ErrorCode::Refused)
         << r.error().message;
 }
 
@@ -165,18 +166,18 @@ TEST_P(FillContract, DescribesItselfAndItsParameters)
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMethod, FillContract, ::testing::ValuesIn(builtinFillMethods().ids()),
-                         [](const ::testing::TestParamInfo<std::string>& param) {
-                             std::string s = param.param;
-                             for (auto& c : s)
-                                 if (c == '-')
-                                     c = '_';
-                             return s;
-                         });
+    [](const ::testing::TestParamInfo<std::string>& param) {
+        std::string s = param.param;
+        for (auto& c : s)
+            if (c == '-')
+                c = '_';
+        return s;
+    });
 
 TEST(FillRegistry, HasEveryMethodTheProductPromises)
 {
     for (const char* id : { "linear", "lagrange2", "lagrange5", "lagrange", "polynomial", "cubic-spline", "pchip",
-                            "makima", "pattern", "rigid-body", "pca", "auto" })
+             "makima", "pattern", "rigid-body", "pca", "auto" })
         EXPECT_NE(builtinFillMethods().find(id), nullptr) << id;
     // Ids are unique.
     auto ids = builtinFillMethods().ids();

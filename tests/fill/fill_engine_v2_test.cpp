@@ -2,17 +2,16 @@
 // The fill engine on long and messy trials: cost per gap independent of trial length (counted in
 // frames visited, not timed), co-occurring gaps in neighbouring markers of a real walk, and auto
 // filling what any method can fill.
+#include "trial_builders.h"
+
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/fill/work_count.h>
 #include <trajfill/io/formats.h>
 
-#include "trial_builders.h"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 
@@ -28,8 +27,7 @@ Trial bodyTrial(std::size_t frames)
         const double t = static_cast<double>(i) / 100.0;
         const double md = static_cast<double>(m);
         return std::array<double, 3> { 1000.0 * std::sin(0.05 * t) + 80.0 * md + 30.0 * std::sin(6.0 * t + md),
-                                       200.0 * md + 20.0 * std::cos(6.0 * t + 0.5 * md),
-                                       900.0 + 40.0 * md + 15.0 * std::sin(12.0 * t + md) };
+            200.0 * md + 20.0 * std::cos(6.0 * t + 0.5 * md), 900.0 + 40.0 * md + 15.0 * std::sin(12.0 * t + md) };
     });
 }
 
@@ -46,7 +44,8 @@ TEST(FillScaling, WorkPerGapDoesNotGrowWithTrialLength)
 {
     // The same 40-frame gap in the middle of a 30,000- and a 120,000-frame trial: every method
     // visits the same number of frames.
-    for (const char* id : { "pca", "local-pca", "rigid-body", "pattern", "kalman", "woltring", "cubic-spline", "auto" }) {
+    for (const char* id :
+        { "pca", "local-pca", "rigid-body", "pattern", "kalman", "woltring", "cubic-spline", "auto" }) {
         std::uint64_t visited[2] = { 0, 0 };
         int k = 0;
         for (const std::size_t n : { std::size_t(30000), std::size_t(120000) }) {
@@ -94,7 +93,7 @@ TEST(FillCoGaps, ThreeNeighbouringMarkersBlankedTogetherOnARealWalkAreAllFilled)
                 const auto f = static_cast<std::size_t>(gap.begin) + i;
                 const auto& tr = truth.markers[m].traj;
                 sum += std::sqrt(std::pow(r->patch.x[i] - tr.x[f], 2) + std::pow(r->patch.y[i] - tr.y[f], 2)
-                                 + std::pow(r->patch.z[i] - tr.z[f], 2));
+                    + std::pow(r->patch.z[i] - tr.z[f], 2));
             }
             const double mean = sum / static_cast<double>(r->patch.x.size());
             if (id == std::string("rigid-body"))

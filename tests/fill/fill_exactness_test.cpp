@@ -5,16 +5,15 @@
 
 #include <trajfill/fill/fill_method.h>
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 
 namespace {
 
-Result<FillOutcome> fillWith(const std::string& id, const Trial& t, std::size_t marker, FrameRange gap,
-                             ParamValues params = {})
+Result<FillOutcome> fillWith(
+    const std::string& id, const Trial& t, std::size_t marker, FrameRange gap, ParamValues params = {})
 {
     const FillMethod* m = builtinFillMethods().find(id);
     EXPECT_NE(m, nullptr) << id;
@@ -87,7 +86,8 @@ TEST(LagrangeFill, LowerDegreeIsNotExactOnAHigherDegreePolynomial)
 
 TEST(LagrangeFill, FixedDegreeMethodsAreExactOnTheirDegree)
 {
-    for (auto [id, deg] : { std::pair { "lagrange2", 2 }, std::pair { "lagrange5", 5 }, std::pair { "polynomial", 3 } }) {
+    for (auto [id, deg] :
+        { std::pair { "lagrange2", 2 }, std::pair { "lagrange5", 5 }, std::pair { "polynomial", 3 } }) {
         const Trial truth = polynomialTrial(deg);
         Trial t = truth;
         test::punch(t, 0, 20, 30);

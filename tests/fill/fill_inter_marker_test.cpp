@@ -5,16 +5,15 @@
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/fill_method.h>
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 
 namespace {
 
-Result<FillOutcome> fillWith(const std::string& id, const Trial& t, std::size_t marker, FrameRange gap,
-                             ParamValues params = {})
+Result<FillOutcome> fillWith(
+    const std::string& id, const Trial& t, std::size_t marker, FrameRange gap, ParamValues params = {})
 {
     return builtinFillMethods().find(id)->fill({ &t, marker, gap, std::move(params) });
 }
@@ -40,7 +39,8 @@ Trial rigidTrial(std::size_t frames = 150)
         // Rotation: about z by a, then about x by b.
         const double a = 1.5 * std::sin(t), b = 0.6 * std::cos(0.7 * t);
         const double* o = off[m];
-        const double x1 = std::cos(a) * o[0] - std::sin(a) * o[1], y1 = std::sin(a) * o[0] + std::cos(a) * o[1], z1 = o[2];
+        const double x1 = std::cos(a) * o[0] - std::sin(a) * o[1], y1 = std::sin(a) * o[0] + std::cos(a) * o[1],
+                     z1 = o[2];
         const double y2 = std::cos(b) * y1 - std::sin(b) * z1, z2 = std::sin(b) * y1 + std::cos(b) * z1;
         return std::array<double, 3> { 500.0 * t + x1, 300.0 * std::sin(t) + y2, 800.0 + 100.0 * std::cos(2 * t) + z2 };
     });
@@ -145,14 +145,14 @@ TEST(PcaFill, ReconstructsLowRankMovement)
 {
     // 8 markers whose coordinates are fixed mixtures of 2 smooth sources plus per-marker offsets:
     // rank 2 after removing the mean, the setting PCA reconstruction is built for.
-    const Trial truth = test::makeTrial(300, { "A", "B", "C", "D", "E", "F", "G", "H" }, [](std::size_t m, std::size_t i) {
-        const double t = static_cast<double>(i) * 0.04;
-        const double s1 = std::sin(t), s2 = std::cos(2.3 * t + 0.4);
-        const double k = static_cast<double>(m);
-        return std::array<double, 3> { 100 * k + (20 + 5 * k) * s1 + (3 * k - 8) * s2,
-                                       50 * k - (10 + 2 * k) * s1 + (15 - k) * s2,
-                                       900 + 7 * k + (4 * k) * s1 + 12 * s2 };
-    });
+    const Trial truth =
+        test::makeTrial(300, { "A", "B", "C", "D", "E", "F", "G", "H" }, [](std::size_t m, std::size_t i) {
+            const double t = static_cast<double>(i) * 0.04;
+            const double s1 = std::sin(t), s2 = std::cos(2.3 * t + 0.4);
+            const double k = static_cast<double>(m);
+            return std::array<double, 3> { 100 * k + (20 + 5 * k) * s1 + (3 * k - 8) * s2,
+                50 * k - (10 + 2 * k) * s1 + (15 - k) * s2, 900 + 7 * k + (4 * k) * s1 + 12 * s2 };
+        });
     Trial t = truth;
     test::punch(t, 3, 120, 180);
     auto r = fillWith("pca", t, 3, { 120, 180 });
@@ -167,15 +167,15 @@ TEST(PcaFill, EdgeCorrectionMeetsTheMeasuredDataAtBothEdges)
 {
     // Low-rank movement as above, but the target also carries a slow movement of its own that no
     // other marker shares: the reconstruction misses it and, uncorrected, steps at the gap edges.
-    const Trial truth = test::makeTrial(300, { "A", "B", "C", "D", "E", "F", "G", "H" }, [](std::size_t m, std::size_t i) {
-        const double t = static_cast<double>(i) * 0.04;
-        const double s1 = std::sin(t), s2 = std::cos(2.3 * t + 0.4);
-        const double k = static_cast<double>(m);
-        const double own = m == 3 ? 8.0 * std::sin(0.5 * t) : 0.0;
-        return std::array<double, 3> { 100 * k + (20 + 5 * k) * s1 + (3 * k - 8) * s2 + own,
-                                       50 * k - (10 + 2 * k) * s1 + (15 - k) * s2 - own,
-                                       900 + 7 * k + (4 * k) * s1 + 12 * s2 };
-    });
+    const Trial truth =
+        test::makeTrial(300, { "A", "B", "C", "D", "E", "F", "G", "H" }, [](std::size_t m, std::size_t i) {
+            const double t = static_cast<double>(i) * 0.04;
+            const double s1 = std::sin(t), s2 = std::cos(2.3 * t + 0.4);
+            const double k = static_cast<double>(m);
+            const double own = m == 3 ? 8.0 * std::sin(0.5 * t) : 0.0;
+            return std::array<double, 3> { 100 * k + (20 + 5 * k) * s1 + (3 * k - 8) * s2 + own,
+                50 * k - (10 + 2 * k) * s1 + (15 - k) * s2 - own, 900 + 7 * k + (4 * k) * s1 + 12 * s2 };
+        });
     Trial t = truth;
     const FrameRange gap { 120, 130 };
     test::punch(t, 3, gap.begin, gap.end);
@@ -190,8 +190,9 @@ TEST(PcaFill, EdgeCorrectionMeetsTheMeasuredDataAtBothEdges)
     auto edgeError = [&](const FillOutcome& o) {
         const std::size_t last = o.patch.x.size() - 1;
         const auto f0 = static_cast<std::size_t>(gap.begin), f1 = static_cast<std::size_t>(gap.end - 1);
-        return 0.5 * (std::hypot(o.patch.x[0] - tr.x[f0], o.patch.y[0] - tr.y[f0], o.patch.z[0] - tr.z[f0])
-                      + std::hypot(o.patch.x[last] - tr.x[f1], o.patch.y[last] - tr.y[f1], o.patch.z[last] - tr.z[f1]));
+        return 0.5
+            * (std::hypot(o.patch.x[0] - tr.x[f0], o.patch.y[0] - tr.y[f0], o.patch.z[0] - tr.z[f0])
+                + std::hypot(o.patch.x[last] - tr.x[f1], o.patch.y[last] - tr.y[f1], o.patch.z[last] - tr.z[f1]));
     };
     EXPECT_GT(edgeError(*plain), 1.0) << plain->note;
     EXPECT_LT(edgeError(*corrected), 0.05 * edgeError(*plain)) << corrected->note;
@@ -200,8 +201,8 @@ TEST(PcaFill, EdgeCorrectionMeetsTheMeasuredDataAtBothEdges)
     // first filled one is the true movement's step (about 0.3 mm/frame here), not the uncorrected offset.
     const auto b = static_cast<std::size_t>(gap.begin - 1);
     const double stepTrue = std::hypot(tr.x[b + 1] - tr.x[b], tr.y[b + 1] - tr.y[b], tr.z[b + 1] - tr.z[b]);
-    const double stepFill = std::hypot(corrected->patch.x[0] - tr.x[b], corrected->patch.y[0] - tr.y[b],
-                                       corrected->patch.z[0] - tr.z[b]);
+    const double stepFill =
+        std::hypot(corrected->patch.x[0] - tr.x[b], corrected->patch.y[0] - tr.y[b], corrected->patch.z[0] - tr.z[b]);
     EXPECT_NEAR(stepFill, stepTrue, 0.05);
     EXPECT_NE(corrected->note.find("edge-corrected"), std::string::npos) << corrected->note;
     EXPECT_EQ(plain->note.find("edge-corrected"), std::string::npos) << plain->note;
@@ -275,8 +276,8 @@ TEST(Donors, ModelOutputsAreNotDonors)
     auto moving = [](std::size_t f, std::size_t m) {
         return std::array<double, 3> { static_cast<double>(f) + 10.0 * static_cast<double>(m), 1.0, 2.0 };
     };
-    Trial t = test::makeTrial(3, { "LANK", "LTIO", "LKneeAngles", "*12", "PELO", "LTHI", "CentreOfMass", "LTIA", "PELA" },
-                              moving);
+    Trial t = test::makeTrial(
+        3, { "LANK", "LTIO", "LKneeAngles", "*12", "PELO", "LTHI", "CentreOfMass", "LTIA", "PELA" }, moving);
     assignPointRoles(t);
     EXPECT_EQ(physicalMarkers(t), (std::vector<std::size_t> { 0, 5 }));
     EXPECT_TRUE(isModelOutput(t, 1));

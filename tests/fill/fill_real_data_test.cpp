@@ -7,11 +7,10 @@
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 
@@ -123,9 +122,10 @@ TEST(FillRealData, PigWalkAutoBatchFillsEveryInteriorGap)
     for (const auto m : ms) {
         double worst = 0;
         for (std::size_t f = 100; f < 112; ++f)
-            worst = std::max(worst, std::hypot(gapped.markers[m].traj.x[f] - t->markers[m].traj.x[f],
-                                               gapped.markers[m].traj.y[f] - t->markers[m].traj.y[f],
-                                               gapped.markers[m].traj.z[f] - t->markers[m].traj.z[f]));
+            worst = std::max(worst,
+                std::hypot(gapped.markers[m].traj.x[f] - t->markers[m].traj.x[f],
+                    gapped.markers[m].traj.y[f] - t->markers[m].traj.y[f],
+                    gapped.markers[m].traj.z[f] - t->markers[m].traj.z[f]));
         EXPECT_LT(worst, 10.0) << t->markers[m].label;
     }
     EXPECT_EQ(gapped.fills.size(), 3u);
@@ -149,8 +149,8 @@ TEST(FillRealData, EliteGaitWithRealGapsEveryMethodKeepsTheContract)
         auto r = planBatchFill(*t, o);
         ASSERT_TRUE(r) << method->id();
         ASSERT_EQ(r->gaps.size(), gaps.size()) << method->id();
-        EXPECT_EQ(r->filled + r->held + r->refused + r->tooLong + r->atEdge + r->neverSeen,
-                  static_cast<int>(gaps.size()));
+        EXPECT_EQ(
+            r->filled + r->held + r->refused + r->tooLong + r->atEdge + r->neverSeen, static_cast<int>(gaps.size()));
         for (const auto& g : r->gaps) {
             if (g.status == GapFillStatus::Refused) {
                 EXPECT_FALSE(g.message.empty()) << method->id();

@@ -6,19 +6,17 @@
 #include <trajfill/fill/fill_method.h>
 
 #include <Eigen/Dense>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 
 namespace {
 
-Result<FillOutcome> fillWith(const std::string& id, const Trial& t, std::size_t marker, FrameRange gap,
-                             ParamValues params = {})
+Result<FillOutcome> fillWith(
+    const std::string& id, const Trial& t, std::size_t marker, FrameRange gap, ParamValues params = {})
 {
     const FillMethod* m = builtinFillMethods().find(id);
     EXPECT_NE(m, nullptr) << id;
@@ -82,8 +80,8 @@ Trial smoothTrial(std::size_t frames, double noise = 0.0, std::uint64_t seed = 1
     return test::makeTrial(frames, { "P" }, [&](std::size_t, std::size_t i) {
         const double t = static_cast<double>(i) / 100.0;
         return std::array<double, 3> { 100.0 * std::sin(2 * M_PI * 0.9 * t) + noise * rng.normal(),
-                                       80.0 * std::cos(2 * M_PI * 1.1 * t + 0.3) + noise * rng.normal(),
-                                       900.0 + 30.0 * std::sin(2 * M_PI * 0.5 * t) + noise * rng.normal() };
+            80.0 * std::cos(2 * M_PI * 1.1 * t + 0.3) + noise * rng.normal(),
+            900.0 + 30.0 * std::sin(2 * M_PI * 0.5 * t) + noise * rng.normal() };
     });
 }
 
@@ -177,7 +175,8 @@ TEST(WoltringFill, InterpolationIsTheNaturalQuinticSpline)
         for (const auto f : r->contextFrames)
             ys.push_back((*coord[d])[static_cast<std::size_t>(f)]);
         for (std::int64_t f = 140; f < 160; ++f)
-            EXPECT_NEAR((*out[d])[static_cast<std::size_t>(f - 140)], denseNaturalQuintic(ts, ys, static_cast<double>(f)), 1e-6)
+            EXPECT_NEAR(
+                (*out[d])[static_cast<std::size_t>(f - 140)], denseNaturalQuintic(ts, ys, static_cast<double>(f)), 1e-6)
                 << "axis " << d << " frame " << f;
     }
     // And it is close to the smooth truth (a 20-frame gap in ~1 Hz motion).
@@ -323,7 +322,7 @@ Trial lowRankTrial(std::size_t frames = 600)
     return test::makeTrial(frames, labels, [&](std::size_t m, std::size_t i) {
         const double t = static_cast<double>(i) / 100.0;
         const double s[3] = { 100.0 * std::sin(2 * M_PI * 1.0 * t), 100.0 * std::sin(2 * M_PI * 1.3 * t + 0.4),
-                              100.0 * std::sin(2 * M_PI * 0.7 * t + 1.1) };
+            100.0 * std::sin(2 * M_PI * 0.7 * t + 1.1) };
         std::array<double, 3> p {};
         for (int d = 0; d < 3; ++d) {
             const std::size_t c = 3 * m + static_cast<std::size_t>(d);
@@ -366,7 +365,8 @@ double lowRankBound(const Trial& truth, const std::vector<std::size_t>& gapped, 
     Eigen::MatrixXd ctc = Eigen::MatrixXd::Identity(3, 3);
     for (const std::size_t m : gapped)
         for (int d = 0; d < 3; ++d)
-            ctc -= v.row(static_cast<Eigen::Index>(3 * m) + d).transpose() * v.row(static_cast<Eigen::Index>(3 * m) + d);
+            ctc -=
+                v.row(static_cast<Eigen::Index>(3 * m) + d).transpose() * v.row(static_cast<Eigen::Index>(3 * m) + d);
     const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ctc).eigenvalues()(0);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(p);
     double stepMax = 0;
@@ -387,8 +387,8 @@ TEST(KalmanFill, RecoversLowRankDataWithTwoMarkersMissingAtOnce)
 {
     const Trial truth = lowRankTrial();
     Trial t = truth;
-    test::punch(t, 0, 200, 300);  // marker 1, frames 200-299
-    test::punch(t, 3, 250, 400);  // marker 4, frames 250-399, overlapping
+    test::punch(t, 0, 200, 300); // marker 1, frames 200-299
+    test::punch(t, 3, 250, 400); // marker 4, frames 250-399, overlapping
     const double bound = lowRankBound(truth, { 0, 3 }, 1e-3);
     EXPECT_LT(bound, 1.0); // the derived tolerance is itself well under a millimetre
     auto r1 = fillWith("kalman", t, 0, { 200, 300 });
@@ -450,7 +450,8 @@ TEST(KalmanFill, FramesOutsideTheWindowDoNotMatter)
     Trial a = shortTrial, b = longTruth;
     for (std::size_t m = 0; m < 12; ++m)
         for (std::size_t f = 1000; f < 6000; ++f)
-            b.markers[m].traj.set(static_cast<std::int64_t>(f), 3.0 * static_cast<double>(f), -1.0 * static_cast<double>(m), 7.0);
+            b.markers[m].traj.set(
+                static_cast<std::int64_t>(f), 3.0 * static_cast<double>(f), -1.0 * static_cast<double>(m), 7.0);
     test::punch(b, 5, 3000, 3500);
     test::punch(a, 0, 250, 290);
     test::punch(b, 0, 250, 290);
@@ -499,5 +500,5 @@ TEST(KalmanFill, RefusesWithoutDonorsOrTrainingFrames)
     ASSERT_FALSE(r2);
     EXPECT_EQ(r2.error().code, ErrorCode::NotEnoughContext);
     EXPECT_EQ(r2.error().message,
-              "needs 30 frames in frames 1-200 where the marker and its donors are all seen; there are 0");
+        "needs 30 frames in frames 1-200 where the marker and its donors are all seen; there are 0");
 }

@@ -3,11 +3,10 @@
 // locale (Qt calls setlocale), where strtod would read "0.02" as 0 and stop at the '.'.
 #include <trajfill/fill/fill_method.h>
 
-#include <gtest/gtest.h>
-
 #include <clocale>
 #include <cmath>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <limits>
 #include <string>
 
@@ -51,9 +50,8 @@ protected:
     {
         const char* current = std::setlocale(LC_NUMERIC, nullptr);
         m_saved = current ? current : "C";
-        for (const char* name : { "de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8", "nl_NL.UTF-8",
-                                  "nl_NL.utf8", "es_ES.UTF-8", "it_IT.UTF-8", "ru_RU.UTF-8", "de_DE", "fr_FR",
-                                  "nl_NL" }) {
+        for (const char* name : { "de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8", "nl_NL.UTF-8", "nl_NL.utf8",
+                 "es_ES.UTF-8", "it_IT.UTF-8", "ru_RU.UTF-8", "de_DE", "fr_FR", "nl_NL" }) {
             if (std::setlocale(LC_NUMERIC, name) && std::string(std::localeconv()->decimal_point) == ",") {
                 m_active = name;
                 return;

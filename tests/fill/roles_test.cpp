@@ -5,9 +5,8 @@
 #include <trajfill/io/formats.h>
 #include <trajfill/model/roles.h>
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <string>
 
 using namespace trajfill;
@@ -21,8 +20,14 @@ Trial load(const std::string& path)
     return r ? std::move(r->trial) : Trial {};
 }
 
-std::string rolesDir() { return std::string(TRAJFILL_TEST_DATA_DIR) + "/roles/"; }
-std::string pigWalk() { return std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d"; }
+std::string rolesDir()
+{
+    return std::string(TRAJFILL_TEST_DATA_DIR) + "/roles/";
+}
+std::string pigWalk()
+{
+    return std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d";
+}
 
 PointRole roleOf(const Trial& t, const std::string& label)
 {
@@ -42,7 +47,7 @@ std::string ruleOf(const std::string& label)
 TEST(PointRoles, PigBonePointsModelOutputsAndCentreOfMassOnThePigWalk)
 {
     const Trial t = load(pigWalk());
-    EXPECT_EQ(roleOf(t, "LFEO"), PointRole::Virtual);      // pig-bone
+    EXPECT_EQ(roleOf(t, "LFEO"), PointRole::Virtual); // pig-bone
     EXPECT_EQ(roleOf(t, "PELA"), PointRole::Virtual);
     EXPECT_EQ(roleOf(t, "CentreOfMass"), PointRole::Virtual); // centre-of-mass
     EXPECT_EQ(roleOf(t, "LKneeAngles"), PointRole::ModelOutput);

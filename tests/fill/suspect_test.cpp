@@ -8,7 +8,6 @@
 #include <trajfill/io/formats.h>
 
 #include <gtest/gtest.h>
-
 #include <string>
 #include <utility>
 
@@ -77,14 +76,17 @@ TEST(SuspectGap, LabelsExchangedFor30FramesOnARealGaitTrialAreASwapWithTheRightP
                     punch(t, a, gap);
                     const auto s = checkGapEdges(t, a, gap);
                     SCOPED_TRACE(std::string(la) + "<->" + lb + " from " + std::to_string(from) + " gap "
-                                 + std::to_string(gap.begin) + "-" + std::to_string(gap.end));
+                        + std::to_string(gap.begin) + "-" + std::to_string(gap.end));
                     ASSERT_TRUE(s.has_value());
                     EXPECT_EQ(s->kind, SuspectKind::Swap);
                     EXPECT_EQ(s->partner, static_cast<int>(b));
                     EXPECT_EQ(s->marker, a);
                     EXPECT_EQ(s->gap, gap);
                     EXPECT_GT(s->measured, 3.0 * s->threshold);
-                    EXPECT_EQ(s->reason.rfind("swap with " + std::string(lb) + " after the gap: exchanging them removes the jump", 0), 0u)
+                    EXPECT_EQ(
+                        s->reason.rfind(
+                            "swap with " + std::string(lb) + " after the gap: exchanging them removes the jump", 0),
+                        0u)
                         << s->reason;
                     // Frames in the file's numbering (first frame 1): the last valid frame before the gap.
                     EXPECT_NE(s->reason.find("frames " + std::to_string(gap.begin)), std::string::npos) << s->reason;
@@ -172,7 +174,8 @@ TEST(SuspectGap, AFragmentOfAnotherMarkerAtTheEdgeIsAnEdgeJump)
     const FrameRange gap { 150, 160 };
     for (std::int64_t f = gap.begin - 3; f < gap.begin; ++f) {
         const auto i = static_cast<std::size_t>(f);
-        t.markers[lank].traj.set(f, pig.markers[other].traj.x[i], pig.markers[other].traj.y[i], pig.markers[other].traj.z[i]);
+        t.markers[lank].traj.set(
+            f, pig.markers[other].traj.x[i], pig.markers[other].traj.y[i], pig.markers[other].traj.z[i]);
     }
     punch(t, lank, gap);
     const auto s = checkGapEdges(t, lank, gap);
@@ -192,11 +195,11 @@ TEST(SuspectGap, OnlyInteriorGapsWithValidEdgesAreJudged)
     Trial t = readOrFail(kGaitRaw);
     const std::size_t rank = markerOf(t, "RANK");
     punch(t, rank, { 0, 5 });
-    EXPECT_FALSE(checkGapEdges(t, rank, { 0, 5 }));            // trial start: one edge
-    EXPECT_FALSE(checkGapEdges(t, rank, { 137, 142 }));        // frames valid, last = trial end
-    EXPECT_FALSE(checkGapEdges(t, rank, { 140, 150 }));        // past the trial
-    EXPECT_FALSE(checkGapEdges(t, 999, { 10, 12 }));           // no such marker
-    EXPECT_FALSE(checkGapEdges(t, rank, { 20, 20 }));          // empty
+    EXPECT_FALSE(checkGapEdges(t, rank, { 0, 5 })); // trial start: one edge
+    EXPECT_FALSE(checkGapEdges(t, rank, { 137, 142 })); // frames valid, last = trial end
+    EXPECT_FALSE(checkGapEdges(t, rank, { 140, 150 })); // past the trial
+    EXPECT_FALSE(checkGapEdges(t, 999, { 10, 12 })); // no such marker
+    EXPECT_FALSE(checkGapEdges(t, rank, { 20, 20 })); // empty
 }
 
 TEST(SuspectGap, BatchFillLeavesASuspectGapWithItsReasonUnlessAsked)

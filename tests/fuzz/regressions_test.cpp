@@ -3,10 +3,9 @@
 // each must now give a trial or a clear error.
 #include <trajfill/io/formats.h>
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <iterator>
 
 namespace fs = std::filesystem;

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <trajfill/io/formats.h>
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 
 using namespace trajfill;
@@ -30,7 +29,9 @@ TEST(AtomicWrite, ReplacesContentAndLeavesNoTemporary)
 {
     const auto dir = tempDir();
     const auto target = dir / "out.bin";
-    { std::ofstream(target) << "old"; }
+    {
+        std::ofstream(target) << "old";
+    }
     const std::string data = "new content";
     ASSERT_TRUE(writeFileAtomic(target.string(), std::as_bytes(std::span(data.data(), data.size()))));
     EXPECT_EQ(slurp(target), data);
@@ -45,7 +46,9 @@ TEST(AtomicWrite, FailureKeepsExistingFile)
 {
     const auto dir = tempDir();
     const auto target = dir / "keep.bin";
-    { std::ofstream(target) << "precious"; }
+    {
+        std::ofstream(target) << "precious";
+    }
     // A target inside a folder that does not exist cannot be written: nothing else may change.
     const std::string data = "x";
     auto st = writeFileAtomic((dir / "missing" / "keep.bin").string(), std::as_bytes(std::span(data.data(), 1)));
@@ -67,7 +70,9 @@ TEST(ReadTrialFile, EmptyFileIsAnError)
 {
     const auto dir = tempDir();
     const auto p = dir / "empty.c3d";
-    { std::ofstream f(p); }
+    {
+        std::ofstream f(p);
+    }
     auto r = readTrialFile(p.string());
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error().code, ErrorCode::Truncated);

@@ -3,9 +3,8 @@
 
 #include <trajfill/model/patch.h>
 
-#include <gtest/gtest.h>
-
 #include <cstring>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 
@@ -21,9 +20,12 @@ bool sameBits(const Trajectory& a, const Trajectory& b)
 
 TEST(TrajectoryPatch, SwapTwiceRestoresBitForBit)
 {
-    Trial t = test::makeTrial(30, { "A" }, [](std::size_t, std::size_t i) {
-        return std::array<double, 3> { 1.0 * i, 2.0 * i, 3.0 * i };
-    }, 100.0, /*withResidual*/ true);
+    Trial t = test::makeTrial(
+        30, { "A" },
+        [](std::size_t, std::size_t i) {
+            return std::array<double, 3> { 1.0 * i, 2.0 * i, 3.0 * i };
+        },
+        100.0, /*withResidual*/ true);
     t.markers[0].traj.residual[12] = 1.25f;
     test::punch(t, 0, 10, 14);
     t.markers[0].traj.residual[10] = -3.0f; // an unusual invalid residual must come back too

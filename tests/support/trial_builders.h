@@ -12,8 +12,8 @@ namespace trajfill::test {
 
 /// A trial with one marker per label whose samples come from f(markerIndex, frame) -> {x,y,z}.
 inline Trial makeTrial(std::size_t frames, const std::vector<std::string>& labels,
-                       const std::function<std::array<double, 3>(std::size_t, std::size_t)>& f,
-                       double rate = 100.0, bool withResidual = false)
+    const std::function<std::array<double, 3>(std::size_t, std::size_t)>& f, double rate = 100.0,
+    bool withResidual = false)
 {
     Trial t;
     t.frameRate = rate;
@@ -37,10 +37,14 @@ inline Trial makeHelix(std::size_t frames, std::size_t markers = 1, double rate 
     std::vector<std::string> labels;
     for (std::size_t m = 0; m < markers; ++m)
         labels.push_back("M" + std::to_string(m + 1));
-    return makeTrial(frames, labels, [](std::size_t m, std::size_t i) {
-        const double t = static_cast<double>(i) * 0.05;
-        return std::array<double, 3> { 100.0 * std::cos(t) + 50.0 * static_cast<double>(m), 100.0 * std::sin(t), 10.0 * t };
-    }, rate);
+    return makeTrial(
+        frames, labels,
+        [](std::size_t m, std::size_t i) {
+            const double t = static_cast<double>(i) * 0.05;
+            return std::array<double, 3> { 100.0 * std::cos(t) + 50.0 * static_cast<double>(m), 100.0 * std::sin(t),
+                10.0 * t };
+        },
+        rate);
 }
 
 /// Mark frames [begin, end) of marker m missing.

@@ -3,9 +3,8 @@
 // keeps markers, gaps, events and analog data; the Nexus CSV export of a trial equals its C3D twin.
 #include "text_test_util.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 using namespace trajfill::test;
@@ -26,8 +25,8 @@ Trial readC3d(const std::string& path)
 /// Compare samples; `mokkaZeros` = a valid sample at exactly 0,0,0 is expected back as missing
 /// (Mokka's missing-sample convention); `digits` = significant digits printed (0 = float exact);
 /// `absTol` covers writers that print tiny values with few digits (Nexus: 6.22E-14).
-void expectSameSamples(const Trial& a, const Trial& b, int digits, bool mokkaZeros, const std::string& what,
-                       double absTol = 0.0)
+void expectSameSamples(
+    const Trial& a, const Trial& b, int digits, bool mokkaZeros, const std::string& what, double absTol = 0.0)
 {
     ASSERT_NO_FATAL_FAILURE(expectSameLayout(a, b, what));
     const double rel = digits == 0 ? 0.0 : 0.5 * std::pow(10.0, 1 - digits);
@@ -45,9 +44,11 @@ void expectSameSamples(const Trial& a, const Trial& b, int digits, bool mokkaZer
             const double pv[3] = { p.x[i], p.y[i], p.z[i] }, qv[3] = { q.x[i], q.y[i], q.z[i] };
             for (int k = 0; k < 3; ++k) {
                 if (digits == 0)
-                    ASSERT_EQ(static_cast<float>(pv[k]), static_cast<float>(qv[k])) << what << " " << a.markers[m].label;
+                    ASSERT_EQ(static_cast<float>(pv[k]), static_cast<float>(qv[k]))
+                        << what << " " << a.markers[m].label;
                 else
-                    ASSERT_NEAR(pv[k], qv[k], rel * std::fabs(pv[k]) + absTol + 1e-300) << what << " " << a.markers[m].label;
+                    ASSERT_NEAR(pv[k], qv[k], rel * std::fabs(pv[k]) + absTol + 1e-300)
+                        << what << " " << a.markers[m].label;
             }
             ++compared;
         }
@@ -82,7 +83,8 @@ TEST(TextC3dCrossCheck, PigWalkThroughMokkaKeepsEventsAndAnalog)
     ASSERT_EQ(r->trial.events.size(), c3d.events.size());
     for (const auto& e : c3d.events) {
         const bool found = std::any_of(r->trial.events.begin(), r->trial.events.end(), [&](const Event& f) {
-            return f.label == e.label && f.context == e.context && std::fabs(f.time - e.time) <= 5e-6 * std::fabs(e.time);
+            return f.label == e.label && f.context == e.context
+                && std::fabs(f.time - e.time) <= 5e-6 * std::fabs(e.time);
         });
         EXPECT_TRUE(found) << e.context << " " << e.label << " at " << e.time;
     }

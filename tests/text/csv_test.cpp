@@ -2,9 +2,8 @@
 // Plain numeric CSV reader and writer.
 #include "text_test_util.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 using namespace trajfill::test;

@@ -3,9 +3,8 @@
 // missing stays missing, labels / rate / first frame kept.
 #include "text_test_util.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 using namespace trajfill::test;
@@ -16,11 +15,14 @@ namespace {
 /// negative and small values, a first frame that is not 1.
 Trial awkwardTrial()
 {
-    Trial t = makeTrial(120, { "LASI", "R.Knee", "*12", "never" }, [](std::size_t m, std::size_t i) {
-        const double s = static_cast<double>(i) * 0.07;
-        return std::array<double, 3> { 1234.5678 * std::sin(s) + static_cast<double>(m), -0.00123 * static_cast<double>(i),
-                                        98765.4321 + std::cos(s) };
-    }, 120.0);
+    Trial t = makeTrial(
+        120, { "LASI", "R.Knee", "*12", "never" },
+        [](std::size_t m, std::size_t i) {
+            const double s = static_cast<double>(i) * 0.07;
+            return std::array<double, 3> { 1234.5678 * std::sin(s) + static_cast<double>(m),
+                -0.00123 * static_cast<double>(i), 98765.4321 + std::cos(s) };
+        },
+        120.0);
     t.firstFrame = 148;
     punch(t, 0, 0, 5);
     punch(t, 1, 40, 57);
@@ -44,7 +46,8 @@ void expectSameTrial(const Trial& a, const Trial& b, double relTol, const std::s
             const double* qa[3] = { &q.x[i], &q.y[i], &q.z[i] };
             for (int k = 0; k < 3; ++k) {
                 const double tol = relTol * std::max(1.0, std::fabs(*pa[k]));
-                ASSERT_NEAR(*pa[k], *qa[k], relTol == 0 ? 0.0 : tol) << what << " marker " << m << " frame " << i << " axis " << k;
+                ASSERT_NEAR(*pa[k], *qa[k], relTol == 0 ? 0.0 : tol)
+                    << what << " marker " << m << " frame " << i << " axis " << k;
             }
         }
     }

@@ -75,8 +75,8 @@ TEST(TextSniff, WrittenFilesGoBackToTheirReaders)
             WriteOptions o;
             o.separator = sep;
             const std::string s = writeAs(id, t, o);
-            std::vector<std::byte> bytes(reinterpret_cast<const std::byte*>(s.data()),
-                                         reinterpret_cast<const std::byte*>(s.data()) + s.size());
+            std::vector<std::byte> bytes(
+                reinterpret_cast<const std::byte*>(s.data()), reinterpret_cast<const std::byte*>(s.data()) + s.size());
             EXPECT_EQ(detected(bytes, "out.csv"), id) << id << " sep '" << sep << "'";
             EXPECT_EQ(detected(bytes, "out.txt"), id) << id << " sep '" << sep << "'";
         }

@@ -4,20 +4,17 @@
 
 #include <trajfill/io/formats.h>
 
-#include <gtest/gtest.h>
-
-#include <array>
-#include <functional>
-
-#include <trial_builders.h>
-
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <gtest/gtest.h>
 #include <iterator>
 #include <span>
 #include <string>
+#include <trial_builders.h>
 #include <vector>
 
 namespace trajfill::test {
@@ -60,7 +57,8 @@ inline const TrialFormat& format(const std::string& id)
 }
 
 /// Parse text with one reader.
-inline Result<ReadOutcome> readAs(const std::string& id, const std::string& text, const std::string& name = "test-input")
+inline Result<ReadOutcome> readAs(
+    const std::string& id, const std::string& text, const std::string& name = "test-input")
 {
     return format(id).read(asBytes(text), name, {});
 }
@@ -98,8 +96,8 @@ inline ::testing::AssertionResult hasLabels(const Trial& t, const std::vector<st
         return ::testing::AssertionFailure() << t.markers.size() << " markers, expected " << labels.size();
     for (std::size_t m = 0; m < labels.size(); ++m)
         if (t.markers[m].label != labels[m])
-            return ::testing::AssertionFailure() << "marker " << m << " is '" << t.markers[m].label << "', expected '"
-                                                 << labels[m] << "'";
+            return ::testing::AssertionFailure()
+                << "marker " << m << " is '" << t.markers[m].label << "', expected '" << labels[m] << "'";
     return ::testing::AssertionSuccess();
 }
 
@@ -130,7 +128,8 @@ inline std::vector<WriteOptions> separatorAndMissingStyles(const std::vector<con
 /// Reads text with reader `id` twice: with a progress callback, which must be called at least
 /// twice with fractions in [0, 1], and with one that cancels, which must end the read with
 /// Cancelled. Returns the first read.
-inline Result<ReadOutcome> readWithProgressThenCancel(const std::string& id, const std::string& text, const std::string& name)
+inline Result<ReadOutcome> readWithProgressThenCancel(
+    const std::string& id, const std::string& text, const std::string& name)
 {
     int calls = 0;
     ReadOptions ro;
@@ -154,7 +153,8 @@ inline Result<ReadOutcome> readWithProgressThenCancel(const std::string& id, con
 
 inline bool hasWarningWith(const ReadOutcome& o, const std::string& needle)
 {
-    return std::any_of(o.warnings.begin(), o.warnings.end(), [&](const std::string& w) { return w.find(needle) != std::string::npos; });
+    return std::any_of(o.warnings.begin(), o.warnings.end(),
+        [&](const std::string& w) { return w.find(needle) != std::string::npos; });
 }
 
 } // namespace trajfill::test

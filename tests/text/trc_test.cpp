@@ -5,10 +5,9 @@
 
 #include <trajfill/gaps/gaps.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace trajfill;
 using namespace trajfill::test;
@@ -129,14 +128,15 @@ TEST(TrcReader, HeaderDisagreementsFrameOffsetNegativeTimeAndExtraTriplets)
 
 TEST(TrcReader, BadNumberNamesLineAndField)
 {
-    const std::string text = "PathFileType\t4\t(X/Y/Z)\tx.trc\n"
-                             "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n"
-                             "100\t100\t2\t1\tmm\t100\t1\t2\n"
-                             "Frame#\tTime\tM\t\t\n"
-                             "\t\tX1\tY1\tZ1\n"
-                             "\n"
-                             "1\t0\t1\t2\t3\n"
-                             "2\t0.01\t1\tabc\t3\n";
+    const std::string text =
+        "PathFileType\t4\t(X/Y/Z)\tx.trc\n"
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n"
+        "100\t100\t2\t1\tmm\t100\t1\t2\n"
+        "Frame#\tTime\tM\t\t\n"
+        "\t\tX1\tY1\tZ1\n"
+        "\n"
+        "1\t0\t1\t2\t3\n"
+        "2\t0.01\t1\tabc\t3\n";
     auto r = readAs("trc", text, "bad.trc");
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().code, ErrorCode::Malformed);
@@ -186,7 +186,8 @@ TEST(TrcWriter, WritesOpenSimHeaderAndEmptyFieldsForMissing)
         lines.push_back(s.substr(b, e - b));
     ASSERT_GE(lines.size(), 9u);
     EXPECT_EQ(lines[0].rfind("PathFileType\t4\t(X/Y/Z)\t", 0), 0u) << lines[0];
-    EXPECT_EQ(lines[1], "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames");
+    EXPECT_EQ(lines[1],
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames");
     EXPECT_EQ(lines[2], "60\t60\t3\t2\tmm\t60\t5\t3");
     EXPECT_EQ(lines[3], "Frame#\tTime\tM1\t\t\tM2\t\t\t");
     EXPECT_EQ(lines[4], "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\t");
@@ -271,7 +272,7 @@ std::string openSimProblems(const std::string& text)
         return "line 1";
     const auto keys = tokens(lines[1], true);
     const std::vector<std::string> expectedKeys { "DataRate", "CameraRate", "NumFrames", "NumMarkers", "Units",
-                                                  "OrigDataRate", "OrigDataStartFrame", "OrigNumFrames" };
+        "OrigDataRate", "OrigDataStartFrame", "OrigNumFrames" };
     if (keys != expectedKeys)
         return "header keys";
     const auto values = tokens(lines[2], true);
@@ -312,8 +313,8 @@ std::string openSimProblems(const std::string& text)
 TEST(TrcWriter, OutputFollowsOpenSimReadingRules)
 {
     Trial t = makeHelix(50, 4, 100.0);
-    t.markers[1].label = "R Knee";   // spaces are fine in OpenSim labels
-    t.markers[2].label = "";         // an empty label must not shift the columns
+    t.markers[1].label = "R Knee"; // spaces are fine in OpenSim labels
+    t.markers[2].label = ""; // an empty label must not shift the columns
     punch(t, 0, 0, 3);
     punch(t, 3, 10, 50);
     const std::string s = writeAs("trc", t);

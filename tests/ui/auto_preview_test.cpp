@@ -6,9 +6,8 @@
 #include "main_window.h"
 #include "models/marker_list_model.h"
 #include "plot/trace_plot_widget.h"
-#include "ui_test_support.h"
-
 #include "trial_builders.h"
+#include "ui_test_support.h"
 
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/io/formats.h>
@@ -46,7 +45,8 @@ Trial rigidCluster(std::size_t frames = 600)
         const double* o = offsets[m];
         const double x = std::cos(a) * o[0] - std::sin(a) * o[1];
         const double y = std::sin(a) * o[0] + std::cos(a) * o[1];
-        return std::array<double, 3> { 200 * std::cos(0.5 * s) + x, 150 * std::sin(s) + y, 900 + 20 * std::sin(1.7 * s) + o[2] };
+        return std::array<double, 3> { 200 * std::cos(0.5 * s) + x, 150 * std::sin(s) + y,
+            900 + 20 * std::sin(1.7 * s) + o[2] };
     });
     test::punch(t, 0, 300, 340);
     test::punch(t, 1, 100, 120);
@@ -215,8 +215,8 @@ private slots:
         plot.resize(800, 600);
         plot.setMarker(0);
         FillOutcome o;
-        o.patch = TrajectoryPatch::filled(0, { 80, 100 }, std::vector<double>(20, 1.0), std::vector<double>(20, 2.0),
-                                          std::vector<double>(20, 3.0));
+        o.patch = TrajectoryPatch::filled(
+            0, { 80, 100 }, std::vector<double>(20, 1.0), std::vector<double>(20, 2.0), std::vector<double>(20, 3.0));
         plot.setPreview(&o); // no estimate: no band
         QCOMPARE(plot.previewPointCount(), 22);
         QCOMPARE(plot.errorBandPointCount(), 0);
@@ -298,7 +298,9 @@ private slots:
         QCOMPARE(model->index(lfeo, MarkerListModel::Role).data().toString(), QStringLiteral("virtual"));
         QCOMPARE(model->index(lbhd, MarkerListModel::Role).data().toString(), QString()); // plain markers stay quiet
         const QString tip = model->index(lfeo, MarkerListModel::Label).data(Qt::ToolTipRole).toString();
-        QVERIFY2(tip.contains(QStringLiteral("irtual point (computed from other markers): never used as a donor unless included")), qPrintable(tip));
+        QVERIFY2(tip.contains(QStringLiteral(
+                     "irtual point (computed from other markers): never used as a donor unless included")),
+            qPrintable(tip));
         QVERIFY(model->index(lfeo, MarkerListModel::Label).data(Qt::FontRole).value<QFont>().italic());
         QVERIFY(!model->index(lbhd, MarkerListModel::Label).data(Qt::FontRole).value<QFont>().italic());
 

@@ -7,9 +7,8 @@
 #include "fill/fill_controller.h"
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
-#include "ui_test_support.h"
-
 #include "trial_builders.h"
+#include "ui_test_support.h"
 
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/fill_method.h>
@@ -36,8 +35,8 @@ private:
         // Three markers moving together (so inter-marker methods have donors), one gap.
         Trial t = test::makeTrial(500, { "LBHD", "RBHD", "LFHD" }, [](std::size_t m, std::size_t i) {
             const double s = static_cast<double>(i) * 0.02;
-            return std::array<double, 3> { 1000 * s + 30.0 * static_cast<double>(m), 50 * std::sin(3 * s) + 10.0 * static_cast<double>(m),
-                                           1600 + 20 * std::cos(6 * s) };
+            return std::array<double, 3> { 1000 * s + 30.0 * static_cast<double>(m),
+                50 * std::sin(3 * s) + 10.0 * static_cast<double>(m), 1600 + 20 * std::cos(6 * s) };
         });
         test::punch(t, 0, 240, 260);
         return t;
@@ -225,15 +224,18 @@ private slots:
         QTableView* table = ev.table();
         const int rows = table->verticalHeader()->length();
         const int natural = rows + table->horizontalHeader()->height() + 2 * table->frameWidth();
-        QVERIFY2(table->height() >= natural && table->height() <= natural + table->horizontalScrollBar()->sizeHint().height(),
-                 qPrintable(QStringLiteral("%1 vs %2").arg(table->height()).arg(natural)));
+        QVERIFY2(table->height() >= natural
+                && table->height() <= natural + table->horizontalScrollBar()->sizeHint().height(),
+            qPrintable(QStringLiteral("%1 vs %2").arg(table->height()).arg(natural)));
         // The error plot and the gap viewer share the space below side by side, the viewer wider.
         QWidget* err = ev.errorPlotWidget();
         QWidget* gap = ev.gapPlotWidget();
         QVERIFY(err->mapTo(&ev, QPoint(0, 0)).x() + err->width() <= gap->mapTo(&ev, QPoint(0, 0)).x());
-        QVERIFY2(gap->width() > err->width(), qPrintable(QStringLiteral("%1 vs %2").arg(gap->width()).arg(err->width())));
+        QVERIFY2(
+            gap->width() > err->width(), qPrintable(QStringLiteral("%1 vs %2").arg(gap->width()).arg(err->width())));
         QVERIFY(err->width() >= 350);
-        QVERIFY2(gap->height() >= ev.height() / 2, qPrintable(QStringLiteral("%1 of %2").arg(gap->height()).arg(ev.height())));
+        QVERIFY2(gap->height() >= ev.height() / 2,
+            qPrintable(QStringLiteral("%1 of %2").arg(gap->height()).arg(ev.height())));
         QVERIFY(ev.legendBesideData());
     }
 

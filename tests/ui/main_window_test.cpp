@@ -5,9 +5,8 @@
 #include "models/gap_table_model.h"
 #include "models/marker_list_model.h"
 #include "plot/trace_plot_widget.h"
-#include "ui_test_support.h"
-
 #include "trial_builders.h"
+#include "ui_test_support.h"
 
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
@@ -15,15 +14,15 @@
 
 #include <QAction>
 #include <QDialog>
-#include <QHeaderView>
 #include <QFontMetrics>
+#include <QHeaderView>
 #include <QImage>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QScrollBar>
-#include <QStatusBar>
 #include <QSortFilterProxyModel>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -46,7 +45,8 @@ int countColor(const QImage& img, QColor c, int tol = 40)
     for (int y = 0; y < img.height(); ++y)
         for (int x = 0; x < img.width(); ++x) {
             const QColor p = img.pixelColor(x, y);
-            if (std::abs(p.red() - c.red()) < tol && std::abs(p.green() - c.green()) < tol && std::abs(p.blue() - c.blue()) < tol)
+            if (std::abs(p.red() - c.red()) < tol && std::abs(p.green() - c.green()) < tol
+                && std::abs(p.blue() - c.blue()) < tol)
                 ++n;
         }
     return n;
@@ -137,8 +137,8 @@ private slots:
         QVERIFY(!w.isWindowModified());
         w.action(QStringLiteral("actionRedo"))->trigger();
         QVERIFY(test::sameBits(std::vector<double>(w.document()->trial().markers[1].traj.x.begin() + 150,
-                                                   w.document()->trial().markers[1].traj.x.begin() + 180),
-                               preview.x));
+                                   w.document()->trial().markers[1].traj.x.begin() + 180),
+            preview.x));
     }
 
     void gapZoomShowsContext()
@@ -174,7 +174,8 @@ private slots:
         w.selectGap(0, { 2000, 2060 });
         w.action(QStringLiteral("actionZoomGap"))->trigger();
         std::tie(lo, hi) = plot->visibleFrames();
-        QVERIFY2(lo <= 2000 - 180 && hi >= 2059 + 180 && hi - lo < 600, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+        QVERIFY2(lo <= 2000 - 180 && hi >= 2059 + 180 && hi - lo < 600,
+            qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
         // Near the trial start the context is clamped to the trial.
         w.selectGap(0, { 30, 35 });
         w.action(QStringLiteral("actionZoomGap"))->trigger();
@@ -259,15 +260,21 @@ private slots:
         // Every column, the last ("Filled") included, fits in the view at its content width.
         QCOMPARE(v->horizontalScrollBar()->maximum(), 0);
         for (int c = 0; c <= last; ++c)
-            QVERIFY2(v->columnWidth(c) >= std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c)) - 1,
-                     qPrintable(QStringLiteral("column %1: %2 < %3").arg(c).arg(v->columnWidth(c)).arg(v->horizontalHeader()->sectionSizeHint(c))));
-        QVERIFY(v->columnViewportPosition(last) + v->horizontalHeader()->sectionSizeHint(last) <= v->viewport()->width());
+            QVERIFY2(v->columnWidth(c) >= std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c),
+                                              v->horizontalHeader()->sectionSizeHint(c))
+                        - 1,
+                qPrintable(QStringLiteral("column %1: %2 < %3")
+                               .arg(c)
+                               .arg(v->columnWidth(c))
+                               .arg(v->horizontalHeader()->sectionSizeHint(c))));
+        QVERIFY(
+            v->columnViewportPosition(last) + v->horizontalHeader()->sectionSizeHint(last) <= v->viewport()->width());
         // Many markers (a vertical scroll bar) and the compare dock open: still no column cut off.
         QVERIFY2(load(w, samplePath("PiG_Motion-FlatFoot-Hole.c3d"), &msg), qPrintable(msg));
         w.showCompare(true);
         QTest::qWait(50);
         QVERIFY2(v->horizontalHeader()->length() <= v->viewport()->width(),
-                 qPrintable(QStringLiteral("%1 > %2").arg(v->horizontalHeader()->length()).arg(v->viewport()->width())));
+            qPrintable(QStringLiteral("%1 > %2").arg(v->horizontalHeader()->length()).arg(v->viewport()->width())));
         QVERIFY(w.gapView()->horizontalHeader()->length() <= w.gapView()->viewport()->width());
     }
 
@@ -459,7 +466,8 @@ private slots:
             QSKIP("the C3D writer is not in this build yet");
         QVERIFY2(wrote, qPrintable(w.lastMessage()));
         QCOMPARE(saved.count(), 1);
-        QVERIFY2(saved.first().at(2).toString().contains(QStringLiteral("verified")), qPrintable(saved.first().at(2).toString()));
+        QVERIFY2(saved.first().at(2).toString().contains(QStringLiteral("verified")),
+            qPrintable(saved.first().at(2).toString()));
         QVERIFY2(saved.first().at(1).toBool(), qPrintable(saved.first().at(2).toString()));
         QVERIFY(!w.isWindowModified());
 

@@ -4,9 +4,8 @@
 #include "fill/param_form.h"
 #include "models/gap_table_model.h"
 #include "models/marker_list_model.h"
-#include "ui_test_support.h"
-
 #include "trial_builders.h"
+#include "ui_test_support.h"
 
 #include <trajfill/io/formats.h>
 #include <trajfill/model/patch.h>
@@ -65,8 +64,8 @@ private slots:
         QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
         doc.setTrial(threeMarkers(), QStringLiteral("synthetic"));
         QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
-        TrajectoryPatch p = TrajectoryPatch::filled(1, { 10, 20 }, std::vector<double>(10, 1.0), std::vector<double>(10, 2.0),
-                                                    std::vector<double>(10, 3.0));
+        TrajectoryPatch p = TrajectoryPatch::filled(
+            1, { 10, 20 }, std::vector<double>(10, 1.0), std::vector<double>(10, 2.0), std::vector<double>(10, 3.0));
         p.records = { FillRecord { "M2", { 10, 20 }, "linear", {}, {} } };
         doc.swapPatch(p);
         QCOMPARE(changed.count(), 1);
@@ -113,7 +112,8 @@ private slots:
         QCOMPARE(model.index(0, GapTableModel::First).data().toLongLong(), 153LL);
         QCOMPARE(model.index(0, GapTableModel::Last).data().toLongLong(), 162LL);
         QCOMPARE(model.index(0, GapTableModel::Frames).data().toLongLong(), 10LL);
-        QCOMPARE(model.index(0, GapTableModel::Milliseconds).data().toString(), QStringLiteral("100")); // 10 frames at 100 Hz
+        QCOMPARE(model.index(0, GapTableModel::Milliseconds).data().toString(),
+            QStringLiteral("100")); // 10 frames at 100 Hz
         QCOMPARE(model.index(0, GapTableModel::Status).data().toString(), QStringLiteral("open"));
         model.setMarker(2);
         QCOMPARE(model.rowCount(), 1);
@@ -128,9 +128,10 @@ private slots:
         doc.setTrial(threeMarkers(), QStringLiteral("synthetic"));
         model.setMarker(1);
         doc.setRefusal(1, { 50, 53 }, QStringLiteral("needs more context"));
-        QCOMPARE(model.index(1, GapTableModel::Status).data().toString(), QStringLiteral("refused: needs more context"));
-        TrajectoryPatch p = TrajectoryPatch::filled(1, { 10, 20 }, std::vector<double>(10, 1.0), std::vector<double>(10, 2.0),
-                                                    std::vector<double>(10, 3.0));
+        QCOMPARE(
+            model.index(1, GapTableModel::Status).data().toString(), QStringLiteral("refused: needs more context"));
+        TrajectoryPatch p = TrajectoryPatch::filled(
+            1, { 10, 20 }, std::vector<double>(10, 1.0), std::vector<double>(10, 2.0), std::vector<double>(10, 3.0));
         p.records = { FillRecord { "M2", { 10, 20 }, "cubic-spline", {}, {} } };
         doc.swapPatch(p);
         QCOMPARE(model.rowCount(), 2);
@@ -169,7 +170,8 @@ private slots:
         QVERIFY(model.row(0).suspect.isEmpty());
         QVERIFY(model.index(0, GapTableModel::Status).data(Qt::DecorationRole).isNull());
         QCOMPARE(model.index(1, GapTableModel::Status).data().toString(), QStringLiteral("open (suspect)"));
-        QVERIFY2(model.row(1).suspect.startsWith(QStringLiteral("swap with RTIB after the gap")), qPrintable(model.row(1).suspect));
+        QVERIFY2(model.row(1).suspect.startsWith(QStringLiteral("swap with RTIB after the gap")),
+            qPrintable(model.row(1).suspect));
         const QString tip = model.index(1, GapTableModel::Status).data(Qt::ToolTipRole).toString();
         QVERIFY2(tip.contains(QStringLiteral("swap with RTIB")), qPrintable(tip));
         QVERIFY(!model.index(1, GapTableModel::Status).data(Qt::DecorationRole).isNull());

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // compareTrials (core/src/model/compare.cpp), the check the editor runs after every save.
-#include "ui_test_support.h"
-
 #include "trial_builders.h"
+#include "ui_test_support.h"
 
 #include <trajfill/io/formats.h>
 #include <trajfill/model/compare.h>
@@ -91,7 +90,8 @@ private slots:
         b = a;
         std::swap(b.c3d->items[1], b.c3d->items[2]);
         r = compareTrials(a, b);
-        QVERIFY2(QString::fromStdString(r.summary()).contains(QStringLiteral("out of its original order")), r.summary().c_str());
+        QVERIFY2(QString::fromStdString(r.summary()).contains(QStringLiteral("out of its original order")),
+            r.summary().c_str());
         // A required parameter the writer adds is a note, not a difference.
         b = a;
         C3dMeta::Item rate = p1;

@@ -30,7 +30,8 @@ inline bool sameTrajectory(const Trajectory& a, const Trajectory& b)
 {
     return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z) && a.valid == b.valid
         && a.residual.size() == b.residual.size()
-        && (a.residual.empty() || std::memcmp(a.residual.data(), b.residual.data(), a.residual.size() * sizeof(float)) == 0)
+        && (a.residual.empty()
+            || std::memcmp(a.residual.data(), b.residual.data(), a.residual.size() * sizeof(float)) == 0)
         && a.cameraMask == b.cameraMask;
 }
 

@@ -2,9 +2,8 @@
 #include "commands/apply_fill_command.h"
 #include "document.h"
 #include "fill/fill_controller.h"
-#include "ui_test_support.h"
-
 #include "trial_builders.h"
+#include "ui_test_support.h"
 
 #include <QUndoStack>
 #include <QtTest>
@@ -20,10 +19,14 @@ private:
     /// (a reader keeps coordinates of missing samples): undo must bring those back too.
     static Trial gappy()
     {
-        Trial t = test::makeTrial(300, { "A", "B" }, [](std::size_t m, std::size_t i) {
-            const double s = static_cast<double>(i) * 0.031;
-            return std::array<double, 3> { 100 * std::sin(s) + static_cast<double>(m), 80 * std::cos(s), 0.1 * static_cast<double>(i) };
-        }, 100.0, true);
+        Trial t = test::makeTrial(
+            300, { "A", "B" },
+            [](std::size_t m, std::size_t i) {
+                const double s = static_cast<double>(i) * 0.031;
+                return std::array<double, 3> { 100 * std::sin(s) + static_cast<double>(m), 80 * std::cos(s),
+                    0.1 * static_cast<double>(i) };
+            },
+            100.0, true);
         for (std::size_t f = 0; f < 300; ++f)
             t.markers[0].traj.residual[f] = 0.25f + 0.001f * static_cast<float>(f);
         for (std::int64_t f = 100; f < 130; ++f) {
@@ -111,13 +114,13 @@ private slots:
         fill.setGap(0, { 200, 205 });
         QVERIFY(fill.preview());
         // Another edit of marker B leaves the preview of A alone...
-        TrajectoryPatch other = TrajectoryPatch::filled(1, { 40, 60 }, std::vector<double>(20, 0.0), std::vector<double>(20, 0.0),
-                                                        std::vector<double>(20, 0.0));
+        TrajectoryPatch other = TrajectoryPatch::filled(
+            1, { 40, 60 }, std::vector<double>(20, 0.0), std::vector<double>(20, 0.0), std::vector<double>(20, 0.0));
         doc.undoStack()->push(new ApplyFillCommand(&doc, other, QStringLiteral("B")));
         QVERIFY(fill.preview());
         // ...an edit of A drops it.
-        TrajectoryPatch same = TrajectoryPatch::filled(0, { 100, 130 }, std::vector<double>(30, 0.0), std::vector<double>(30, 0.0),
-                                                       std::vector<double>(30, 0.0));
+        TrajectoryPatch same = TrajectoryPatch::filled(
+            0, { 100, 130 }, std::vector<double>(30, 0.0), std::vector<double>(30, 0.0), std::vector<double>(30, 0.0));
         QSignalSpy spy(&fill, &FillController::previewChanged);
         doc.undoStack()->push(new ApplyFillCommand(&doc, same, QStringLiteral("A")));
         QVERIFY(!fill.preview());
@@ -177,8 +180,8 @@ private slots:
         // one is computed on the edited trial, and the worker's snapshot never saw the edit.
         fill.setGap(0, { 200, 205 });
         QVERIFY(fill.isComputing());
-        TrajectoryPatch other = TrajectoryPatch::filled(1, { 40, 60 }, std::vector<double>(20, 7.0), std::vector<double>(20, 7.0),
-                                                        std::vector<double>(20, 7.0));
+        TrajectoryPatch other = TrajectoryPatch::filled(
+            1, { 40, 60 }, std::vector<double>(20, 7.0), std::vector<double>(20, 7.0), std::vector<double>(20, 7.0));
         doc.undoStack()->push(new ApplyFillCommand(&doc, other, QStringLiteral("B")));
         QVERIFY(doc.trial().markers[1].traj.isValid(50));
         QTRY_VERIFY_WITH_TIMEOUT(fill.preview() != nullptr, 10000);

@@ -6,8 +6,7 @@
 
 namespace trajfill::ui {
 
-ApplyFillCommand::ApplyFillCommand(Document* document, TrajectoryPatch patch, const QString& text,
-                                   QUndoCommand* parent)
+ApplyFillCommand::ApplyFillCommand(Document* document, TrajectoryPatch patch, const QString& text, QUndoCommand* parent)
     : QUndoCommand(text, parent)
     , m_document(document)
     , m_patch(std::move(patch))

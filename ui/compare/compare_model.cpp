@@ -7,7 +7,10 @@
 
 namespace trajfill::ui {
 
-CompareModel::CompareModel(QObject* parent) : QAbstractTableModel(parent) { }
+CompareModel::CompareModel(QObject* parent)
+    : QAbstractTableModel(parent)
+{
+}
 
 void CompareModel::setRows(std::vector<Row> rows)
 {
@@ -48,18 +51,21 @@ QVariant CompareModel::data(const QModelIndex& index, int role) const
     if (role == Qt::DisplayRole || role == SortRole) {
         const bool sort = role == SortRole;
         switch (index.column()) {
-        case Method:
-            return r.name;
+        case Method: return r.name;
         case Mean:
-            return numbers ? (sort ? QVariant(r.meanMm) : QVariant(QString::number(r.meanMm, 'f', 2))) : QVariant(sort ? 1e300 : QVariant(QString()));
+            return numbers ? (sort ? QVariant(r.meanMm) : QVariant(QString::number(r.meanMm, 'f', 2)))
+                           : QVariant(sort ? 1e300 : QVariant(QString()));
         case Max:
-            return numbers ? (sort ? QVariant(r.maxMm) : QVariant(QString::number(r.maxMm, 'f', 2))) : QVariant(sort ? 1e300 : QVariant(QString()));
+            return numbers ? (sort ? QVariant(r.maxMm) : QVariant(QString::number(r.maxMm, 'f', 2)))
+                           : QVariant(sort ? 1e300 : QVariant(QString()));
         case EdgeJump:
-            return numbers ? (sort ? QVariant(r.edgeJumpMm) : QVariant(QString::number(r.edgeJumpMm, 'f', 2))) : QVariant(sort ? 1e300 : QVariant(QString()));
+            return numbers ? (sort ? QVariant(r.edgeJumpMm) : QVariant(QString::number(r.edgeJumpMm, 'f', 2)))
+                           : QVariant(sort ? 1e300 : QVariant(QString()));
         case Tested:
             if (!r.evaluated)
                 return sort ? QVariant(0) : QVariant(QString());
-            return sort ? QVariant(r.gaps - r.failures) : QVariant(QStringLiteral("%1/%2").arg(r.gaps - r.failures).arg(r.gaps));
+            return sort ? QVariant(r.gaps - r.failures)
+                        : QVariant(QStringLiteral("%1/%2").arg(r.gaps - r.failures).arg(r.gaps));
         case Status:
             if (!r.fills)
                 return tr("refused: %1").arg(r.refusal);
@@ -90,18 +96,12 @@ QVariant CompareModel::headerData(int section, Qt::Orientation orientation, int 
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return QAbstractTableModel::headerData(section, orientation, role);
     switch (section) {
-    case Method:
-        return tr("Method");
-    case Mean:
-        return tr("Mean mm");
-    case Max:
-        return tr("Max mm");
-    case EdgeJump:
-        return tr("Edge mm");
-    case Tested:
-        return tr("Test gaps");
-    case Status:
-        return tr("This gap");
+    case Method: return tr("Method");
+    case Mean: return tr("Mean mm");
+    case Max: return tr("Max mm");
+    case EdgeJump: return tr("Edge mm");
+    case Tested: return tr("Test gaps");
+    case Status: return tr("This gap");
     }
     return {};
 }

@@ -23,12 +23,12 @@ public:
         QString id;
         QString name;
         QColor color;
-        bool fills = false;     ///< fills the selected gap
-        QString refusal;        ///< why not, when !fills
+        bool fills = false; ///< fills the selected gap
+        QString refusal; ///< why not, when !fills
         bool evaluated = false; ///< punched-gap numbers available
         double meanMm = 0.0, maxMm = 0.0, edgeJumpMm = 0.0;
         int gaps = 0, failures = 0;
-        QString evalNote;       ///< e.g. no complete stretch long enough
+        QString evalNote; ///< e.g. no complete stretch long enough
     };
 
     explicit CompareModel(QObject* parent = nullptr);

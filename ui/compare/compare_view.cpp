@@ -28,8 +28,8 @@ QColor methodColor(std::size_t i)
 {
     // Distinct from the measured green and the preview red.
     static const QColor colors[] = { QColor(31, 119, 180), QColor(255, 127, 14), QColor(148, 103, 189),
-                                     QColor(140, 86, 75),  QColor(227, 119, 194), QColor(23, 190, 207),
-                                     QColor(188, 189, 34), QColor(127, 127, 127), QColor(0, 0, 0) };
+        QColor(140, 86, 75), QColor(227, 119, 194), QColor(23, 190, 207), QColor(188, 189, 34), QColor(127, 127, 127),
+        QColor(0, 0, 0) };
     return colors[i % (sizeof(colors) / sizeof(colors[0]))];
 }
 
@@ -172,11 +172,12 @@ Computed computeComparison(const Trial& t, std::size_t marker, FrameRange gap, i
         out.rows.push_back(std::move(row));
     }
     Result<EvalReport> report = evaluateFillMethods(t, cfg);
-    out.info = CompareView::tr("%1, %2 frames: fills of every method; errors from %3 test gaps of the same length (seed %4).")
-                   .arg(QString::fromStdString(t.markers[marker].label))
-                   .arg(gap.size())
-                   .arg(cfg.gapsPerLength)
-                   .arg(cfg.seed);
+    out.info =
+        CompareView::tr("%1, %2 frames: fills of every method; errors from %3 test gaps of the same length (seed %4).")
+            .arg(QString::fromStdString(t.markers[marker].label))
+            .arg(gap.size())
+            .arg(cfg.gapsPerLength)
+            .arg(cfg.seed);
     if (report.ok()) {
         for (std::size_t i = 0; i < out.rows.size(); ++i) {
             const EvalStats* s = report->find(marker, i, gap.size());
@@ -196,7 +197,8 @@ Computed computeComparison(const Trial& t, std::size_t marker, FrameRange gap, i
         if (!report->warnings.empty())
             out.info += QLatin1Char(' ') + QString::fromStdString(report->warnings.front());
     } else {
-        out.info += QLatin1Char(' ') + CompareView::tr("Evaluation failed: %1").arg(QString::fromStdString(report.error().message));
+        out.info += QLatin1Char(' ')
+            + CompareView::tr("Evaluation failed: %1").arg(QString::fromStdString(report.error().message));
     }
     return out;
 }
@@ -234,7 +236,8 @@ void CompareView::refresh()
         m_table->resizeColumnsToContents();
         const int best = m_model->bestRow();
         if (best >= 0)
-            m_table->selectionModel()->setCurrentIndex(m_model->index(best, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+            m_table->selectionModel()->setCurrentIndex(
+                m_model->index(best, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
         m_apply->setEnabled(m_model->rowCount() > 0);
         emit overlaysChanged();
     };

@@ -10,7 +10,10 @@
 
 namespace trajfill::ui {
 
-EvalTableModel::EvalTableModel(QObject* parent) : QAbstractTableModel(parent) { }
+EvalTableModel::EvalTableModel(QObject* parent)
+    : QAbstractTableModel(parent)
+{
+}
 
 void EvalTableModel::setReport(std::shared_ptr<const EvalReport> report)
 {
@@ -55,14 +58,10 @@ const EvalStats* EvalTableModel::stats(int row, int column) const
 double EvalTableModel::value(const EvalStats& s, Statistic st)
 {
     switch (st) {
-    case Statistic::Mean:
-        return s.meanMm;
-    case Statistic::Rmse:
-        return s.rmseMm;
-    case Statistic::Median:
-        return s.medianMm;
-    case Statistic::Max:
-        return s.maxMm;
+    case Statistic::Mean: return s.meanMm;
+    case Statistic::Rmse: return s.rmseMm;
+    case Statistic::Median: return s.medianMm;
+    case Statistic::Max: return s.maxMm;
     }
     return s.meanMm;
 }
@@ -88,12 +87,11 @@ QVariant EvalTableModel::data(const QModelIndex& index, int role) const
         if (!any)
             return s->gaps == 0 ? tr("n/a") : tr("refused");
         return QString::number(value(*s, m_statistic), 'f', 2) + (s->failures ? QStringLiteral(" *") : QString());
-    case Qt::UserRole:
-        return any ? value(*s, m_statistic) : std::numeric_limits<double>::quiet_NaN();
-    case Qt::TextAlignmentRole:
-        return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
+    case Qt::UserRole: return any ? value(*s, m_statistic) : std::numeric_limits<double>::quiet_NaN();
+    case Qt::TextAlignmentRole: return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
     case Qt::ToolTipRole:
-        return tr("%1, %2, %3 frames: %4 test gaps, %5 refused; mean %6 mm, RMSE %7, median %8, max %9, edge jump %10%11")
+        return tr(
+            "%1, %2, %3 frames: %4 test gaps, %5 refused; mean %6 mm, RMSE %7, median %8, max %9, edge jump %10%11")
             .arg(QString::fromStdString(s->markerLabel), QString::fromStdString(s->method))
             .arg(s->gapFrames)
             .arg(s->gaps)
@@ -122,10 +120,8 @@ QVariant EvalTableModel::data(const QModelIndex& index, int role) const
         }
         return {};
     }
-    case Qt::ForegroundRole:
-        return any ? QVariant() : QVariant(QBrush(QColor(150, 0, 0)));
-    default:
-        return {};
+    case Qt::ForegroundRole: return any ? QVariant() : QVariant(QBrush(QColor(150, 0, 0)));
+    default: return {};
     }
 }
 

@@ -19,8 +19,8 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QProgressBar>
-#include <QScrollBar>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableView>
@@ -39,9 +39,9 @@ namespace {
 
 QColor methodColor(std::size_t i)
 {
-    static const QColor colors[] = { QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40),
-                                     QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
-                                     QColor(188, 189, 34), QColor(23, 190, 207), QColor(0, 0, 0), QColor(120, 60, 0) };
+    static const QColor colors[] = { QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
+        QColor(214, 39, 40), QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
+        QColor(188, 189, 34), QColor(23, 190, 207), QColor(0, 0, 0), QColor(120, 60, 0) };
     return colors[i % (sizeof(colors) / sizeof(colors[0]))];
 }
 
@@ -238,7 +238,8 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     connect(m_table->selectionModel(), &QItemSelectionModel::currentChanged, this, &EvaluationWindow::onCellChanged);
     connect(m_gapIndex, &QSpinBox::valueChanged, this, &EvaluationWindow::onCellChanged);
     connect(exportButton, &QPushButton::clicked, this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), QFileInfo(m_document->path()).path());
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, tr("Export into folder"), QFileInfo(m_document->path()).path());
         if (!dir.isEmpty())
             m_status->setText(tr("Wrote %1").arg(exportTo(dir).join(QStringLiteral(", "))));
     });
@@ -257,14 +258,15 @@ EvaluationWindow::~EvaluationWindow()
     m_watcher.waitForFinished();
 }
 
-void EvaluationWindow::configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths, int gaps,
-                                 int seed, const std::vector<std::string>& methods, int simultaneous)
+void EvaluationWindow::configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths,
+    int gaps, int seed, const std::vector<std::string>& methods, int simultaneous)
 {
     if (simultaneous > 0)
         m_simultaneous->setValue(simultaneous);
     if (!markers.empty())
         for (int i = 0; i < m_markers->count(); ++i)
-            m_markers->item(i)->setSelected(std::find(markers.begin(), markers.end(), m_markers->item(i)->text().toStdString()) != markers.end());
+            m_markers->item(i)->setSelected(
+                std::find(markers.begin(), markers.end(), m_markers->item(i)->text().toStdString()) != markers.end());
     if (!lengths.empty()) {
         QStringList l;
         for (auto v : lengths)
@@ -277,7 +279,9 @@ void EvaluationWindow::configure(const std::vector<std::string>& markers, const 
         m_seed->setValue(seed);
     if (!methods.empty())
         for (int i = 0; i < m_methods->count(); ++i)
-            m_methods->item(i)->setSelected(std::find(methods.begin(), methods.end(), m_methods->item(i)->data(Qt::UserRole).toString().toStdString()) != methods.end());
+            m_methods->item(i)->setSelected(std::find(methods.begin(), methods.end(),
+                                                m_methods->item(i)->data(Qt::UserRole).toString().toStdString())
+                != methods.end());
 }
 
 EvalConfig EvaluationWindow::config() const
@@ -286,7 +290,8 @@ EvalConfig EvaluationWindow::config() const
     for (int i = 0; i < m_markers->count(); ++i)
         if (m_markers->item(i)->isSelected())
             cfg.markers.push_back(static_cast<std::size_t>(m_markers->item(i)->data(Qt::UserRole).toULongLong()));
-    for (const QString& part : m_lengths->text().split(QRegularExpression(QStringLiteral("[,; ]+")), Qt::SkipEmptyParts)) {
+    for (const QString& part :
+        m_lengths->text().split(QRegularExpression(QStringLiteral("[,; ]+")), Qt::SkipEmptyParts)) {
         bool ok = false;
         const long long v = part.toLongLong(&ok);
         if (ok && v > 0)
@@ -355,8 +360,9 @@ void EvaluationWindow::onFinished()
     }
     Result<EvalReport>& r = *m_job->result;
     if (!r.ok()) {
-        m_status->setText(r.error().code == ErrorCode::Cancelled ? tr("Cancelled.")
-                                                                 : tr("Evaluation failed: %1").arg(QString::fromStdString(r.error().message)));
+        m_status->setText(r.error().code == ErrorCode::Cancelled
+                ? tr("Cancelled.")
+                : tr("Evaluation failed: %1").arg(QString::fromStdString(r.error().message)));
         emit finished(false);
         return;
     }
@@ -367,8 +373,12 @@ void EvaluationWindow::onFinished()
     m_length->blockSignals(true);
     m_length->clear();
     for (auto len : m_report->config.gapLengths)
-        m_length->addItem(QStringLiteral("%1 frames (%2 ms)").arg(len).arg(m_report->frameRate > 0 ? 1000.0 * static_cast<double>(len) / m_report->frameRate : 0.0, 0, 'f', 0),
-                          static_cast<qlonglong>(len));
+        m_length->addItem(
+            QStringLiteral("%1 frames (%2 ms)")
+                .arg(len)
+                .arg(
+                    m_report->frameRate > 0 ? 1000.0 * static_cast<double>(len) / m_report->frameRate : 0.0, 0, 'f', 0),
+            static_cast<qlonglong>(len));
     m_length->blockSignals(false);
     m_model->setGapLength(m_report->config.gapLengths.front());
     QString s = tr("Done: %1 markers x %2 methods x %3 lengths, seed %4.")
@@ -380,8 +390,10 @@ void EvaluationWindow::onFinished()
         QStringList others;
         for (const auto& l : cb.labels)
             others << QString::fromStdString(l);
-        s += QStringLiteral("\n") + tr("%1 blanked with %2").arg(QString::fromStdString(cb.markerLabel),
-                                                               others.isEmpty() ? tr("no other marker") : others.join(QStringLiteral(", ")));
+        s += QStringLiteral("\n")
+            + tr("%1 blanked with %2")
+                  .arg(QString::fromStdString(cb.markerLabel),
+                      others.isEmpty() ? tr("no other marker") : others.join(QStringLiteral(", ")));
     }
     for (const auto& w : m_report->warnings)
         s += QStringLiteral("\n") + QString::fromStdString(w);
@@ -400,8 +412,11 @@ void EvaluationWindow::fitTableHeight()
     m_table->setVerticalScrollBarPolicy(rows > kRows ? Qt::ScrollBarAsNeeded : Qt::ScrollBarAlwaysOff);
     int h = 2 * m_table->frameWidth() + m_table->horizontalHeader()->sizeHint().height();
     for (int r = 0; r < std::min(rows, kRows); ++r)
-        h += m_table->verticalHeader()->sectionSize(r) > 0 ? m_table->verticalHeader()->sectionSize(r) : m_table->verticalHeader()->defaultSectionSize();
-    if (m_table->horizontalHeader()->length() + m_table->verticalHeader()->sizeHint().width() + 2 * m_table->frameWidth() > m_table->width())
+        h += m_table->verticalHeader()->sectionSize(r) > 0 ? m_table->verticalHeader()->sectionSize(r)
+                                                           : m_table->verticalHeader()->defaultSectionSize();
+    if (m_table->horizontalHeader()->length() + m_table->verticalHeader()->sizeHint().width()
+            + 2 * m_table->frameWidth()
+        > m_table->width())
         h += m_table->horizontalScrollBar()->sizeHint().height();
     m_table->setFixedHeight(h);
 }
@@ -458,7 +473,9 @@ void EvaluationWindow::refreshPlots()
             }
         }
     }
-    m_errorPlot->yAxis->setLabel(tr("%1 (%2)").arg(m_statistic->currentText(), QString::fromStdString(m_document->trial().markers.size() > marker ? m_document->trial().markers[marker].label : std::string())));
+    m_errorPlot->yAxis->setLabel(tr("%1 (%2)").arg(m_statistic->currentText(),
+        QString::fromStdString(
+            m_document->trial().markers.size() > marker ? m_document->trial().markers[marker].label : std::string())));
     m_errorPlot->xAxis->setRange(0, static_cast<double>(m_report->config.gapLengths.back()) * 1.05 + 1);
     m_errorPlot->yAxis->setRange(0, ymax * 1.1 + 0.1);
     m_errorPlot->replot();
@@ -522,7 +539,8 @@ void EvaluationWindow::showGap(int row, int column, int k)
         truth->rescaleAxes();
         fill->rescaleValueAxis(true);
     }
-    const QString method = QString::fromStdString(m_report->config.methods[static_cast<std::size_t>(column)].displayLabel());
+    const QString method =
+        QString::fromStdString(m_report->config.methods[static_cast<std::size_t>(column)].displayLabel());
     if (mr.filled)
         m_gapLabel->setText(tr("%1 frames %2-%3, %4: mean %5 mm, max %6 mm (green: truth, red: fill)")
                                 .arg(QString::fromStdString(t.markers[marker].label))
@@ -568,11 +586,13 @@ QStringList EvaluationWindow::exportTo(const QString& folder)
     QFile f(csv);
     if (f.open(QIODevice::WriteOnly | QIODevice::Text)) {
         QTextStream out(&f);
-        out << "marker,method,gap_frames,gap_ms,gaps,refused,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,edge_jump_mm,simultaneous\n";
+        out << "marker,method,gap_frames,gap_ms,gaps,refused,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,edge_jump_mm,"
+               "simultaneous\n";
         for (const EvalStats& s : m_report->stats)
-            out << QString::fromStdString(s.markerLabel) << ',' << QString::fromStdString(s.method) << ',' << s.gapFrames << ','
-                << s.gapMs << ',' << s.gaps << ',' << s.failures << ',' << s.meanMm << ',' << s.rmseMm << ',' << s.medianMm << ','
-                << s.p95Mm << ',' << s.maxMm << ',' << s.edgeJumpMm << ',' << s.simultaneous << '\n';
+            out << QString::fromStdString(s.markerLabel) << ',' << QString::fromStdString(s.method) << ','
+                << s.gapFrames << ',' << s.gapMs << ',' << s.gaps << ',' << s.failures << ',' << s.meanMm << ','
+                << s.rmseMm << ',' << s.medianMm << ',' << s.p95Mm << ',' << s.maxMm << ',' << s.edgeJumpMm << ','
+                << s.simultaneous << '\n';
         written << QFileInfo(csv).fileName();
     }
     const QModelIndex cur = m_table->currentIndex();
@@ -585,7 +605,8 @@ QStringList EvaluationWindow::exportTo(const QString& folder)
         written << QFileInfo(errBase + QStringLiteral(".pdf")).fileName();
     if (cur.isValid()) {
         const QString method = safeName(m_model->headerData(cur.column(), Qt::Horizontal).toString());
-        const QString gapBase = dir.filePath(QStringLiteral("%1_%2_%3_gap%4").arg(baseName(), marker, method).arg(m_gapIndex->value()));
+        const QString gapBase =
+            dir.filePath(QStringLiteral("%1_%2_%3_gap%4").arg(baseName(), marker, method).arg(m_gapIndex->value()));
         if (m_gapPlot->savePng(gapBase + QStringLiteral(".png"), 900, 700))
             written << QFileInfo(gapBase + QStringLiteral(".png")).fileName();
         if (m_gapPlot->savePdf(gapBase + QStringLiteral(".pdf"), 900, 700))

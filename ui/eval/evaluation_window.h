@@ -39,7 +39,7 @@ public:
     /// Configure without the form (tests, screenshots). Empty lists keep the form's choice, and so
     /// do gaps, seed or simultaneous below their ranges (0 / -1 / 0).
     void configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths, int gaps,
-                   int seed, const std::vector<std::string>& methods, int simultaneous = 0);
+        int seed, const std::vector<std::string>& methods, int simultaneous = 0);
     EvalConfig config() const;
     /// Start the evaluation on a worker; finished() follows.
     void run();

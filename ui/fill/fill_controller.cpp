@@ -6,8 +6,8 @@
 #include "document.h"
 
 #include <QElapsedTimer>
-#include <QtConcurrent/QtConcurrentRun>
 #include <QUndoStack>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 
@@ -34,7 +34,9 @@ QString frameText(const Trial& t, FrameRange r)
 
 } // namespace
 
-FillController::FillController(Document* document, QObject* parent) : QObject(parent), m_document(document)
+FillController::FillController(Document* document, QObject* parent)
+    : QObject(parent)
+    , m_document(document)
 {
     connect(document, &Document::trajectoryChanged, this, &FillController::onTrajectoryChanged);
     connect(document, &Document::markersReset, this, &FillController::clearGap);
@@ -259,9 +261,9 @@ bool FillController::applyNow()
     }
     patch.records = { rec };
     patch.recordsApplied = false;
-    const QString text = tr("Fill %1 %2 (%3)")
-                             .arg(QString::fromStdString(rec.marker), frameText(t, patch.range),
-                                  QString::fromStdString(rec.method));
+    const QString text =
+        tr("Fill %1 %2 (%3)")
+            .arg(QString::fromStdString(rec.marker), frameText(t, patch.range), QString::fromStdString(rec.method));
     m_applying = true;
     m_document->undoStack()->push(new ApplyFillCommand(m_document, std::move(patch), text));
     m_applying = false;
@@ -292,9 +294,11 @@ Result<BatchFillResult> FillController::fillAll(const std::vector<std::size_t>& 
             m_document->setRefusal(g.marker, g.range, tr("longer than the maximum gap"));
     }
     if (!result.patches.empty()) {
-        auto* parent = new BatchFillCommand(tr("Fill %1 (%2)").arg(count(static_cast<int>(result.patches.size()), "gap", "gaps"), m_methodId));
+        auto* parent = new BatchFillCommand(
+            tr("Fill %1 (%2)").arg(count(static_cast<int>(result.patches.size()), "gap", "gaps"), m_methodId));
         for (TrajectoryPatch& p : result.patches) {
-            const QString text = tr("Fill %1 %2").arg(QString::fromStdString(t.markers[p.marker].label), frameText(t, p.range));
+            const QString text =
+                tr("Fill %1 %2").arg(QString::fromStdString(t.markers[p.marker].label), frameText(t, p.range));
             new ApplyFillCommand(m_document, p, text, parent);
         }
         m_applying = true;
@@ -319,14 +323,16 @@ QString FillController::describe(const BatchFillResult& r, const Trial& trial)
     if (r.neverSeen)
         s += tr(", %1 never seen").arg(count(r.neverSeen, "marker", "markers"));
     if (r.suspect)
-        s += tr(", left %1 (edges look discontinuous; fill each on its own if it is right)").arg(count(r.suspect, "suspect gap", "suspect gaps"));
+        s += tr(", left %1 (edges look discontinuous; fill each on its own if it is right)")
+                 .arg(count(r.suspect, "suspect gap", "suspect gaps"));
     s += QLatin1Char('.');
     int listed = 0;
     for (const GapFillResult& g : r.gaps) {
         if ((g.status != GapFillStatus::Refused && g.status != GapFillStatus::Suspect) || listed >= 8)
             continue;
         s += QStringLiteral("\n%1 %2: %3")
-                 .arg(QString::fromStdString(g.markerLabel), frameText(trial, g.range), QString::fromStdString(g.message));
+                 .arg(QString::fromStdString(g.markerLabel), frameText(trial, g.range),
+                     QString::fromStdString(g.message));
         ++listed;
     }
     if (r.refused + r.suspect > listed)
@@ -340,7 +346,9 @@ void FillController::onTrajectoryChanged(int marker, qint64, qint64)
         return;
     bool affected = static_cast<std::size_t>(marker) == m_marker;
     if (m_preview)
-        affected = affected || std::find(m_preview->donors.begin(), m_preview->donors.end(), static_cast<std::size_t>(marker)) != m_preview->donors.end();
+        affected = affected
+            || std::find(m_preview->donors.begin(), m_preview->donors.end(), static_cast<std::size_t>(marker))
+                != m_preview->donors.end();
     if (affected)
         clearGap();
 }

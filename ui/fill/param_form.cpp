@@ -13,12 +13,15 @@
 
 namespace trajfill::ui {
 
-ParamForm::ParamForm(QWidget* parent) : QWidget(parent), m_layout(new QFormLayout(this))
+ParamForm::ParamForm(QWidget* parent)
+    : QWidget(parent)
+    , m_layout(new QFormLayout(this))
 {
     m_layout->setContentsMargins(0, 0, 0, 0);
 }
 
-void ParamForm::setSpecs(const std::vector<ParamSpec>& specs, const QStringList& markerLabels, const ParamValues& values)
+void ParamForm::setSpecs(
+    const std::vector<ParamSpec>& specs, const QStringList& markerLabels, const ParamValues& values)
 {
     while (m_layout->rowCount() > 0)
         m_layout->removeRow(0);
@@ -99,21 +102,15 @@ ParamValues ParamForm::values() const
     for (const Field& f : m_fields) {
         QString text;
         switch (f.spec.kind) {
-        case ParamSpec::Kind::Int:
-            text = QString::number(static_cast<QSpinBox*>(f.widget)->value());
-            break;
+        case ParamSpec::Kind::Int: text = QString::number(static_cast<QSpinBox*>(f.widget)->value()); break;
         case ParamSpec::Kind::Double:
             text = QString::number(static_cast<QDoubleSpinBox*>(f.widget)->value(), 'g', 10);
             break;
         case ParamSpec::Kind::Bool:
             text = static_cast<QCheckBox*>(f.widget)->isChecked() ? QStringLiteral("true") : QStringLiteral("false");
             break;
-        case ParamSpec::Kind::Choice:
-            text = static_cast<QComboBox*>(f.widget)->currentText();
-            break;
-        case ParamSpec::Kind::Marker:
-            text = static_cast<QComboBox*>(f.widget)->currentData().toString();
-            break;
+        case ParamSpec::Kind::Choice: text = static_cast<QComboBox*>(f.widget)->currentText(); break;
+        case ParamSpec::Kind::Marker: text = static_cast<QComboBox*>(f.widget)->currentData().toString(); break;
         case ParamSpec::Kind::MarkerList: {
             QStringList chosen;
             auto* l = static_cast<QListWidget*>(f.widget);

@@ -40,7 +40,8 @@ QString openFilter()
     filters << QObject::tr("All trials (%1)").arg(readablePatterns().join(QLatin1Char(' ')));
     for (const auto& f : builtinFormats().formats())
         if (f->canRead())
-            filters << QStringLiteral("%1 (%2)").arg(QString::fromStdString(f->displayName()), patterns(*f).join(QLatin1Char(' ')));
+            filters << QStringLiteral("%1 (%2)").arg(
+                QString::fromStdString(f->displayName()), patterns(*f).join(QLatin1Char(' ')));
     filters << QObject::tr("All files (*)");
     return filters.join(QStringLiteral(";;"));
 }

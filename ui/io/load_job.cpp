@@ -7,7 +7,8 @@
 
 namespace trajfill::ui {
 
-LoadJob::LoadJob(QObject* parent) : QObject(parent)
+LoadJob::LoadJob(QObject* parent)
+    : QObject(parent)
 {
     connect(&m_watcher, &QFutureWatcher<std::shared_ptr<LoadResult>>::finished, this, [this] {
         auto r = m_watcher.result();
@@ -52,12 +53,12 @@ void LoadJob::start(const QString& path)
     auto report = [this, shared](double p) {
         const int permille = static_cast<int>(p * 1000.0);
         if (shared->lastPermille.exchange(permille) != permille)
-            QMetaObject::invokeMethod(this, [this, permille] { emit progress(permille); }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this, [this, permille] { emit progress(permille); }, Qt::QueuedConnection);
         return !shared->cancel.load();
     };
-    m_watcher.setFuture(QtConcurrent::run([path, report]() {
-        return std::make_shared<LoadResult>(load(path, report));
-    }));
+    m_watcher.setFuture(
+        QtConcurrent::run([path, report]() { return std::make_shared<LoadResult>(load(path, report)); }));
 }
 
 bool LoadJob::isRunning() const

@@ -16,7 +16,9 @@
 
 namespace trajfill::ui {
 
-GapTableModel::GapTableModel(Document* document, QObject* parent) : QAbstractTableModel(parent), m_document(document)
+GapTableModel::GapTableModel(Document* document, QObject* parent)
+    : QAbstractTableModel(parent)
+    , m_document(document)
 {
     connect(document, &Document::markersReset, this, [this] {
         m_marker = -1;
@@ -113,15 +115,12 @@ QVariant GapTableModel::data(const QModelIndex& index, int role) const
         const bool sort = role == SortRole;
         switch (index.column()) {
         case Marker:
-            return sort ? QVariant(static_cast<qulonglong>(r.marker)) : QVariant(QString::fromStdString(t.markers[r.marker].label));
-        case First:
-            return static_cast<qlonglong>(t.toFileFrame(r.range.begin));
-        case Last:
-            return static_cast<qlonglong>(t.toFileFrame(r.range.end - 1));
-        case Frames:
-            return static_cast<qlonglong>(r.range.size());
-        case Milliseconds:
-            return sort ? QVariant(ms) : QVariant(QString::number(ms, 'f', 0));
+            return sort ? QVariant(static_cast<qulonglong>(r.marker))
+                        : QVariant(QString::fromStdString(t.markers[r.marker].label));
+        case First: return static_cast<qlonglong>(t.toFileFrame(r.range.begin));
+        case Last: return static_cast<qlonglong>(t.toFileFrame(r.range.end - 1));
+        case Frames: return static_cast<qlonglong>(r.range.size());
+        case Milliseconds: return sort ? QVariant(ms) : QVariant(QString::number(ms, 'f', 0));
         case Status:
             switch (r.state) {
             case State::Open: {
@@ -136,22 +135,17 @@ QVariant GapTableModel::data(const QModelIndex& index, int role) const
                     s += tr(" (suspect)");
                 return s;
             }
-            case State::Filled:
-                return tr("filled by %1").arg(r.detail);
-            case State::Refused:
-                return tr("refused: %1").arg(r.detail);
+            case State::Filled: return tr("filled by %1").arg(r.detail);
+            case State::Refused: return tr("refused: %1").arg(r.detail);
             }
         }
         return {};
     }
     if (role == Qt::ForegroundRole && index.column() == Status) {
         switch (r.state) {
-        case State::Open:
-            return QBrush(QColor(176, 0, 0));
-        case State::Filled:
-            return QBrush(QColor(0, 110, 0));
-        case State::Refused:
-            return QBrush(QColor(150, 90, 0));
+        case State::Open: return QBrush(QColor(176, 0, 0));
+        case State::Filled: return QBrush(QColor(0, 110, 0));
+        case State::Refused: return QBrush(QColor(150, 90, 0));
         }
     }
     if (role == Qt::ToolTipRole && index.column() == Status && r.state == State::Refused)
@@ -170,18 +164,12 @@ QVariant GapTableModel::headerData(int section, Qt::Orientation orientation, int
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return QAbstractTableModel::headerData(section, orientation, role);
     switch (section) {
-    case Marker:
-        return tr("Marker");
-    case First:
-        return tr("First");
-    case Last:
-        return tr("Last");
-    case Frames:
-        return tr("Frames");
-    case Milliseconds:
-        return tr("ms");
-    case Status:
-        return tr("Status");
+    case Marker: return tr("Marker");
+    case First: return tr("First");
+    case Last: return tr("Last");
+    case Frames: return tr("Frames");
+    case Milliseconds: return tr("ms");
+    case Status: return tr("Status");
     }
     return {};
 }

@@ -11,7 +11,9 @@
 
 namespace trajfill::ui {
 
-MarkerListModel::MarkerListModel(Document* document, QObject* parent) : QAbstractTableModel(parent), m_document(document)
+MarkerListModel::MarkerListModel(Document* document, QObject* parent)
+    : QAbstractTableModel(parent)
+    , m_document(document)
 {
     connect(document, &Document::markersReset, this, &MarkerListModel::reset);
     connect(document, &Document::trajectoryChanged, this, [this](int marker, qint64, qint64) { refreshRow(marker); });
@@ -68,24 +70,14 @@ QString MarkerListModel::roleToolTip(PointRole role, DonorUse use)
 {
     QString what;
     switch (role) {
-    case PointRole::Marker:
-        what = tr("physical marker");
-        break;
+    case PointRole::Marker: what = tr("physical marker"); break;
     case PointRole::ModelOutput:
         what = tr("model output (an angle, force, moment, power or scalar stored as a point)");
         break;
-    case PointRole::Virtual:
-        what = tr("virtual point (computed from other markers)");
-        break;
-    case PointRole::Unlabeled:
-        what = tr("unlabeled trajectory");
-        break;
-    case PointRole::Constant:
-        what = tr("constant point (never moves)");
-        break;
-    case PointRole::Duplicate:
-        what = tr("duplicate (a bit-identical copy of an earlier point)");
-        break;
+    case PointRole::Virtual: what = tr("virtual point (computed from other markers)"); break;
+    case PointRole::Unlabeled: what = tr("unlabeled trajectory"); break;
+    case PointRole::Constant: what = tr("constant point (never moves)"); break;
+    case PointRole::Duplicate: what = tr("duplicate (a bit-identical copy of an earlier point)"); break;
     }
     QString donor;
     if (use == DonorUse::Always)
@@ -120,38 +112,25 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
     switch (role) {
     case Qt::DisplayRole:
         switch (index.column()) {
-        case Label:
-            return QString::fromStdString(m_document->trial().markers[row].label);
-        case Gaps:
-            return hasGaps ? QVariant(static_cast<qulonglong>(s.gapCount)) : QVariant(QString());
-        case Missing:
-            return hasGaps ? QVariant(QString::number(s.missingPercent(), 'f', 1)) : QVariant(QString());
-        case Longest:
-            return hasGaps ? QVariant(static_cast<qlonglong>(s.longestGap)) : QVariant(QString());
-        case Filled:
-            return r.filledSamples ? QVariant(static_cast<qulonglong>(r.filledSamples)) : QVariant(QString());
-        case Role:
-            return roleText(r.role, r.donorUse);
+        case Label: return QString::fromStdString(m_document->trial().markers[row].label);
+        case Gaps: return hasGaps ? QVariant(static_cast<qulonglong>(s.gapCount)) : QVariant(QString());
+        case Missing: return hasGaps ? QVariant(QString::number(s.missingPercent(), 'f', 1)) : QVariant(QString());
+        case Longest: return hasGaps ? QVariant(static_cast<qlonglong>(s.longestGap)) : QVariant(QString());
+        case Filled: return r.filledSamples ? QVariant(static_cast<qulonglong>(r.filledSamples)) : QVariant(QString());
+        case Role: return roleText(r.role, r.donorUse);
         }
         break;
     case SortRole:
         switch (index.column()) {
-        case Label:
-            return QString::fromStdString(m_document->trial().markers[row].label).toLower();
-        case Gaps:
-            return static_cast<qulonglong>(s.gapCount);
-        case Missing:
-            return s.missingPercent();
-        case Longest:
-            return static_cast<qlonglong>(s.longestGap);
-        case Filled:
-            return static_cast<qulonglong>(r.filledSamples);
-        case Role:
-            return roleText(r.role, r.donorUse);
+        case Label: return QString::fromStdString(m_document->trial().markers[row].label).toLower();
+        case Gaps: return static_cast<qulonglong>(s.gapCount);
+        case Missing: return s.missingPercent();
+        case Longest: return static_cast<qlonglong>(s.longestGap);
+        case Filled: return static_cast<qulonglong>(r.filledSamples);
+        case Role: return roleText(r.role, r.donorUse);
         }
         break;
-    case MarkerIndexRole:
-        return index.row();
+    case MarkerIndexRole: return index.row();
     case Qt::ForegroundRole:
         if (r.role != PointRole::Marker)
             return QBrush(QColor(110, 110, 140));
@@ -177,7 +156,8 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
         if (s.neverSeen)
             gaps = tr("Missing in every frame");
         else if (hasGaps)
-            gaps = tr("%1 missing samples in %2 gaps, longest %3 frames").arg(s.missing).arg(s.gapCount).arg(s.longestGap);
+            gaps =
+                tr("%1 missing samples in %2 gaps, longest %3 frames").arg(s.missing).arg(s.gapCount).arg(s.longestGap);
         else
             gaps = tr("Complete");
         // The role first where it matters: a point that is not a plain donor marker.
@@ -188,8 +168,7 @@ QVariant MarkerListModel::data(const QModelIndex& index, int role) const
         }
         return gaps;
     }
-    default:
-        break;
+    default: break;
     }
     return {};
 }
@@ -199,18 +178,12 @@ QVariant MarkerListModel::headerData(int section, Qt::Orientation orientation, i
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return QAbstractTableModel::headerData(section, orientation, role);
     switch (section) {
-    case Label:
-        return tr("Marker");
-    case Gaps:
-        return tr("Gaps");
-    case Missing:
-        return tr("Missing %");
-    case Longest:
-        return tr("Longest");
-    case Filled:
-        return tr("Filled");
-    case Role:
-        return tr("Role");
+    case Label: return tr("Marker");
+    case Gaps: return tr("Gaps");
+    case Missing: return tr("Missing %");
+    case Longest: return tr("Longest");
+    case Filled: return tr("Filled");
+    case Role: return tr("Role");
     }
     return {};
 }

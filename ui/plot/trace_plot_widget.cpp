@@ -114,7 +114,7 @@ void TracePlotWidget::buildLayout()
     m_strip->setGradient(gradient);
     m_strip->setDataRange(QCPRange(0, 1));
     connect(m_stripRect->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
-            &TracePlotWidget::onRangeChanged);
+        &TracePlotWidget::onRangeChanged);
 
     static const char* names[3] = { "x", "y", "z" };
     for (int c = 0; c < 3; ++c) {
@@ -159,7 +159,8 @@ void TracePlotWidget::buildLayout()
         m_isolated[i]->setName(tr("measured"));
         m_context[i] = m_plot->addGraph(bottom, left);
         m_context[i]->setLineStyle(QCPGraph::lsNone);
-        m_context[i]->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(0, 0, 0), 1.4), QBrush(QColor(255, 255, 255)), 7));
+        m_context[i]->setScatterStyle(
+            QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(0, 0, 0), 1.4), QBrush(QColor(255, 255, 255)), 7));
         m_context[i]->setName(tr("context frames"));
 
         auto* line = new QCPItemStraightLine(m_plot);
@@ -259,7 +260,8 @@ void TracePlotWidget::rebuildTraces()
         for (const FillRecord& rec : t.fills) {
             if (rec.marker != mk.label)
                 continue;
-            for (std::int64_t f = std::max<std::int64_t>(0, rec.range.begin); f < std::min<std::int64_t>(static_cast<std::int64_t>(n), rec.range.end); ++f)
+            for (std::int64_t f = std::max<std::int64_t>(0, rec.range.begin);
+                 f < std::min<std::int64_t>(static_cast<std::int64_t>(n), rec.range.end); ++f)
                 filled[static_cast<std::size_t>(f)] = 1;
         }
         const auto& v = coord(tr, c);
@@ -277,7 +279,8 @@ void TracePlotWidget::rebuildTraces()
             fill.resize(static_cast<qsizetype>(n));
             for (std::size_t f = 0; f < n; ++f) {
                 const bool near = filled[f] || (f > 0 && filled[f - 1]) || (f + 1 < n && filled[f + 1]);
-                fill[static_cast<qsizetype>(f)] = QCPGraphData(keyOf(static_cast<std::int64_t>(f)), near && tr.valid[f] ? v[f] : kNaN);
+                fill[static_cast<qsizetype>(f)] =
+                    QCPGraphData(keyOf(static_cast<std::int64_t>(f)), near && tr.valid[f] ? v[f] : kNaN);
             }
         }
         // Long trials: thin, aliased lines (wide antialiased strokes of dense curves are slow).
@@ -394,7 +397,9 @@ void TracePlotWidget::setPreview(const FillOutcome* outcome)
 {
     m_hasPreview = outcome != nullptr;
     m_contextFrames.clear();
-    m_bandMm = outcome && outcome->estimate && std::isfinite(outcome->estimate->meanMm) ? std::max(0.0, outcome->estimate->meanMm) : 0.0;
+    m_bandMm = outcome && outcome->estimate && std::isfinite(outcome->estimate->meanMm)
+        ? std::max(0.0, outcome->estimate->meanMm)
+        : 0.0;
     if (outcome) {
         m_previewMarker = outcome->patch.marker;
         m_previewRange = outcome->patch.range;
@@ -423,7 +428,8 @@ void TracePlotWidget::rebuildPreview()
         m_plot->removeGraph(g);
     m_overlayGraphs.clear();
     const Trial& t = m_document->trial();
-    const bool markerOk = m_document->hasTrial() && m_marker >= 0 && static_cast<std::size_t>(m_marker) < t.markers.size();
+    const bool markerOk =
+        m_document->hasTrial() && m_marker >= 0 && static_cast<std::size_t>(m_marker) < t.markers.size();
     // A fill curve joined to the measured samples just before and after it.
     auto curve = [&](FrameRange r, const std::vector<double>& v, int c) {
         QVector<QCPGraphData> d;
@@ -469,7 +475,8 @@ void TracePlotWidget::rebuildPreview()
             for (std::int64_t f : m_contextFrames)
                 if (f >= 0 && f < static_cast<std::int64_t>(tr.frameCount()) && tr.isValid(f))
                     ctx.append(QCPGraphData(keyOf(f), coord(tr, c)[static_cast<std::size_t>(f)]));
-            std::sort(ctx.begin(), ctx.end(), [](const QCPGraphData& a, const QCPGraphData& b) { return a.key < b.key; });
+            std::sort(
+                ctx.begin(), ctx.end(), [](const QCPGraphData& a, const QCPGraphData& b) { return a.key < b.key; });
         }
         m_context[i]->data()->set(ctx, true);
         for (const Overlay& o : m_overlays) {
@@ -518,7 +525,8 @@ void TracePlotWidget::rebuildEvents()
     for (const Event& e : t.events) {
         // C3D event times count from the file's frame 1.
         const double key = e.time * t.frameRate + 1.0;
-        if (key < static_cast<double>(t.firstFrame) || key > static_cast<double>(t.firstFrame + static_cast<std::int64_t>(t.frameCount())))
+        if (key < static_cast<double>(t.firstFrame)
+            || key > static_cast<double>(t.firstFrame + static_cast<std::int64_t>(t.frameCount())))
             continue;
         const bool left = !e.context.empty() && (e.context[0] == 'L' || e.context[0] == 'l');
         const QColor color = left ? QColor(150, 40, 150) : QColor(40, 110, 150);
@@ -601,7 +609,8 @@ double TracePlotWidget::errorBandHalfWidth() const
 {
     const Trial& t = m_document->trial();
     const bool show = m_hasPreview && m_bandMm > 0.0 && m_document->hasTrial() && m_marker >= 0
-        && static_cast<std::size_t>(m_marker) < t.markers.size() && m_previewMarker == static_cast<std::size_t>(m_marker);
+        && static_cast<std::size_t>(m_marker) < t.markers.size()
+        && m_previewMarker == static_cast<std::size_t>(m_marker);
     return show ? mmToUnits(m_bandMm, t.units) : 0.0;
 }
 
@@ -771,7 +780,8 @@ void TracePlotWidget::onMouseRelease(QMouseEvent* event)
             return;
         setCursorFrame(f);
         if (m_marker >= 0) {
-            for (const Gap& g : findGaps(m_document->trial().markers[static_cast<std::size_t>(m_marker)].traj, static_cast<std::size_t>(m_marker))) {
+            for (const Gap& g : findGaps(m_document->trial().markers[static_cast<std::size_t>(m_marker)].traj,
+                     static_cast<std::size_t>(m_marker))) {
                 if (g.range.contains(f)) {
                     emit gapClicked(m_marker, g.range.begin, g.range.end);
                     return;

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <trajfill/eval/evaluation.h>
-
 #include "fill/fill_util.h"
 
+#include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/donors.h>
 
 #include <algorithm>
@@ -81,9 +80,8 @@ std::uint64_t fnv1a(const std::string& s)
 
 } // namespace
 
-std::vector<FrameRange> choosePunchedGaps(const Trial& trial, std::size_t marker, std::int64_t length,
-                                          int count, int context, std::uint64_t seed,
-                                          const std::vector<std::size_t>& alsoValid)
+std::vector<FrameRange> choosePunchedGaps(const Trial& trial, std::size_t marker, std::int64_t length, int count,
+    int context, std::uint64_t seed, const std::vector<std::size_t>& alsoValid)
 {
     std::vector<FrameRange> out;
     if (marker >= trial.markers.size() || length < 1 || count < 1 || context < 0)
@@ -121,7 +119,8 @@ std::vector<FrameRange> choosePunchedGaps(const Trial& trial, std::size_t marker
     return out;
 }
 
-std::vector<std::size_t> nearestMarkers(const Trial& trial, std::size_t marker, int count, std::vector<double>* distances)
+std::vector<std::size_t> nearestMarkers(
+    const Trial& trial, std::size_t marker, int count, std::vector<double>* distances)
 {
     if (distances)
         distances->clear();
@@ -185,8 +184,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
     for (const auto l : config.gapLengths)
         if (l < 1 || l > std::max<std::int64_t>(1, frames))
             return makeError(ErrorCode::InvalidArgument,
-                             "gap length " + std::to_string(l) + " is not between 1 and the trial's "
-                                 + std::to_string(frames) + " frames");
+                "gap length " + std::to_string(l) + " is not between 1 and the trial's " + std::to_string(frames)
+                    + " frames");
 
     EvalReport report;
     report.config = config;
@@ -202,8 +201,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
 
     Trial work = fillutil::workingCopy(trial);
 
-    const double total = static_cast<double>(markers.size() * config.gapLengths.size())
-        * static_cast<double>(config.gapsPerLength);
+    const double total =
+        static_cast<double>(markers.size() * config.gapLengths.size()) * static_cast<double>(config.gapsPerLength);
     double done = 0.0;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     // Errors are reported in mm whatever the trial's point units.
@@ -236,8 +235,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
             // (A marker never seen gets no gaps, which its own warning says.)
             if (co.size() + 1 < static_cast<std::size_t>(config.simultaneous) && truth.validCount() > 0)
                 report.warnings.push_back(trial.markers[m].label + ": only " + std::to_string(co.size())
-                                          + " other physical markers to blank with it (asked for "
-                                          + std::to_string(config.simultaneous - 1) + ")");
+                    + " other physical markers to blank with it (asked for " + std::to_string(config.simultaneous - 1)
+                    + ")");
             report.coBlanked.push_back(std::move(cb));
         }
         for (const std::int64_t len : config.gapLengths) {
@@ -252,8 +251,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
             const auto ranges = choosePunchedGaps(trial, m, len, config.gapsPerLength, ctx, config.seed, co);
             if (ranges.empty())
                 report.warnings.push_back(trial.markers[m].label + ": no complete stretch of "
-                                          + std::to_string(len + 2 * ctx) + " frames for " + std::to_string(len)
-                                          + "-frame gaps" + (co.empty() ? "" : " where the markers blanked with it are valid"));
+                    + std::to_string(len + 2 * ctx) + " frames for " + std::to_string(len) + "-frame gaps"
+                    + (co.empty() ? "" : " where the markers blanked with it are valid"));
             std::vector<std::vector<double>> errors(methods.size());
             std::vector<double> jumpSum(methods.size(), 0.0);
             std::vector<int> failures(methods.size(), 0), filled(methods.size(), 0);
@@ -272,9 +271,12 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                 const auto n = static_cast<std::size_t>(len);
                 const auto b = static_cast<std::size_t>(r.begin);
                 if (config.keepGapDetails) {
-                    pg.truthX.assign(truth.x.begin() + static_cast<std::ptrdiff_t>(b), truth.x.begin() + static_cast<std::ptrdiff_t>(b + n));
-                    pg.truthY.assign(truth.y.begin() + static_cast<std::ptrdiff_t>(b), truth.y.begin() + static_cast<std::ptrdiff_t>(b + n));
-                    pg.truthZ.assign(truth.z.begin() + static_cast<std::ptrdiff_t>(b), truth.z.begin() + static_cast<std::ptrdiff_t>(b + n));
+                    pg.truthX.assign(truth.x.begin() + static_cast<std::ptrdiff_t>(b),
+                        truth.x.begin() + static_cast<std::ptrdiff_t>(b + n));
+                    pg.truthY.assign(truth.y.begin() + static_cast<std::ptrdiff_t>(b),
+                        truth.y.begin() + static_cast<std::ptrdiff_t>(b + n));
+                    pg.truthZ.assign(truth.z.begin() + static_cast<std::ptrdiff_t>(b),
+                        truth.z.begin() + static_cast<std::ptrdiff_t>(b + n));
                 }
                 // Punch: missing, and coordinates poisoned so a method reading them shows up as non-finite.
                 for (std::size_t i = b; i < b + n; ++i) {
@@ -301,7 +303,8 @@ Result<EvalReport> evaluateFillMethods(const Trial& trial, const EvalConfig& con
                         std::vector<double> e(n);
                         double sum = 0.0, sum2 = 0.0, mx = 0.0;
                         for (std::size_t i = 0; i < n; ++i) {
-                            e[i] = toMm * std::hypot(p.x[i] - truth.x[b + i], p.y[i] - truth.y[b + i], p.z[i] - truth.z[b + i]);
+                            e[i] = toMm
+                                * std::hypot(p.x[i] - truth.x[b + i], p.y[i] - truth.y[b + i], p.z[i] - truth.z[b + i]);
                             if (!std::isfinite(e[i]))
                                 good = false;
                             sum += e[i];

@@ -35,11 +35,14 @@ namespace {
 using namespace fillutil;
 
 /// Methods tried in this order when there is no test gap at all: inter-marker first.
-constexpr const char* kFallback[] = { "pca", "rigid-body", "kalman", "local-pca", "pattern",
-                                      "woltring", "cubic-spline", "lagrange5", "linear" };
+constexpr const char* kFallback[] = { "pca", "rigid-body", "kalman", "local-pca", "pattern", "woltring", "cubic-spline",
+    "lagrange5", "linear" };
 
 /// Methods auto never runs as candidates: itself, and the generic Lagrange (lagrange2/5 stand for it).
-bool excluded(const std::string& id) { return id == "auto" || id == "lagrange"; }
+bool excluded(const std::string& id)
+{
+    return id == "auto" || id == "lagrange";
+}
 
 struct TestGap
 {
@@ -50,8 +53,8 @@ struct TestGap
 struct Candidate
 {
     const FillMethod* method = nullptr;
-    std::vector<double> gapErrors;             // per test gap: mean 3D error (trial units)
-    std::vector<std::vector<double>> fills;    // per test gap: x.., y.., z.. (3 L values)
+    std::vector<double> gapErrors; // per test gap: mean 3D error (trial units)
+    std::vector<std::vector<double>> fills; // per test gap: x.., y.., z.. (3 L values)
     double mean = 0.0;
 };
 
@@ -63,13 +66,16 @@ double meanError(const std::vector<double>& xyz, const Trajectory& truth, std::s
     for (std::size_t i = 0; i < len; ++i) {
         const std::size_t f = first + i;
         sum += std::sqrt(std::pow(xyz[i] - truth.x[f], 2) + std::pow(xyz[len + i] - truth.y[f], 2)
-                         + std::pow(xyz[2 * len + i] - truth.z[f], 2));
+            + std::pow(xyz[2 * len + i] - truth.z[f], 2));
     }
     return sum / static_cast<double>(len);
 }
 
 /// A single-marker method (it needs no donors).
-bool isInterpolator(const FillMethod& m, std::int64_t len) { return m.requirements({}, len).donorsNeeded == 0; }
+bool isInterpolator(const FillMethod& m, std::int64_t len)
+{
+    return m.requirements({}, len).donorsNeeded == 0;
+}
 
 double meanOf(const std::vector<double>& v)
 {
@@ -103,14 +109,14 @@ public:
     std::vector<ParamSpec> parameters() const override
     {
         return { { "test-gaps", "Test gaps", ParamSpec::Kind::Int, "10", 1, 20, {},
-                   "How many test gaps each method fills." },
-                 { "search", "Search distance (frames)", ParamSpec::Kind::Int, "2000", 10, 100000, {},
-                   "How far from the gap test gaps and training frames may lie." },
-                 { "average", "Model averaging", ParamSpec::Kind::Bool, "true", 0, 0, {},
-                   "Average the best methods weighted by their test error when that measures better." },
-                 { "kalman", "Test the Kalman smoother", ParamSpec::Kind::Bool, "false", 0, 0, {},
-                   "Also test kalman: it costs more than half of auto's time and was the best method on 2% "
-                   "of the walking rows measured (docs/fill-methods.md)." } };
+                     "How many test gaps each method fills." },
+            { "search", "Search distance (frames)", ParamSpec::Kind::Int, "2000", 10, 100000, {},
+                "How far from the gap test gaps and training frames may lie." },
+            { "average", "Model averaging", ParamSpec::Kind::Bool, "true", 0, 0, {},
+                "Average the best methods weighted by their test error when that measures better." },
+            { "kalman", "Test the Kalman smoother", ParamSpec::Kind::Bool, "false", 0, 0, {},
+                "Also test kalman: it costs more than half of auto's time and was the best method on 2% "
+                "of the walking rows measured (docs/fill-methods.md)." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t gapLength) const override
     {
@@ -175,12 +181,11 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         for (int pass = 0; pass < 2 && chosen.size() < want && !starts.empty(); ++pass) {
             const double step = static_cast<double>(starts.size()) / static_cast<double>(want);
             for (std::size_t i = 0; i < want; ++i) {
-                const std::size_t idx = std::min(starts.size() - 1,
-                                                 static_cast<std::size_t>((static_cast<double>(i) + (pass ? 0.0 : 0.5)) * step));
+                const std::size_t idx = std::min(
+                    starts.size() - 1, static_cast<std::size_t>((static_cast<double>(i) + (pass ? 0.0 : 0.5)) * step));
                 const std::int64_t s = starts[idx];
-                const bool clear = std::all_of(chosen.begin(), chosen.end(), [&](std::int64_t c) {
-                    return std::llabs(c - s) >= len + ctx;
-                });
+                const bool clear = std::all_of(
+                    chosen.begin(), chosen.end(), [&](std::int64_t c) { return std::llabs(c - s) >= len + ctx; });
                 if (clear && chosen.size() < want)
                     chosen.push_back(s);
             }
@@ -293,10 +298,12 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         cands[c].mean = meanOf(cands[c].gapErrors);
         ranked.push_back(c);
     }
-    std::stable_sort(ranked.begin(), ranked.end(), [&](std::size_t a, std::size_t b) { return cands[a].mean < cands[b].mean; });
+    std::stable_sort(
+        ranked.begin(), ranked.end(), [&](std::size_t a, std::size_t b) { return cands[a].mean < cands[b].mean; });
 
     const std::string testsText = std::to_string(tests.size()) + " test gap" + (tests.size() == 1 ? "" : "s")
-        + (tests.size() > sameMarkerTests ? " (" + std::to_string(tests.size() - sameMarkerTests) + " in neighbours)" : "");
+        + (tests.size() > sameMarkerTests ? " (" + std::to_string(tests.size() - sameMarkerTests) + " in neighbours)"
+                                          : "");
     auto fillReal = [&](const FillMethod& m) {
         FillRequest real { &work, req.marker, gap, candidateParams(m) };
         return m.fill(real);
@@ -311,11 +318,11 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         if (!errors.empty()) {
             FillEstimate e { meanOf(errors) * toMm, sdOf(errors) * toMm, static_cast<int>(errors.size()) };
             std::snprintf(buf, sizeof buf, "auto: %s, %.2f \u00b1 %.2f %s on %s", how.c_str(), e.meanMm, e.sdMm, unit,
-                          testsText.c_str());
+                testsText.c_str());
             o.estimate = e;
         } else {
-            std::snprintf(buf, sizeof buf, "auto: %s (nothing to test on: first method of the fallback order that fills)",
-                          how.c_str());
+            std::snprintf(buf, sizeof buf,
+                "auto: %s (nothing to test on: first method of the fallback order that fills)", how.c_str());
         }
         const std::string inner = o.note;
         o.note = buf;
@@ -332,9 +339,9 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     //    The combination is used when it measures better than the best single method.
     struct Combo
     {
-        std::vector<std::size_t> members;                 // into cands
-        std::vector<double> weights;                      // average: per member
-        double tau = 0.0;                                 // blend: > 0 (members = interpolator, inter-marker)
+        std::vector<std::size_t> members; // into cands
+        std::vector<double> weights; // average: per member
+        double tau = 0.0; // blend: > 0 (members = interpolator, inter-marker)
         std::string how;
         std::vector<double> errors;
     };
@@ -353,8 +360,8 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                 for (std::size_t k = 0; k < cb.members.size(); ++k)
                     for (std::size_t d = 0; d < 3; ++d)
                         blend[d * n + i] += weightAt(cb, k, i) * cands[cb.members[k]].fills[t][d * n + i];
-            cb.errors.push_back(meanError(blend, trial.markers[tests[t].marker].traj,
-                                          static_cast<std::size_t>(tests[t].range.begin + wBegin)));
+            cb.errors.push_back(meanError(
+                blend, trial.markers[tests[t].marker].traj, static_cast<std::size_t>(tests[t].range.begin + wBegin)));
         }
     };
     std::vector<Combo> combos;
@@ -374,18 +381,16 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                 avg.weights[k] /= wsum;
                 char b[64];
                 std::snprintf(b, sizeof b, "%s%s %.0f%%", k ? " + " : "", cands[avg.members[k]].method->id().c_str(),
-                              100.0 * avg.weights[k]);
+                    100.0 * avg.weights[k]);
                 avg.how += b;
             }
             avg.how = "average of " + avg.how;
             combos.push_back(std::move(avg));
         }
-        const auto interp = std::find_if(ranked.begin(), ranked.end(), [&](std::size_t c) {
-            return isInterpolator(*cands[c].method, len);
-        });
-        const auto inter = std::find_if(ranked.begin(), ranked.end(), [&](std::size_t c) {
-            return !isInterpolator(*cands[c].method, len);
-        });
+        const auto interp = std::find_if(
+            ranked.begin(), ranked.end(), [&](std::size_t c) { return isInterpolator(*cands[c].method, len); });
+        const auto inter = std::find_if(
+            ranked.begin(), ranked.end(), [&](std::size_t c) { return !isInterpolator(*cands[c].method, len); });
         if (interp != ranked.end() && inter != ranked.end() && len >= 4) {
             for (const double frac : { 0.125, 0.25, 0.5 }) {
                 Combo bl;
@@ -393,7 +398,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                 bl.tau = std::max(1.0, frac * static_cast<double>(len));
                 char b[120];
                 std::snprintf(b, sizeof b, "%s at the edges into %s (%.0f frames)", cands[*interp].method->id().c_str(),
-                              cands[*inter].method->id().c_str(), bl.tau);
+                    cands[*inter].method->id().c_str(), bl.tau);
                 bl.how = b;
                 combos.push_back(std::move(bl));
             }
@@ -438,7 +443,8 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                         if (std::find(o.donors.begin(), o.donors.end(), d) == o.donors.end())
                             o.donors.push_back(d);
             o.note.clear();
-            return finish(std::move(o), cands[bestCombo->members[lead]].method->id(), bestCombo->errors, bestCombo->how);
+            return finish(
+                std::move(o), cands[bestCombo->members[lead]].method->id(), bestCombo->errors, bestCombo->how);
         }
     }
     for (const std::size_t c : ranked) {
@@ -459,8 +465,8 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         if (reasons.size() < 300)
             reasons += std::string(reasons.empty() ? "" : "; ") + id + ": " + r.error().message;
     }
-    return makeError(ErrorCode::Refused, "no method can fill " + framesText(trial, req.gap.begin, req.gap.end) + " ("
-                                             + reasons + ")");
+    return makeError(ErrorCode::Refused,
+        "no method can fill " + framesText(trial, req.gap.begin, req.gap.end) + " (" + reasons + ")");
 }
 
 } // namespace

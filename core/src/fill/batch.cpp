@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "fill/fill_util.h"
+
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/suspect.h>
@@ -6,12 +8,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
-
-#include "fill/fill_util.h"
-
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 namespace trajfill {
 
@@ -54,7 +53,7 @@ std::string framesWithMs(const Trial& trial, std::int64_t frames)
 }
 
 FillRecord recordFor(const Trial& trial, std::size_t marker, FrameRange range, const std::string& method,
-                     const ParamValues& params, const std::string& note)
+    const ParamValues& params, const std::string& note)
 {
     FillRecord r;
     r.marker = trial.markers[marker].label;
@@ -126,8 +125,10 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
                 ++done;
             }
         };
-        unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
-        threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, todo.size()))));
+        unsigned threads =
+            options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
+        threads =
+            std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, todo.size()))));
         if (options.progress && !options.progress(0.0))
             return makeError(ErrorCode::Cancelled, "filling was cancelled");
         std::vector<std::thread> pool;
@@ -172,7 +173,7 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
             const auto n = static_cast<std::size_t>(g.length());
             const auto si = static_cast<std::size_t>(src);
             TrajectoryPatch p = TrajectoryPatch::filled(g.marker, g.range, std::vector<double>(n, t.x[si]),
-                                                        std::vector<double>(n, t.y[si]), std::vector<double>(n, t.z[si]));
+                std::vector<double>(n, t.y[si]), std::vector<double>(n, t.z[si]));
             r.status = GapFillStatus::Held;
             r.method = "hold";
             r.message = "held at the value of " + describeFrames(trial, { src, src + 1 });

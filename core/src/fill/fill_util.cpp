@@ -9,8 +9,14 @@ namespace trajfill {
 namespace {
 thread_local std::uint64_t t_framesVisited = 0;
 }
-std::uint64_t fillFramesVisited() { return t_framesVisited; }
-void resetFillFramesVisited() { t_framesVisited = 0; }
+std::uint64_t fillFramesVisited()
+{
+    return t_framesVisited;
+}
+void resetFillFramesVisited()
+{
+    t_framesVisited = 0;
+}
 } // namespace trajfill
 
 namespace trajfill::fillutil {
@@ -30,12 +36,12 @@ Status checkRequest(const FillRequest& req)
     const auto n = static_cast<std::int64_t>(req.trial->markers[req.marker].traj.frameCount());
     if (req.gap.empty() || req.gap.begin < 0 || req.gap.end > n)
         return makeError(ErrorCode::InvalidArgument,
-                         "the frames to fill are not inside the trial (" + std::to_string(n) + " frames)");
+            "the frames to fill are not inside the trial (" + std::to_string(n) + " frames)");
     return Ok {};
 }
 
-std::vector<std::int64_t> validBefore(const Trajectory& t, std::int64_t edge, int count, int stride,
-                                      std::int64_t maxReach)
+std::vector<std::int64_t> validBefore(
+    const Trajectory& t, std::int64_t edge, int count, int stride, std::int64_t maxReach)
 {
     std::vector<std::int64_t> out;
     std::int64_t limit = edge; // next node must be < limit
@@ -51,8 +57,8 @@ std::vector<std::int64_t> validBefore(const Trajectory& t, std::int64_t edge, in
     return out;
 }
 
-std::vector<std::int64_t> validAfter(const Trajectory& t, std::int64_t edge, int count, int stride,
-                                     std::int64_t maxReach)
+std::vector<std::int64_t> validAfter(
+    const Trajectory& t, std::int64_t edge, int count, int stride, std::int64_t maxReach)
 {
     std::vector<std::int64_t> out;
     const auto n = static_cast<std::int64_t>(t.frameCount());
@@ -72,8 +78,8 @@ std::vector<std::int64_t> validAfter(const Trajectory& t, std::int64_t edge, int
 Error notEnoughContext(int need, std::size_t have, const char* side)
 {
     return makeError(ErrorCode::NotEnoughContext,
-                     "needs " + std::to_string(need) + " valid frame" + (need == 1 ? "" : "s") + " " + side
-                         + " the gap; there " + (have == 1 ? "is " : "are ") + std::to_string(have));
+        "needs " + std::to_string(need) + " valid frame" + (need == 1 ? "" : "s") + " " + side + " the gap; there "
+            + (have == 1 ? "is " : "are ") + std::to_string(have));
 }
 
 Status checkBoundingFrames(const Trajectory& t, FrameRange gap)
@@ -159,8 +165,8 @@ bool validThroughout(const Trajectory& t, std::int64_t begin, std::int64_t end)
     return true;
 }
 
-FillOutcome makeOutcome(const FillRequest& req, std::vector<double> x, std::vector<double> y,
-                        std::vector<double> z, std::vector<std::int64_t> context, std::string method)
+FillOutcome makeOutcome(const FillRequest& req, std::vector<double> x, std::vector<double> y, std::vector<double> z,
+    std::vector<std::int64_t> context, std::string method)
 {
     FillOutcome out;
     out.patch = TrajectoryPatch::filled(req.marker, req.gap, std::move(x), std::move(y), std::move(z));

@@ -30,11 +30,11 @@ Status checkRequest(const FillRequest& req);
 /// Node k is taken at edge - 1 - k*stride, or, if that frame is missing (or not beyond the
 /// previous node), the next valid frame further out. Never looks past `maxReach` frames
 /// from the edge (0 = no limit).
-std::vector<std::int64_t> validBefore(const Trajectory& t, std::int64_t edge, int count, int stride = 1,
-                                      std::int64_t maxReach = 0);
+std::vector<std::int64_t> validBefore(
+    const Trajectory& t, std::int64_t edge, int count, int stride = 1, std::int64_t maxReach = 0);
 /// The same after frame `edge` (inclusive start), nearest first.
-std::vector<std::int64_t> validAfter(const Trajectory& t, std::int64_t edge, int count, int stride = 1,
-                                     std::int64_t maxReach = 0);
+std::vector<std::int64_t> validAfter(
+    const Trajectory& t, std::int64_t edge, int count, int stride = 1, std::int64_t maxReach = 0);
 
 /// The gap's bounding frames (last valid before, first valid after) must both be valid;
 /// otherwise the refusal a user reads ("needs 1 valid frame before the gap; there are 0").
@@ -64,8 +64,8 @@ std::string firstMissingRun(const Trial& trial, const Trajectory& t, std::int64_
 bool validThroughout(const Trajectory& t, std::int64_t begin, std::int64_t end);
 
 /// Build the outcome from per-frame samples covering exactly req.gap.
-FillOutcome makeOutcome(const FillRequest& req, std::vector<double> x, std::vector<double> y,
-                        std::vector<double> z, std::vector<std::int64_t> context, std::string method);
+FillOutcome makeOutcome(const FillRequest& req, std::vector<double> x, std::vector<double> y, std::vector<double> z,
+    std::vector<std::int64_t> context, std::string method);
 
 /// Resolve a marker label given by a user, or an error naming it.
 Result<std::size_t> markerByLabel(const Trial& trial, const std::string& label);

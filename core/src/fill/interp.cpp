@@ -17,8 +17,8 @@ std::vector<double> barycentricWeights(const std::vector<double>& xs)
     return w;
 }
 
-double barycentricEval(const std::vector<double>& xs, const std::vector<double>& ws,
-                       const std::vector<double>& ys, double x)
+double barycentricEval(
+    const std::vector<double>& xs, const std::vector<double>& ws, const std::vector<double>& ys, double x)
 {
     double num = 0.0, den = 0.0;
     for (std::size_t j = 0; j < xs.size(); ++j) {

@@ -13,8 +13,8 @@ std::vector<double> barycentricWeights(const std::vector<double>& xs);
 
 /// Value at x of the polynomial through (xs, ys), by the second (true) barycentric formula.
 /// x must not be a node.
-double barycentricEval(const std::vector<double>& xs, const std::vector<double>& ws,
-                       const std::vector<double>& ys, double x);
+double barycentricEval(
+    const std::vector<double>& xs, const std::vector<double>& ws, const std::vector<double>& ys, double x);
 
 /// Node slopes of the not-a-knot cubic spline (needs >= 4 nodes; 2 or 3 nodes give the
 /// interpolating polynomial's slopes).

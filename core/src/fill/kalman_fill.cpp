@@ -37,14 +37,12 @@
 // fill; they only feed the PCA. Cost O(n_c p^2 + p^3) for the PCA (n_c <= 2 x window) and
 // O((g + 2 window) (d^3 + p d)) for the filter and smoother, whatever the trial's length.
 #include "fill/fill_util.h"
-
-#include <trajfill/fill/work_count.h>
 #include "fill/methods.h"
 
 #include <trajfill/fill/donors.h>
+#include <trajfill/fill/work_count.h>
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -71,16 +69,16 @@ public:
     std::vector<ParamSpec> parameters() const override
     {
         return { { "window", "Window (frames each side)", ParamSpec::Kind::Int, "300", 20, 100000, {},
-                   "Frames on each side of the gap the model learns from and smooths over." },
-                 { "tol", "Tolerance", ParamSpec::Kind::Double, "0.01", 1e-6, 0.5, {},
-                   "Components are kept until their singular values reach 1 - tol of the sum." },
-                 { "components", "Components", ParamSpec::Kind::Int, "0", 0, 300, {},
-                   "Number of principal components; 0 = chosen by tol." },
-                 { "sigma-r", "Observation noise (mm^2)", ParamSpec::Kind::Double, "0.001", 1e-9, 10000, {},
-                   "Variance of the measured coordinates; small pins the model to the markers that are seen." },
-                 { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
-                   "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
-                   "2018)." } };
+                     "Frames on each side of the gap the model learns from and smooths over." },
+            { "tol", "Tolerance", ParamSpec::Kind::Double, "0.01", 1e-6, 0.5, {},
+                "Components are kept until their singular values reach 1 - tol of the sum." },
+            { "components", "Components", ParamSpec::Kind::Int, "0", 0, 300, {},
+                "Number of principal components; 0 = chosen by tol." },
+            { "sigma-r", "Observation noise (mm^2)", ParamSpec::Kind::Double, "0.001", 1e-9, 10000, {},
+                "Variance of the measured coordinates; small pins the model to the markers that are seen." },
+            { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
+                "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
+                "2018)." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 0, 0, 1 }; }
 
@@ -121,8 +119,8 @@ public:
                 }
         }
         if (donors.empty())
-            return makeError(ErrorCode::NotEnoughDonors, "needs at least one other marker seen in "
-                                                             + framesText(trial, lo, hi) + "; there is none");
+            return makeError(ErrorCode::NotEnoughDonors,
+                "needs at least one other marker seen in " + framesText(trial, lo, hi) + "; there is none");
         std::vector<std::int64_t> seen;
         for (std::int64_t f = lo; f < hi; ++f)
             if (targetSeen(f))
@@ -136,7 +134,8 @@ public:
         auto complete = [&]() {
             std::vector<std::int64_t> out;
             for (const std::int64_t f : seen)
-                if (std::all_of(donors.begin(), donors.end(), [&](std::size_t m) { return trial.markers[m].traj.isValid(f); }))
+                if (std::all_of(
+                        donors.begin(), donors.end(), [&](std::size_t m) { return trial.markers[m].traj.isValid(f); }))
                     out.push_back(f);
             return out;
         };
@@ -146,7 +145,8 @@ public:
             const std::size_t want = std::max(kMinTrain, std::min(2 * p, seen.size() / 2));
             if (train.size() >= want || donors.size() <= 1)
                 break;
-            const auto worst = static_cast<std::size_t>(std::max_element(misses.begin(), misses.end()) - misses.begin());
+            const auto worst =
+                static_cast<std::size_t>(std::max_element(misses.begin(), misses.end()) - misses.begin());
             if (misses[worst] == 0)
                 break;
             donors.erase(donors.begin() + static_cast<std::ptrdiff_t>(worst));
@@ -155,9 +155,8 @@ public:
         }
         if (train.size() < kMinTrain)
             return makeError(ErrorCode::NotEnoughContext,
-                             "needs " + std::to_string(kMinTrain) + " frames in " + framesText(trial, lo, hi)
-                                 + " where the marker and its donors are all seen; there are "
-                                 + std::to_string(train.size()));
+                "needs " + std::to_string(kMinTrain) + " frames in " + framesText(trial, lo, hi)
+                    + " where the marker and its donors are all seen; there are " + std::to_string(train.size()));
 
         // Columns: the target's x, y, z, then each donor's.
         std::vector<const Trajectory*> cols { &target };
@@ -215,13 +214,14 @@ public:
             else
                 v.col(i) = es.eigenvectors().col(gn - 1 - i);
         }
-        const double firstVariance = std::max(ev(gn - 1) / static_cast<double>(std::max<Eigen::Index>(1, nc - 1)),
-                                              scale * scale);
+        const double firstVariance =
+            std::max(ev(gn - 1) / static_cast<double>(std::max<Eigen::Index>(1, nc - 1)), scale * scale);
 
         // 3. Process noise from the training frames' increments.
         Eigen::VectorXd q = Eigen::VectorXd::Zero(p);
         for (Eigen::Index i = 1; i < nc; ++i) {
-            const double dt = static_cast<double>(train[static_cast<std::size_t>(i)] - train[static_cast<std::size_t>(i - 1)]);
+            const double dt =
+                static_cast<double>(train[static_cast<std::size_t>(i)] - train[static_cast<std::size_t>(i - 1)]);
             q += (xc.col(i) - xc.col(i - 1)).array().square().matrix() / dt;
         }
         q /= static_cast<double>(nc - 1);
@@ -353,8 +353,8 @@ public:
         o.donors = donors;
         char buf[200];
         std::snprintf(buf, sizeof buf, "%zu markers, %lld components, %lld training frames in %s%s", cols.size(),
-                      static_cast<long long>(dim), static_cast<long long>(nc), framesText(trial, lo, hi).c_str(),
-                      edgeCorrection && (has0 || has1) ? ", edge-corrected" : "");
+            static_cast<long long>(dim), static_cast<long long>(nc), framesText(trial, lo, hi).c_str(),
+            edgeCorrection && (has0 || has1) ? ", edge-corrected" : "");
         o.note = buf;
         if (blind > 0)
             o.note += ", " + std::to_string(blind) + " frames with no marker seen (bridged)";

@@ -48,16 +48,16 @@ public:
         std::vector<ParamSpec> p;
         if (m_fixedDegree == 0)
             p.push_back({ "degree", "Degree", ParamSpec::Kind::Int, "5", 1, 9, {},
-                          "Polynomial degree; it uses degree + 1 node frames." });
+                "Polynomial degree; it uses degree + 1 node frames." });
         if (m_id != "polynomial") {
             p.push_back({ "stride", "Node stride", ParamSpec::Kind::Int, "1", 1, 20, {},
-                          "Frames between consecutive nodes on each side of the gap." });
+                "Frames between consecutive nodes on each side of the gap." });
             // An even fixed degree has an odd node count; a fixed odd degree splits evenly and has no choice.
             if (m_fixedDegree == 0 || m_fixedDegree % 2 == 0)
                 p.push_back({ "split", "Odd node count", ParamSpec::Kind::Choice, "average", 0, 0,
-                              { "average", "more-before", "more-after" },
-                              "With an odd node count: average both asymmetric node sets, or put the extra node "
-                              "before or after the gap." });
+                    { "average", "more-before", "more-after" },
+                    "With an odd node count: average both asymmetric node sets, or put the extra node "
+                    "before or after the gap." });
         }
         return p;
     }
@@ -146,7 +146,8 @@ public:
         used.erase(std::unique(used.begin(), used.end()), used.end());
         if (!allFinite(out[0]) || !allFinite(out[1]) || !allFinite(out[2]))
             return makeError(ErrorCode::Refused, "the polynomial is not finite at some gap frame");
-        FillOutcome o = makeOutcome(req, std::move(out[0]), std::move(out[1]), std::move(out[2]), std::move(used), m_id);
+        FillOutcome o =
+            makeOutcome(req, std::move(out[0]), std::move(out[1]), std::move(out[2]), std::move(used), m_id);
         if (variants.size() == 2)
             o.note = "average of " + std::to_string(hi) + "+" + std::to_string(lo) + " and " + std::to_string(lo) + "+"
                 + std::to_string(hi) + " nodes";

@@ -30,8 +30,8 @@ public:
     std::vector<ParamSpec> parameters() const override
     {
         return { { "donor", "Donor marker", ParamSpec::Kind::Marker, "auto", 0, 0, {},
-                   "The marker whose motion the fill follows; auto = the one whose distance to the target "
-                   "varies least around the gap." } };
+            "The marker whose motion the fill follows; auto = the one whose distance to the target "
+            "varies least around the gap." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 1, 1, 1 }; }
 
@@ -112,8 +112,8 @@ public:
             }
         }
         if (bestIndex == trial.markers.size())
-            return makeError(ErrorCode::NotEnoughDonors,
-                             "no other marker is seen throughout " + framesText(trial, t0, t1 + 1));
+            return makeError(
+                ErrorCode::NotEnoughDonors, "no other marker is seen throughout " + framesText(trial, t0, t1 + 1));
         return bestIndex;
     }
 };

@@ -36,7 +36,6 @@
 #include <trajfill/fill/work_count.h>
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -71,7 +70,7 @@ int componentsNeeded(const Eigen::VectorXd& ev, double fraction)
 struct Axes
 {
     Eigen::MatrixXd vectors; ///< columns = axes, strongest first
-    Eigen::VectorXd values;  ///< ascending (as computed)
+    Eigen::VectorXd values; ///< ascending (as computed)
 };
 
 Axes decompose(const Eigen::MatrixXd& cov)
@@ -90,7 +89,8 @@ std::uint64_t mixHash(std::uint64_t h, std::uint64_t v)
 
 std::uint64_t hashMatrix(const Eigen::MatrixXd& m, std::uint64_t seed)
 {
-    std::uint64_t h = mixHash(seed, static_cast<std::uint64_t>(m.rows()) * 1000003u + static_cast<std::uint64_t>(m.cols()));
+    std::uint64_t h =
+        mixHash(seed, static_cast<std::uint64_t>(m.rows()) * 1000003u + static_cast<std::uint64_t>(m.cols()));
     const double* p = m.data();
     for (Eigen::Index i = 0; i < m.size(); ++i) {
         std::uint64_t u = 0;
@@ -134,17 +134,20 @@ struct PcaOptions
     double minCum = 0.99;
     bool edgeCorrection = true;
     bool leastSquares = true;
-    std::int64_t window = 0;   ///< frames each side of the gap; 0 = whole trial
+    std::int64_t window = 0; ///< frames each side of the gap; 0 = whole trial
     std::int64_t maxTrain = 0; ///< training frames at most (evenly strided); 0 = no limit
     bool local = false;
-    double minWeight = 1e-4;   ///< donors with a smaller weight are left out
-    double bandwidth = 0.5;    ///< local-pca: Gaussian width, in units of the median pose distance
+    double minWeight = 1e-4; ///< donors with a smaller weight are left out
+    double bandwidth = 0.5; ///< local-pca: Gaussian width, in units of the median pose distance
 };
 
 class PcaFill final : public FillMethod
 {
 public:
-    explicit PcaFill(bool local) : m_local(local) { }
+    explicit PcaFill(bool local)
+        : m_local(local)
+    {
+    }
 
     std::string id() const override { return m_local ? "local-pca" : "pca"; }
     std::string displayName() const override
@@ -162,29 +165,30 @@ public:
     {
         std::vector<ParamSpec> p {
             { "weight-scale", "Weight scale (mm)", ParamSpec::Kind::Double, "200", 1, 10000, {},
-              "Markers this far from the target get weight exp(-1/2)." },
+                "Markers this far from the target get weight exp(-1/2)." },
             { "target-weight", "Target weight", ParamSpec::Kind::Double, "0.02", 0.0001, 1, {},
-              "Weight of the gapped marker's own columns." },
+                "Weight of the gapped marker's own columns." },
             { "distal-threshold", "Distal threshold", ParamSpec::Kind::Double, "0.5", 0, 10, {},
-              "Donors missing somewhere in the gap and farther than this times the mean distance are left out." },
+                "Donors missing somewhere in the gap and farther than this times the mean distance are left out." },
             { "min-cum-sv", "Cumulative singular values", ParamSpec::Kind::Double, "0.99", 0.5, 1, {},
-              "Fraction of the singular-value sum the kept components reach." },
-            { "variant", "Reconstruction", ParamSpec::Kind::Choice, "least-squares", 0, 0, { "least-squares", "reference" },
-              "reference = Gloersen & Federolf's T = V_N0' V_N; least-squares = scores fitted to the seen "
-              "markers (exact on low-rank data)." },
+                "Fraction of the singular-value sum the kept components reach." },
+            { "variant", "Reconstruction", ParamSpec::Kind::Choice, "least-squares", 0, 0,
+                { "least-squares", "reference" },
+                "reference = Gloersen & Federolf's T = V_N0' V_N; least-squares = scores fitted to the seen "
+                "markers (exact on low-rank data)." },
             { "window", "Training window (frames)", ParamSpec::Kind::Int, "1500", 0, 10000000, {},
-              "Frames each side of the gap the training frames come from; 0 = the whole trial." },
+                "Frames each side of the gap the training frames come from; 0 = the whole trial." },
             { "min-weight", "Smallest donor weight", ParamSpec::Kind::Double, m_local ? "0.01" : "0.0001", 0, 0.5, {},
-              "Donors whose distance weight is below this are left out (fewer columns, faster)." },
+                "Donors whose distance weight is below this are left out (fewer columns, faster)." },
             { "max-train", "Training frames at most", ParamSpec::Kind::Int, "300", 0, 10000000, {},
-              "More usable frames are thinned evenly to this many; 0 = no limit." },
+                "More usable frames are thinned evenly to this many; 0 = no limit." },
             { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
-              "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
-              "2018); off = Gloersen & Federolf's reconstruction unchanged." },
+                "Add a linear ramp so the fill meets the measured data at both gap edges (Tits et al. "
+                "2018); off = Gloersen & Federolf's reconstruction unchanged." },
         };
         if (m_local)
             p.push_back({ "bandwidth", "Pose bandwidth", ParamSpec::Kind::Double, "0.5", 0.05, 100, {},
-                          "Width of the pose weighting, in units of the median pose distance of the training frames." });
+                "Width of the pose weighting, in units of the median pose distance of the training frames." });
         return p;
     }
     FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 0, 0, 3 }; }
@@ -209,8 +213,9 @@ public:
         o.minWeight = req.params.number("min-weight", m_local ? 1e-2 : 1e-4);
         if (!(o.sigma > 0) || !(o.targetWeight > 0) || !(o.distal >= 0) || !(o.minCum > 0 && o.minCum <= 1)
             || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0))
-            return makeError(ErrorCode::InvalidArgument, "weight-scale, target-weight and bandwidth must be > 0, "
-                                                         "min-cum-sv in (0, 1], window and max-train >= 0");
+            return makeError(ErrorCode::InvalidArgument,
+                "weight-scale, target-weight and bandwidth must be > 0, "
+                "min-cum-sv in (0, 1], window and max-train >= 0");
         if (variant != "reference" && variant != "least-squares")
             return makeError(ErrorCode::InvalidArgument, "variant must be reference or least-squares");
         o.leastSquares = variant == "least-squares";
@@ -308,7 +313,8 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
                 return false;
         return true;
     };
-    const std::size_t scanStep = o.maxTrain > 0 ? std::max<std::size_t>(1, targetFrames.size() / (3 * static_cast<std::size_t>(o.maxTrain))) : 1;
+    const std::size_t scanStep =
+        o.maxTrain > 0 ? std::max<std::size_t>(1, targetFrames.size() / (3 * static_cast<std::size_t>(o.maxTrain))) : 1;
     auto collectTraining = [&] {
         train.clear();
         for (std::size_t i = 0; i < targetFrames.size(); i += scanStep)
@@ -335,21 +341,21 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     }
     const std::string where = framesText(trial, req.gap.begin, req.gap.end);
     if (donors.size() < 3)
-        return makeError(ErrorCode::NotEnoughDonors, "needs 3 other markers seen in " + where + "; found "
-                                                         + std::to_string(donors.size()));
+        return makeError(ErrorCode::NotEnoughDonors,
+            "needs 3 other markers seen in " + where + "; found " + std::to_string(donors.size()));
     if (train.size() < minTrain())
         return makeError(ErrorCode::NotEnoughContext,
-                         "needs " + std::to_string(minTrain()) + " frames near the gap where the marker and its "
-                             + std::to_string(donors.size()) + " donors are all seen; there are "
-                             + std::to_string(train.size()));
+            "needs " + std::to_string(minTrain()) + " frames near the gap where the marker and its "
+                + std::to_string(donors.size()) + " donors are all seen; there are " + std::to_string(train.size()));
     // Every gap frame needs 3 donors seen.
     for (std::int64_t f = req.gap.begin; f < req.gap.end; ++f) {
         int seen = 0;
         for (const auto& d : donors)
             seen += trial.markers[d.m].traj.isValid(f) ? 1 : 0;
         if (seen < 3)
-            return makeError(ErrorCode::NotEnoughDonors, "only " + std::to_string(seen) + " donor markers are seen at "
-                                                             + framesText(trial, f, f + 1) + "; needs 3");
+            return makeError(ErrorCode::NotEnoughDonors,
+                "only " + std::to_string(seen) + " donor markers are seen at " + framesText(trial, f, f + 1)
+                    + "; needs 3");
     }
     // Edge frames for the continuity correction: the nearest usable frames either side (before thinning).
     std::int64_t edgeBefore = -1, edgeAfter = -1;
@@ -424,7 +430,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     const auto trainRows = x.topRows(nTrain);
     const Eigen::RowVectorXd mu = trainRows.colwise().mean();
     Eigen::RowVectorXd sd = ((trainRows.rowwise() - mu).array().square().colwise().sum()
-                             / static_cast<double>(std::max<Eigen::Index>(1, nTrain)))
+        / static_cast<double>(std::max<Eigen::Index>(1, nTrain)))
                                 .sqrt();
     for (Eigen::Index c = 0; c < sd.size(); ++c)
         if (!(sd(c) > 1e-12))
@@ -529,7 +535,8 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
                 if (!zero[static_cast<std::size_t>(c)])
                     obs.push_back(c);
             const Eigen::Index k = std::min<Eigen::Index>(kN, static_cast<Eigen::Index>(obs.size()));
-            Eigen::MatrixXd vObs(static_cast<Eigen::Index>(obs.size()), k), mObs(m0.rows(), static_cast<Eigen::Index>(obs.size()));
+            Eigen::MatrixXd vObs(static_cast<Eigen::Index>(obs.size()), k),
+                mObs(m0.rows(), static_cast<Eigen::Index>(obs.size()));
             for (std::size_t i = 0; i < obs.size(); ++i) {
                 vObs.row(static_cast<Eigen::Index>(i)) = vN.row(obs[i]).head(k);
                 mObs.col(static_cast<Eigen::Index>(i)) = m0.col(obs[i]);
@@ -558,9 +565,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     }
 
     const auto len = static_cast<std::size_t>(nGap);
-    auto position = [&](Eigen::Index r, int d) {
-        return rec(r, d) / w(d) * sd(d) + mu(d) + centre(nTrain + r, d);
-    };
+    auto position = [&](Eigen::Index r, int d) { return rec(r, d) / w(d) * sd(d) + mu(d) + centre(nTrain + r, d); };
     std::vector<double> out[3];
     for (int d = 0; d < 3; ++d) {
         out[d].resize(len);

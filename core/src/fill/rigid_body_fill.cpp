@@ -14,7 +14,6 @@
 #include <trajfill/fill/donors.h>
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 
 namespace trajfill {
@@ -79,9 +78,9 @@ public:
     std::vector<ParamSpec> parameters() const override
     {
         return { { "donors", "Donor markers", ParamSpec::Kind::MarkerList, "", 0, 0, {},
-                   "At least 3 markers on the same segment; empty = automatic." },
-                 { "count", "Automatic donors", ParamSpec::Kind::Int, "4", 3, 8, {},
-                   "How many donors the automatic choice takes." } };
+                     "At least 3 markers on the same segment; empty = automatic." },
+            { "count", "Automatic donors", ParamSpec::Kind::Int, "4", 3, 8, {},
+                "How many donors the automatic choice takes." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 1, 1, 3 }; }
 
@@ -109,7 +108,7 @@ public:
         } else {
             if (chosen.size() < 3)
                 return makeError(ErrorCode::NotEnoughDonors,
-                                 "needs at least 3 donor markers; " + std::to_string(chosen.size()) + " given");
+                    "needs at least 3 donor markers; " + std::to_string(chosen.size()) + " given");
             for (const auto& label : chosen) {
                 auto d = markerByLabel(trial, label);
                 if (!d)
@@ -118,14 +117,14 @@ public:
                     return makeError(ErrorCode::InvalidArgument, "the target cannot be its own donor");
                 const Trajectory& dt = trial.markers[*d].traj;
                 if (!dt.isValid(t0) || !dt.isValid(t1))
-                    return makeError(ErrorCode::NotEnoughDonors, "donor " + label + " is missing at "
-                                                                     + framesText(trial, dt.isValid(t0) ? t1 : t0,
-                                                                                  (dt.isValid(t0) ? t1 : t0) + 1));
+                    return makeError(ErrorCode::NotEnoughDonors,
+                        "donor " + label + " is missing at "
+                            + framesText(trial, dt.isValid(t0) ? t1 : t0, (dt.isValid(t0) ? t1 : t0) + 1));
                 donors.push_back(*d);
             }
             if (!spansPlane(trial, donors, t0))
-                return makeError(ErrorCode::NotEnoughDonors, "the donors are (nearly) in one line at "
-                                                                 + framesText(trial, t0, t0 + 1));
+                return makeError(ErrorCode::NotEnoughDonors,
+                    "the donors are (nearly) in one line at " + framesText(trial, t0, t0 + 1));
         }
 
         // Frame by frame, the donors seen there (at least 3); the edge poses use the same subset.
@@ -143,9 +142,9 @@ public:
                 if (trial.markers[d].traj.isValid(f))
                     subset.push_back(d);
             if (subset.size() < 3)
-                return makeError(ErrorCode::NotEnoughDonors, "only " + std::to_string(subset.size())
-                                                                 + " of the donors are seen at " + framesText(trial, f, f + 1)
-                                                                 + "; needs 3");
+                return makeError(ErrorCode::NotEnoughDonors,
+                    "only " + std::to_string(subset.size()) + " of the donors are seen at "
+                        + framesText(trial, f, f + 1) + "; needs 3");
             if (subset.size() < donors.size())
                 ++partial;
             if (subset != lastSubset) {
@@ -176,8 +175,8 @@ public:
         return o;
     }
 
-    static Result<std::vector<std::size_t>> chooseDonors(const Trial& trial, std::size_t target, FrameRange gap,
-                                                         std::size_t count)
+    static Result<std::vector<std::size_t>> chooseDonors(
+        const Trial& trial, std::size_t target, FrameRange gap, std::size_t count)
     {
         const Trajectory& t = trial.markers[target].traj;
         const std::int64_t t0 = gap.begin - 1, t1 = gap.end;
@@ -231,8 +230,8 @@ public:
         }
         if (donors.size() < 3)
             return makeError(ErrorCode::NotEnoughDonors,
-                             "needs 3 markers (not in one line) seen at " + framesText(trial, t0, t0 + 1) + " and "
-                                 + framesText(trial, t1, t1 + 1) + "; found " + std::to_string(donors.size()));
+                "needs 3 markers (not in one line) seen at " + framesText(trial, t0, t0 + 1) + " and "
+                    + framesText(trial, t1, t1 + 1) + "; found " + std::to_string(donors.size()));
         return donors;
     }
 };

@@ -17,7 +17,10 @@ enum class Kind { Spline, Pchip, Makima };
 class CubicFill final : public FillMethod
 {
 public:
-    explicit CubicFill(Kind k) : m_kind(k) { }
+    explicit CubicFill(Kind k)
+        : m_kind(k)
+    {
+    }
 
     std::string id() const override
     {
@@ -46,8 +49,7 @@ public:
         case Kind::Pchip:
             return "Fritsch-Carlson monotone cubic Hermite through the 2 nearest valid frames on each side; "
                    "never overshoots, flattens peaks inside the gap.";
-        case Kind::Makima:
-            return "Modified Akima cubic Hermite through the 3 nearest valid frames on each side.";
+        case Kind::Makima: return "Modified Akima cubic Hermite through the 3 nearest valid frames on each side.";
         }
         return {};
     }
@@ -57,7 +59,7 @@ public:
         if (m_kind != Kind::Spline)
             return {};
         return { { "window", "Seed frames per side", ParamSpec::Kind::Int, "0", 0, 500, {},
-                   "Valid frames used on each side; 0 = floor(gap/2) + 5." } };
+            "Valid frames used on each side; 0 = floor(gap/2) + 5." } };
     }
 
     FillRequirements requirements(const ParamValues& params, std::int64_t gapLength) const override

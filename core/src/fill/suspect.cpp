@@ -95,7 +95,11 @@ double quantile(std::vector<double> v, double q)
 std::string ordinal(double fraction)
 {
     const int p = static_cast<int>(std::lround(fraction * 100.0));
-    const char* suffix = (p % 100 >= 11 && p % 100 <= 13) ? "th" : p % 10 == 1 ? "st" : p % 10 == 2 ? "nd" : p % 10 == 3 ? "rd" : "th";
+    const char* suffix = (p % 100 >= 11 && p % 100 <= 13) ? "th"
+        : p % 10 == 1                                     ? "st"
+        : p % 10 == 2                                     ? "nd"
+        : p % 10 == 3                                     ? "rd"
+                                                          : "th";
     return std::to_string(p) + suffix;
 }
 
@@ -227,14 +231,16 @@ std::optional<SuspectGap> checkGapEdges(const Trial& trial, std::size_t marker, 
         }
         if (out.partner >= 0) {
             out.reason = "swap with " + trial.markers[static_cast<std::size_t>(out.partner)].label
-                + " after the gap: exchanging them removes the jump (their separation changes by " + mmText(out.measured)
-                + " across " + frameText(trial, p, q) + ", by " + mmText(out.threshold) + " exchanged)";
+                + " after the gap: exchanging them removes the jump (their separation changes by "
+                + mmText(out.measured) + " across " + frameText(trial, p, q) + ", by " + mmText(out.threshold)
+                + " exchanged)";
             return out;
         }
     }
 
     // 2. The marker's own frame-to-frame speed, away from the edges, in a bounded window.
-    const std::int64_t w = fr > 0 ? std::max<std::int64_t>(1, std::llround(o.windowSeconds * fr)) : o.windowFramesNoRate;
+    const std::int64_t w =
+        fr > 0 ? std::max<std::int64_t>(1, std::llround(o.windowSeconds * fr)) : o.windowFramesNoRate;
     const std::int64_t e = std::max(1, o.edgeFrames);
     std::vector<double> speeds;
     auto collect = [&](std::int64_t from, std::int64_t to) { // pairs (f, f+1) with from <= f, f+1 <= to
@@ -247,7 +253,8 @@ std::optional<SuspectGap> checkGapEdges(const Trial& trial, std::size_t marker, 
     if (speeds.size() < o.minSpeedSamples)
         return std::nullopt;
     const double ref = quantile(speeds, o.percentile);
-    const std::string refText = "the marker's " + ordinal(o.percentile) + " percentile speed (" + speedText(trial, ref) + ")";
+    const std::string refText =
+        "the marker's " + ordinal(o.percentile) + " percentile speed (" + speedText(trial, ref) + ")";
 
     // 2a. Across the gap. A marker already moving fast at an edge may bridge fast (an impact,
     // a throw): the limit is taken from the faster of the reference and the two edge speeds.

@@ -28,8 +28,9 @@
 // Criteria (e = RSS/n, tau = tr(I - A)):  GCV(p) = e / (tau/n)^2 (Craven & Wahba);
 //     MSE mode with known noise variance s2: R(p) = e - s2 + 2 s2 tr(A)/n (GCVSPL mode 3).
 // The minimum is searched on log10(lambda) as GCVSPL does: from the lambda keeping n/2 degrees of
-// freedom, factors of 2 downhill until the criterion rises, then golden section. GCV needs n - 2m >= 20 seeds (GCVSPL's advice); below that the fill interpolates and says so.
-// Evaluating s between seeds: with three seeds x_0..x_2 near t, Newton's form gives
+// freedom, factors of 2 downhill until the criterion rises, then golden section. GCV needs n - 2m >= 20 seeds (GCVSPL's
+// advice); below that the fill interpolates and says so. Evaluating s between seeds: with three seeds x_0..x_2 near t,
+// Newton's form gives
 //     s(t) = P(t) + (t - x_0)(t - x_1)(t - x_2) [x_0, x_1, x_2, t] s,
 // P the quadratic through the fitted values, and [x_0, x_1, x_2, t] s = sum_j u_j integral M_e M_j,
 // M_e the quadratic B-spline on the knots {x_0, x_1, x_2, t}; the integrals are exact (3-point Gauss
@@ -41,7 +42,6 @@
 #include "fill/methods.h"
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,7 +52,7 @@ namespace {
 
 using namespace fillutil;
 
-constexpr int kM = 3;       // half-order: quintic spline
+constexpr int kM = 3; // half-order: quintic spline
 constexpr int kMinSide = 5; // fewest seed frames accepted per side
 constexpr int kMaxSide = 500;
 
@@ -100,9 +100,10 @@ double productIntegral(const double* ka, const double* kb)
         if (!(h > 0))
             continue;
         const double c = 0.5 * (br[i + 1] + br[i]);
-        sum += h * (5.0 / 9.0 * bspline3(ka, c - gx * h) * bspline3(kb, c - gx * h)
-                    + 8.0 / 9.0 * bspline3(ka, c) * bspline3(kb, c)
-                    + 5.0 / 9.0 * bspline3(ka, c + gx * h) * bspline3(kb, c + gx * h));
+        sum += h
+            * (5.0 / 9.0 * bspline3(ka, c - gx * h) * bspline3(kb, c - gx * h)
+                + 8.0 / 9.0 * bspline3(ka, c) * bspline3(kb, c)
+                + 5.0 / 9.0 * bspline3(ka, c + gx * h) * bspline3(kb, c + gx * h));
     }
     return sum;
 }
@@ -114,13 +115,14 @@ public:
     struct Fit
     {
         double lambda = 0.0;
-        std::vector<double> u;   ///< s''' = m! sum u_j M_j
-        std::vector<double> f;   ///< fitted values at the seeds
-        double rss = 0.0;        ///< sum (y - f)^2
+        std::vector<double> u; ///< s''' = m! sum u_j M_j
+        std::vector<double> f; ///< fitted values at the seeds
+        double rss = 0.0; ///< sum (y - f)^2
         double residualDof = 0.0; ///< tr(I - A), when asked for
     };
 
-    explicit QuinticSmoother(std::vector<double> t) : m_t(std::move(t))
+    explicit QuinticSmoother(std::vector<double> t)
+        : m_t(std::move(t))
     {
         const auto n = static_cast<Eigen::Index>(m_t.size());
         const Eigen::Index r = n - kM;
@@ -343,13 +345,13 @@ public:
     std::vector<ParamSpec> parameters() const override
     {
         return { { "mode", "Smoothing", ParamSpec::Kind::Choice, "gcv", 0, 0, { "gcv", "mse", "interpolate" },
-                   "gcv: generalised cross-validation (needs 26 seed frames, else interpolates); mse: the given "
-                   "noise variance; interpolate: through every seed frame." },
-                 { "mse", "Noise variance (mm^2)", ParamSpec::Kind::Double, "1", 0, 10000, {},
-                   "Measurement noise variance for mode=mse, in mm^2 whatever the trial's units; larger is "
-                   "smoother." },
-                 { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
-                   "When smoothing, add a linear ramp so the fill meets the measured frames next to the gap." } };
+                     "gcv: generalised cross-validation (needs 26 seed frames, else interpolates); mse: the given "
+                     "noise variance; interpolate: through every seed frame." },
+            { "mse", "Noise variance (mm^2)", ParamSpec::Kind::Double, "1", 0, 10000, {},
+                "Measurement noise variance for mode=mse, in mm^2 whatever the trial's units; larger is "
+                "smoother." },
+            { "edge-correction", "Edge correction", ParamSpec::Kind::Bool, "true", 0, 0, {},
+                "When smoothing, add a linear ramp so the fill meets the measured frames next to the gap." } };
     }
     FillRequirements requirements(const ParamValues&, std::int64_t gapLength) const override
     {
@@ -371,7 +373,8 @@ public:
         else if (modeText == "interpolate")
             mode = Mode::Interpolate;
         else
-            return makeError(ErrorCode::InvalidArgument, "mode must be gcv, mse or interpolate, not '" + modeText + "'");
+            return makeError(
+                ErrorCode::InvalidArgument, "mode must be gcv, mse or interpolate, not '" + modeText + "'");
         const double scale = unitScale(trial.units);
         const double mseMm = req.params.number("mse", 1.0);
         if (!(mseMm >= 0) || !std::isfinite(mseMm))
@@ -387,7 +390,7 @@ public:
         const auto frames = static_cast<std::int64_t>(t.frameCount());
         if (static_cast<int>(before.size()) < kMinSide)
             return refusal(trial, req.gap, before.size(), "before", std::max<std::int64_t>(0, req.gap.begin - reach),
-                           req.gap.begin);
+                req.gap.begin);
         if (static_cast<int>(after.size()) < kMinSide)
             return refusal(trial, req.gap, after.size(), "after", req.gap.end, std::min(frames, req.gap.end + reach));
 
@@ -445,10 +448,10 @@ public:
         char buf[160];
         if (used == Mode::Interpolate)
             std::snprintf(buf, sizeof buf, "%zu+%zu seed frames, interpolated%s", before.size(), after.size(),
-                          gcvFallback ? " (gcv needs 26 seed frames)" : "");
+                gcvFallback ? " (gcv needs 26 seed frames)" : "");
         else
             std::snprintf(buf, sizeof buf, "%zu+%zu seed frames, %s, %.1f/%.1f/%.1f degrees of freedom", before.size(),
-                          after.size(), used == Mode::Gcv ? "gcv" : "mse", dof[0], dof[1], dof[2]);
+                after.size(), used == Mode::Gcv ? "gcv" : "mse", dof[0], dof[1], dof[2]);
         o.note = buf;
         return o;
     }
@@ -459,8 +462,8 @@ private:
         return static_cast<int>(std::min<std::int64_t>(gapLength / 2 + 5, kMaxSide));
     }
 
-    static Error refusal(const Trial& trial, FrameRange gap, std::size_t have, const char* side, std::int64_t from,
-                         std::int64_t to)
+    static Error refusal(
+        const Trial& trial, FrameRange gap, std::size_t have, const char* side, std::int64_t from, std::int64_t to)
     {
         std::string msg = "needs " + std::to_string(kMinSide) + " valid frames " + side + " "
             + framesText(trial, gap.begin, gap.end) + "; there " + (have == 1 ? "is " : "are ") + std::to_string(have);

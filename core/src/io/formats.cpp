@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/formats_private.h"
+
 #include <trajfill/model/roles.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <random>
-
-#include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -24,7 +24,8 @@ std::string lowerExtension(const std::string& name)
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
         return {};
     std::string ext = name.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(
+        ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
 
@@ -45,7 +46,9 @@ public:
         m_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
         if (m_fd < 0)
             return makeError(ErrorCode::Io, path + ": cannot open: " + std::strerror(errno));
-        struct stat st {};
+        struct stat st
+        {
+        };
         if (::fstat(m_fd, &st) != 0)
             return makeError(ErrorCode::Io, path + ": cannot stat: " + std::strerror(errno));
         if (S_ISDIR(st.st_mode))
@@ -141,15 +144,15 @@ const FormatRegistry& builtinFormats()
     return registry;
 }
 
-Result<ReadOutcome> readTrialBytes(std::span<const std::byte> bytes, const std::string& name,
-                                   const ReadOptions& options)
+Result<ReadOutcome> readTrialBytes(
+    std::span<const std::byte> bytes, const std::string& name, const ReadOptions& options)
 {
     if (bytes.empty())
         return makeError(ErrorCode::Truncated, name + ": the file is empty (0 bytes)");
     const TrialFormat* format = builtinFormats().detect(bytes, name);
     if (!format)
         return makeError(ErrorCode::UnknownFormat,
-                         name + ": not a file TrajFill can read (not C3D, TRC, Mokka text, Nexus CSV or numeric CSV)");
+            name + ": not a file TrajFill can read (not C3D, TRC, Mokka text, Nexus CSV or numeric CSV)");
     auto r = format->read(bytes, name, options);
     if (r) {
         r->trial.source.format = format->id();
@@ -184,9 +187,12 @@ Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes
 
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0)
-        return makeError(ErrorCode::Io, path + ": cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+        return makeError(
+            ErrorCode::Io, path + ": cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
     // Keep the target's permissions when replacing it.
-    struct stat st {};
+    struct stat st
+    {
+    };
     if (::stat(path.c_str(), &st) == 0)
         ::fchmod(fd, st.st_mode & 07777);
     const std::byte* p = bytes.data();
@@ -212,18 +218,20 @@ Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes
     if (::rename(tmp.c_str(), path.c_str()) != 0) {
         const std::string why = std::strerror(errno);
         ::unlink(tmp.c_str());
-        return makeError(ErrorCode::Io, path + ": cannot replace the file (" + why + "); the existing file was not touched");
+        return makeError(
+            ErrorCode::Io, path + ": cannot replace the file (" + why + "); the existing file was not touched");
     }
     return Ok {};
 }
 
-Status writeTrialFile(const Trial& trial, const std::string& path, const std::string& formatId,
-                      const WriteOptions& options)
+Status writeTrialFile(
+    const Trial& trial, const std::string& path, const std::string& formatId, const WriteOptions& options)
 {
-    const TrialFormat* format = formatId.empty() ? builtinFormats().writerForPath(path) : builtinFormats().find(formatId);
+    const TrialFormat* format =
+        formatId.empty() ? builtinFormats().writerForPath(path) : builtinFormats().find(formatId);
     if (!format)
         return makeError(ErrorCode::InvalidArgument,
-                         path + ": cannot tell which format to write; use .c3d, .trc, .txt or .csv, or name the format");
+            path + ": cannot tell which format to write; use .c3d, .trc, .txt or .csv, or name the format");
     if (!format->canWrite())
         return makeError(ErrorCode::Unsupported, path + ": " + format->displayName() + " cannot be written");
     std::vector<std::byte> out;

@@ -13,7 +13,11 @@ namespace {
 class Collector
 {
 public:
-    Collector(CompareReport& report, std::size_t maxReported) : m_report(report), m_max(maxReported) { }
+    Collector(CompareReport& report, std::size_t maxReported)
+        : m_report(report)
+        , m_max(maxReported)
+    {
+    }
 
     void add(const std::string& text)
     {
@@ -102,7 +106,8 @@ void compareAnalog(const Trial& e, const Trial& a, const CompareOptions& o, Coll
     if (ae.rate != aa.rate)
         out.add("analog rate " + num(ae.rate) + " Hz vs " + num(aa.rate) + " Hz");
     if (ae.channelCount() != aa.channelCount()) {
-        out.add("analog channel count " + std::to_string(ae.channelCount()) + " vs " + std::to_string(aa.channelCount()));
+        out.add(
+            "analog channel count " + std::to_string(ae.channelCount()) + " vs " + std::to_string(aa.channelCount()));
         return;
     }
     for (std::size_t c = 0; c < ae.channelCount(); ++c) {
@@ -129,8 +134,8 @@ void compareAnalog(const Trial& e, const Trial& a, const CompareOptions& o, Coll
             }
         }
         if (bad)
-            out.add(who + ": " + std::to_string(bad) + " samples differ, first at sample " + std::to_string(first) + " ("
-                    + num(se[first]) + " vs " + num(sa[first]) + ")");
+            out.add(who + ": " + std::to_string(bad) + " samples differ, first at sample " + std::to_string(first)
+                + " (" + num(se[first]) + " vs " + num(sa[first]) + ")");
     }
 }
 
@@ -145,7 +150,8 @@ void compareEvents(const Trial& e, const Trial& a, Collector& out)
         const Event& ea = a.events[i];
         const std::string who = "event " + std::to_string(i + 1) + " (" + ee.context + " " + ee.label + ")";
         if (ee.label != ea.label || ee.context != ea.context || ee.subject != ea.subject)
-            out.add(who + ": named \"" + ea.context + " " + ea.label + "\" (subject \"" + ea.subject + "\") in the file");
+            out.add(
+                who + ": named \"" + ea.context + " " + ea.label + "\" (subject \"" + ea.subject + "\") in the file");
         if (std::fabs(ee.time - ea.time) > 1e-6)
             out.add(who + ": time " + num(ee.time) + " s vs " + num(ea.time) + " s");
         if (ee.description != ea.description)
@@ -176,8 +182,8 @@ std::vector<std::pair<ParamKey, const C3dMeta::Item*>> namedParameters(const C3d
     return out;
 }
 
-void compareParameters(const C3dMeta& e, const C3dMeta& a, const CompareOptions& o, Collector& out,
-                       std::vector<std::string>& notes)
+void compareParameters(
+    const C3dMeta& e, const C3dMeta& a, const CompareOptions& o, Collector& out, std::vector<std::string>& notes)
 {
     const auto pe = namedParameters(e, o);
     const auto pa = namedParameters(a, o);
@@ -226,7 +232,7 @@ void compareParameters(const C3dMeta& e, const C3dMeta& a, const CompareOptions&
             notes.push_back("parameter " + full + " was added (the original lacked it)");
         else
             out.add((key.name.empty() ? "group " + key.group : "parameter " + key.group + ":" + key.name)
-                    + " was added to the file");
+                + " was added to the file");
     }
 }
 
@@ -268,7 +274,8 @@ CompareReport compareTrials(const Trial& expected, const Trial& actual, const Co
     Collector out(report, options.maxReported);
     if (expected.frameCount() != actual.frameCount())
         out.add("frame count " + std::to_string(expected.frameCount()) + " vs " + std::to_string(actual.frameCount()));
-    if (!close(expected.frameRate, actual.frameRate, options) && std::fabs(expected.frameRate - actual.frameRate) > 1e-6)
+    if (!close(expected.frameRate, actual.frameRate, options)
+        && std::fabs(expected.frameRate - actual.frameRate) > 1e-6)
         out.add("frame rate " + num(expected.frameRate) + " Hz vs " + num(actual.frameRate) + " Hz");
     if (expected.firstFrame != actual.firstFrame)
         out.add("first frame " + std::to_string(expected.firstFrame) + " vs " + std::to_string(actual.firstFrame));

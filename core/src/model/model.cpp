@@ -87,18 +87,15 @@ int Trial::findMarkerByName(const std::string& name) const
 std::string C3dMeta::processorName() const
 {
     switch (processor) {
-    case Processor::Intel:
-        return "Intel";
-    case Processor::Dec:
-        return "DEC";
-    case Processor::Mips:
-        return "MIPS";
+    case Processor::Intel: return "Intel";
+    case Processor::Dec: return "DEC";
+    case Processor::Mips: return "MIPS";
     }
     return "unknown";
 }
 
-TrajectoryPatch TrajectoryPatch::filled(std::size_t marker, FrameRange range, std::vector<double> x,
-                                        std::vector<double> y, std::vector<double> z)
+TrajectoryPatch TrajectoryPatch::filled(
+    std::size_t marker, FrameRange range, std::vector<double> x, std::vector<double> y, std::vector<double> z)
 {
     assert(x.size() == static_cast<std::size_t>(range.size()));
     TrajectoryPatch p;

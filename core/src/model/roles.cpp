@@ -26,7 +26,7 @@ const char* toString(PointRole role)
 std::optional<PointRole> pointRoleFromString(std::string_view text)
 {
     for (const PointRole r : { PointRole::Marker, PointRole::ModelOutput, PointRole::Virtual, PointRole::Unlabeled,
-                               PointRole::Constant, PointRole::Duplicate })
+             PointRole::Constant, PointRole::Duplicate })
         if (text == toString(r))
             return r;
     return std::nullopt;
@@ -34,18 +34,32 @@ std::optional<PointRole> pointRoleFromString(std::string_view text)
 
 namespace {
 
-bool contains(std::string_view s, std::string_view part) { return s.find(part) != std::string_view::npos; }
-bool startsWith(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
-bool endsWith(std::string_view s, std::string_view p) { return s.size() >= p.size() && s.substr(s.size() - p.size()) == p; }
-bool isUpper(char c) { return c >= 'A' && c <= 'Z'; }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool contains(std::string_view s, std::string_view part)
+{
+    return s.find(part) != std::string_view::npos;
+}
+bool startsWith(std::string_view s, std::string_view p)
+{
+    return s.substr(0, p.size()) == p;
+}
+bool endsWith(std::string_view s, std::string_view p)
+{
+    return s.size() >= p.size() && s.substr(s.size() - p.size()) == p;
+}
+bool isUpper(char c)
+{
+    return c >= 'A' && c <= 'Z';
+}
+bool isDigit(char c)
+{
+    return c >= '0' && c <= '9';
+}
 
 /// Plug-in Gait bone points: segment code + O(rigin)/A(nterior)/L(ateral)/P(roximal), "LFEO".
 bool pigBone(std::string_view l)
 {
-    static constexpr std::array<std::string_view, 19> segments { "PEL", "LFE", "RFE", "LTI", "RTI", "LFO", "RFO",
-                                                                 "LTO", "RTO", "HED", "TRX", "LCL", "RCL", "LHU",
-                                                                 "RHU", "LRA", "RRA", "LHN", "RHN" };
+    static constexpr std::array<std::string_view, 19> segments { "PEL", "LFE", "RFE", "LTI", "RTI", "LFO", "RFO", "LTO",
+        "RTO", "HED", "TRX", "LCL", "RCL", "LHU", "RHU", "LRA", "RRA", "LHN", "RHN" };
     if (l.size() != 4)
         return false;
     const char c = l[3];
@@ -108,39 +122,52 @@ const std::vector<Rule>& rules()
 {
     static const std::vector<Rule> table {
         { { "unlabeled", PointRole::Unlabeled, "unlabelled trajectory: '*' followed by a number (\"*12\")" },
-          [](std::string_view l, const LabelSet*) { return l.size() > 1 && l[0] == '*'; } },
+            [](std::string_view l, const LabelSet*) { return l.size() > 1 && l[0] == '*'; } },
         { { "vicon-model-output", PointRole::ModelOutput,
-            "Vicon model outputs: names containing Angle, Force, Moment, Power, GRF or Reaction (\"LKneeAngles\")" },
-          [](std::string_view l, const LabelSet*) {
-              for (const char* p : { "Angle", "Power", "Force", "Moment", "GRF", "Reaction" })
-                  if (contains(l, p))
-                      return true;
-              return false;
-          } },
-        { { "centre-of-mass", PointRole::Virtual, "centre of mass: CentreOfMass, CenterOfMass, CoM, COM (\"CentreOfMassFloor\")" },
-          [](std::string_view l, const LabelSet*) {
-              return contains(l, "CentreOfMass") || contains(l, "CenterOfMass") || l == "CoM" || l == "COM"
-                  || startsWith(l, "CoM_") || startsWith(l, "COM_");
-          } },
-        { { "pig-bone", PointRole::Virtual, "Plug-in Gait bone points: segment code + O/A/L/P, with the segment's O and another of its points present (\"LFEO\", \"PELA\")" },
-          [](std::string_view l, const LabelSet* labels) { return pigBoneWithSiblings(l, labels); } },
+              "Vicon model outputs: names containing Angle, Force, Moment, Power, GRF or Reaction (\"LKneeAngles\")" },
+            [](std::string_view l, const LabelSet*) {
+                for (const char* p : { "Angle", "Power", "Force", "Moment", "GRF", "Reaction" })
+                    if (contains(l, p))
+                        return true;
+                return false;
+            } },
+        { { "centre-of-mass", PointRole::Virtual,
+              "centre of mass: CentreOfMass, CenterOfMass, CoM, COM (\"CentreOfMassFloor\")" },
+            [](std::string_view l, const LabelSet*) {
+                return contains(l, "CentreOfMass") || contains(l, "CenterOfMass") || l == "CoM" || l == "COM"
+                    || startsWith(l, "CoM_") || startsWith(l, "COM_");
+            } },
+        { { "pig-bone", PointRole::Virtual,
+              "Plug-in Gait bone points: segment code + O/A/L/P, with the segment's O and another of its points "
+              "present (\"LFEO\", \"PELA\")" },
+            [](std::string_view l, const LabelSet* labels) { return pigBoneWithSiblings(l, labels); } },
         { { "cmu-bone", PointRole::Virtual,
-            "CMU skeleton points: three capitals and a zero (\"PEL0\", \"LHJ0\", \"LFE0\"), with two more such points in the trial" },
-          [](std::string_view l, const LabelSet* labels) { return cmuBone(l, labels); } },
-        { { "cgm2", PointRole::Virtual, "pyCGM2 computed points: names containing _CGM (\"LFEMUR_CGM_2.4O\", \"LHJC_CGM_2.4\")" },
-          [](std::string_view l, const LabelSet*) { return contains(l, "_CGM"); } },
-        { { "joint-centre", PointRole::Virtual, "joint centres: ending in JC, JC plus a number, or containing JC_ (\"LHJC\", \"R_HJC\", \"RHJC2\")" },
-          [](std::string_view l, const LabelSet*) { return jointCentre(l); } },
+              "CMU skeleton points: three capitals and a zero (\"PEL0\", \"LHJ0\", \"LFE0\"), with two more such "
+              "points in the trial" },
+            [](std::string_view l, const LabelSet* labels) { return cmuBone(l, labels); } },
+        { { "cgm2", PointRole::Virtual,
+              "pyCGM2 computed points: names containing _CGM (\"LFEMUR_CGM_2.4O\", \"LHJC_CGM_2.4\")" },
+            [](std::string_view l, const LabelSet*) { return contains(l, "_CGM"); } },
+        { { "joint-centre", PointRole::Virtual,
+              "joint centres: ending in JC, JC plus a number, or containing JC_ (\"LHJC\", \"R_HJC\", \"RHJC2\")" },
+            [](std::string_view l, const LabelSet*) { return jointCentre(l); } },
         { { "joint", PointRole::Virtual, "OpenSim joint points: names containing Joint (\"RKneeJoint\")" },
-          [](std::string_view l, const LabelSet*) { return contains(l, "Joint"); } },
-        { { "centre", PointRole::Virtual, "computed centres: names containing Center, Centre or ending in Cen (\"LeftHipCenter\", \"LMidCen\")" },
-          [](std::string_view l, const LabelSet*) { return contains(l, "Center") || contains(l, "Centre") || endsWith(l, "Cen"); } },
-        { { "mid", PointRole::Virtual, "midpoints: Mid followed by a capital or '_' (\"MidASIS\", \"Mid_HJC\"), not \"R.Midfoot\"" },
-          [](std::string_view l, const LabelSet*) { return l.size() > 3 && startsWith(l, "Mid") && (isUpper(l[3]) || l[3] == '_'); } },
-        { { "ground", PointRole::Virtual, "ground projections: ending in Ground or containing _Ground (\"RHeelGround\")" },
-          [](std::string_view l, const LabelSet*) { return endsWith(l, "Ground") || contains(l, "_Ground"); } },
+            [](std::string_view l, const LabelSet*) { return contains(l, "Joint"); } },
+        { { "centre", PointRole::Virtual,
+              "computed centres: names containing Center, Centre or ending in Cen (\"LeftHipCenter\", \"LMidCen\")" },
+            [](std::string_view l, const LabelSet*) {
+                return contains(l, "Center") || contains(l, "Centre") || endsWith(l, "Cen");
+            } },
+        { { "mid", PointRole::Virtual,
+              "midpoints: Mid followed by a capital or '_' (\"MidASIS\", \"Mid_HJC\"), not \"R.Midfoot\"" },
+            [](std::string_view l, const LabelSet*) {
+                return l.size() > 3 && startsWith(l, "Mid") && (isUpper(l[3]) || l[3] == '_');
+            } },
+        { { "ground", PointRole::Virtual,
+              "ground projections: ending in Ground or containing _Ground (\"RHeelGround\")" },
+            [](std::string_view l, const LabelSet*) { return endsWith(l, "Ground") || contains(l, "_Ground"); } },
         { { "origin", PointRole::Virtual, "segment origins: names containing Origin (\"pHipOrigin\")" },
-          [](std::string_view l, const LabelSet*) { return contains(l, "Origin"); } },
+            [](std::string_view l, const LabelSet*) { return contains(l, "Origin"); } },
     };
     return table;
 }
@@ -258,7 +285,8 @@ std::set<std::string> c3dModelOutputLabels(const Trial& trial)
             pointGroup = it.groupId;
     if (pointGroup == 0)
         return out;
-    static constexpr std::array<std::string_view, 6> names { "ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS" };
+    static constexpr std::array<std::string_view, 6> names { "ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS",
+        "REACTIONS" };
     for (const auto& it : items) {
         if (it.isGroup || it.groupId != pointGroup || it.type != -1 || it.dims.empty())
             continue;
@@ -269,7 +297,7 @@ std::set<std::string> c3dModelOutputLabels(const Trial& trial)
             continue;
         for (std::size_t off = 0; off + len <= it.data.size(); off += len)
             out.insert(trimmed(std::string(it.data.begin() + static_cast<std::ptrdiff_t>(off),
-                                           it.data.begin() + static_cast<std::ptrdiff_t>(off + len))));
+                it.data.begin() + static_cast<std::ptrdiff_t>(off + len))));
     }
     return out;
 }

@@ -21,10 +21,10 @@ namespace trajfill {
 
 struct BatchFillOptions
 {
-    std::string method = "linear";         ///< registry id
+    std::string method = "linear"; ///< registry id
     ParamValues params;
-    std::vector<std::size_t> markers;      ///< empty = every marker
-    std::int64_t maxGapFrames = 0;         ///< longer gaps are left missing; 0 = no limit
+    std::vector<std::size_t> markers; ///< empty = every marker
+    std::int64_t maxGapFrames = 0; ///< longer gaps are left missing; 0 = no limit
     /// Gaps touching the trial's first or last frame are left missing unless this is set;
     /// then they take the nearest valid value ("hold"). A marker never seen stays missing.
     bool holdEnds = false;
@@ -33,20 +33,20 @@ struct BatchFillOptions
     /// left missing, with the reason, unless this is set; then it is filled and its message
     /// starts "suspect: ...".
     bool fillSuspect = false;
-    bool checkSuspect = true;              ///< false: no edge check at all (as before the check existed)
+    bool checkSuspect = true; ///< false: no edge check at all (as before the check existed)
     const FillRegistry* registry = nullptr; ///< null = builtinFillMethods()
-    int threads = 0;                       ///< worker threads for the fills; 0 = one per core
-    std::function<bool(double)> progress;  ///< [0,1]; return false to cancel (ErrorCode::Cancelled)
+    int threads = 0; ///< worker threads for the fills; 0 = one per core
+    std::function<bool(double)> progress; ///< [0,1]; return false to cancel (ErrorCode::Cancelled)
 };
 
 enum class GapFillStatus {
-    Filled,   ///< the method filled it; a patch is in BatchFillResult::patches
-    Held,     ///< trial start/end, held at the nearest valid value (holdEnds)
-    Refused,  ///< the method declined; `message` says why
-    TooLong,  ///< longer than maxGapFrames
-    AtEdge,   ///< touches the trial start or end and holdEnds is off
+    Filled, ///< the method filled it; a patch is in BatchFillResult::patches
+    Held, ///< trial start/end, held at the nearest valid value (holdEnds)
+    Refused, ///< the method declined; `message` says why
+    TooLong, ///< longer than maxGapFrames
+    AtEdge, ///< touches the trial start or end and holdEnds is off
     NeverSeen, ///< the marker has no valid sample at all
-    Suspect   ///< its edges look discontinuous (swap, fragment); left missing, `message` says why
+    Suspect ///< its edges look discontinuous (swap, fragment); left missing, `message` says why
 };
 
 /// What happened to one gap. Frames are 0-based; messages use the file's numbering.
@@ -56,19 +56,19 @@ struct GapFillResult
     std::string markerLabel;
     FrameRange range;
     GapFillStatus status = GapFillStatus::Refused;
-    std::string method;                    ///< method that produced the samples (auto: the winner)
-    std::string message;                   ///< note of the fill or reason it was not filled
-    int patchIndex = -1;                   ///< into BatchFillResult::patches, or -1
-    std::optional<SuspectGap> suspect;     ///< what the edge check found (also when filled by fillSuspect)
+    std::string method; ///< method that produced the samples (auto: the winner)
+    std::string message; ///< note of the fill or reason it was not filled
+    int patchIndex = -1; ///< into BatchFillResult::patches, or -1
+    std::optional<SuspectGap> suspect; ///< what the edge check found (also when filled by fillSuspect)
 };
 
 struct BatchFillResult
 {
-    std::vector<GapFillResult> gaps;       ///< every gap of the chosen markers, marker then frame order
-    std::vector<TrajectoryPatch> patches;  ///< each with one FillRecord; apply with applyPatches()
+    std::vector<GapFillResult> gaps; ///< every gap of the chosen markers, marker then frame order
+    std::vector<TrajectoryPatch> patches; ///< each with one FillRecord; apply with applyPatches()
     int filled = 0, held = 0, refused = 0, tooLong = 0, atEdge = 0, neverSeen = 0;
-    int suspect = 0;                       ///< status Suspect: left missing (the counts above and this one add up to gaps.size())
-    int suspectFilled = 0;                 ///< found suspect but filled (fillSuspect); also counted in `filled`
+    int suspect = 0; ///< status Suspect: left missing (the counts above and this one add up to gaps.size())
+    int suspectFilled = 0; ///< found suspect but filled (fillSuspect); also counted in `filled`
 };
 
 /// Plan the fills of every gap of the chosen markers. All fills are computed on the trial as

@@ -21,14 +21,14 @@ namespace trajfill {
 struct ParamSpec
 {
     enum class Kind { Int, Double, Bool, Choice, Marker, MarkerList };
-    std::string key;      ///< stable, e.g. "degree"
-    std::string label;    ///< for the form, e.g. "Degree"
+    std::string key; ///< stable, e.g. "degree"
+    std::string label; ///< for the form, e.g. "Degree"
     Kind kind = Kind::Double;
     std::string defaultValue; ///< as text ("5", "0.5", "true", "auto", "")
-    double min = 0.0;     ///< Int/Double only
+    double min = 0.0; ///< Int/Double only
     double max = 0.0;
     std::vector<std::string> choices; ///< Choice only
-    std::string help;     ///< one sentence for a tooltip / --help
+    std::string help; ///< one sentence for a tooltip / --help
 };
 
 /// Parameter values as text, keyed by ParamSpec::key. Missing keys take the default.
@@ -36,7 +36,10 @@ class ParamValues
 {
 public:
     ParamValues() = default;
-    ParamValues(std::map<std::string, std::string> v) : m_values(std::move(v)) { }
+    ParamValues(std::map<std::string, std::string> v)
+        : m_values(std::move(v))
+    {
+    }
 
     void set(const std::string& key, std::string value) { m_values[key] = std::move(value); }
     bool has(const std::string& key) const { return m_values.count(key) != 0; }
@@ -57,7 +60,7 @@ struct FillRequest
 {
     const Trial* trial = nullptr;
     std::size_t marker = 0;
-    FrameRange gap;        ///< missing frames to fill
+    FrameRange gap; ///< missing frames to fill
     ParamValues params;
 };
 
@@ -73,27 +76,27 @@ struct FillEstimate
 /// A successful fill: the patch to apply plus what a user should see about it.
 struct FillOutcome
 {
-    TrajectoryPatch patch;                 ///< covers exactly FillRequest::gap, all samples valid
+    TrajectoryPatch patch; ///< covers exactly FillRequest::gap, all samples valid
     std::vector<std::int64_t> contextFrames; ///< frames of the target the method used (for plot marks)
-    std::vector<std::size_t> donors;       ///< donor markers used, if any
-    std::string note;                      ///< e.g. "donor LFHD", "auto: cubic-spline, 0.41 mm"
-    std::string chosenMethod;              ///< for auto: the method that won; else the method's id
-    std::optional<FillEstimate> estimate;  ///< auto: the error measured on its test gaps
+    std::vector<std::size_t> donors; ///< donor markers used, if any
+    std::string note; ///< e.g. "donor LFHD", "auto: cubic-spline, 0.41 mm"
+    std::string chosenMethod; ///< for auto: the method that won; else the method's id
+    std::optional<FillEstimate> estimate; ///< auto: the error measured on its test gaps
 };
 
 /// The requirements a method states up front (the editor uses them to mark context frames).
 struct FillRequirements
 {
-    int framesBefore = 1;   ///< valid frames needed before the gap
-    int framesAfter = 1;    ///< valid frames needed after the gap
-    int donorsNeeded = 0;   ///< donor markers needed (0 = single-marker method)
+    int framesBefore = 1; ///< valid frames needed before the gap
+    int framesAfter = 1; ///< valid frames needed after the gap
+    int donorsNeeded = 0; ///< donor markers needed (0 = single-marker method)
 };
 
 class FillMethod
 {
 public:
     virtual ~FillMethod() = default;
-    virtual std::string id() const = 0;          ///< stable: "linear", "lagrange5", "cubic-spline"...
+    virtual std::string id() const = 0; ///< stable: "linear", "lagrange5", "cubic-spline"...
     virtual std::string displayName() const = 0; ///< "Lagrange, degree 5"
     virtual std::string description() const = 0; ///< one or two sentences, incl. node rule
     virtual std::vector<ParamSpec> parameters() const { return {}; }

@@ -23,10 +23,10 @@ namespace trajfill {
 /// a marker that hardly moves does not count.
 struct SuspectOptions
 {
-    double windowSeconds = 3.0;          ///< frames each side of the gap for the speed distribution
+    double windowSeconds = 3.0; ///< frames each side of the gap for the speed distribution
     std::int64_t windowFramesNoRate = 300; ///< the same when the trial has no frame rate
-    double percentile = 0.99;            ///< reference speed: this quantile of the window's speeds
-    std::size_t minSpeedSamples = 10;    ///< fewer speeds in the window: no speed test (swap test still runs)
+    double percentile = 0.99; ///< reference speed: this quantile of the window's speeds
+    std::size_t minSpeedSamples = 10; ///< fewer speeds in the window: no speed test (swap test still runs)
     /// Bridging speed (displacement from the last valid frame before to the first valid frame
     /// after, over the time between them) above jumpRatio x the reference speed is a jump...
     double jumpRatio = 2.0;
@@ -43,8 +43,8 @@ struct SuspectOptions
     double swapRatio = 0.35;
     /// Up to 4 other markers near the pair must confirm a swap: their distances to the pair are
     /// exchanged too (otherwise it is a rotation of a body or a wheel, not a swap).
-    double neighbourRadiusMm = 500.0;    ///< neighbours: within this distance at the last frame before
-    std::size_t maxNeighbours = 8;       ///< the nearest this many
+    double neighbourRadiusMm = 500.0; ///< neighbours: within this distance at the last frame before
+    std::size_t maxNeighbours = 8; ///< the nearest this many
     /// The physical markers: only these are judged (a model output or an unlabelled point may
     /// jump without anything being wrong) and only these are partners of a swap. Empty =
     /// physicalMarkers(trial), computed per call, so a caller checking many gaps passes it once.
@@ -53,7 +53,7 @@ struct SuspectOptions
 
 enum class SuspectKind {
     EdgeJump, ///< a jump at the gap (across it or within edgeFrames of it) far beyond the marker's speed
-    Swap      ///< exchanging the marker with `partner` after the gap removes the jump
+    Swap ///< exchanging the marker with `partner` after the gap removes the jump
 };
 
 struct SuspectGap
@@ -61,18 +61,19 @@ struct SuspectGap
     SuspectKind kind = SuspectKind::EdgeJump;
     std::size_t marker = 0;
     FrameRange gap;
-    int partner = -1;        ///< swap: the neighbour's marker index; -1 otherwise
-    double measured = 0.0;   ///< edge jump: speed in mm/s (mm/frame without a rate); swap: change of the separation kept, mm
-    double threshold = 0.0;  ///< edge jump: the speed limit it broke; swap: the change exchanged, mm
-    std::string reason;      ///< one line in the file's frame numbering and mm
+    int partner = -1; ///< swap: the neighbour's marker index; -1 otherwise
+    double measured =
+        0.0; ///< edge jump: speed in mm/s (mm/frame without a rate); swap: change of the separation kept, mm
+    double threshold = 0.0; ///< edge jump: the speed limit it broke; swap: the change exchanged, mm
+    std::string reason; ///< one line in the file's frame numbering and mm
 };
 
 /// Check one gap (0-based, half-open, every frame missing) of one marker. Only interior gaps
 /// of physical markers are judged (a gap at the trial start or end has one edge). nullopt: nothing suspect, or not
 /// enough valid data around the gap to judge. Marker out of range or a range outside the trial:
 /// nullopt.
-std::optional<SuspectGap> checkGapEdges(const Trial& trial, std::size_t marker, FrameRange gap,
-                                        const SuspectOptions& options = {});
+std::optional<SuspectGap> checkGapEdges(
+    const Trial& trial, std::size_t marker, FrameRange gap, const SuspectOptions& options = {});
 
 std::string toString(SuspectKind kind);
 

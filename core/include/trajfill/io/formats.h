@@ -30,9 +30,9 @@ enum class MissingStyle { Empty, Zero };
 
 struct WriteOptions
 {
-    std::string separator = ",";          ///< text formats
+    std::string separator = ","; ///< text formats
     MissingStyle missing = MissingStyle::Empty;
-    int precision = 6;                    ///< significant digits for text formats (Mokka style)
+    int precision = 6; ///< significant digits for text formats (Mokka style)
     std::function<bool(double)> progress;
 };
 
@@ -41,20 +41,22 @@ class TrialFormat
 {
 public:
     virtual ~TrialFormat() = default;
-    virtual std::string id() const = 0;            ///< "c3d", "trc", "mokka", "nexus-csv", "csv"
-    virtual std::string displayName() const = 0;   ///< "C3D", "TRC (OpenSim / Motion Analysis)"
+    virtual std::string id() const = 0; ///< "c3d", "trc", "mokka", "nexus-csv", "csv"
+    virtual std::string displayName() const = 0; ///< "C3D", "TRC (OpenSim / Motion Analysis)"
     virtual std::vector<std::string> extensions() const = 0; ///< lower case, no dot
     virtual bool canRead() const { return true; }
     virtual bool canWrite() const { return false; }
     /// Confidence 0..100 that these first bytes (up to 4 KiB) are this format.
     virtual int sniff(std::span<const std::byte> head) const = 0;
     /// Parse a whole file held in memory. `name` is used in messages only.
-    virtual Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
-                                     const ReadOptions& options) const = 0;
+    virtual Result<ReadOutcome> read(
+        std::span<const std::byte> bytes, const std::string& name, const ReadOptions& options) const = 0;
     /// Serialise a trial. Called by writeTrialFile, which handles temp file + rename.
     virtual Status write(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options) const
     {
-        (void)trial; (void)out; (void)options;
+        (void)trial;
+        (void)out;
+        (void)options;
         return makeError(ErrorCode::Unsupported, displayName() + " cannot be written");
     }
 };
@@ -81,13 +83,13 @@ const FormatRegistry& builtinFormats();
 Result<ReadOutcome> readTrialFile(const std::string& path, const ReadOptions& options = {});
 
 /// Parse bytes already in memory with format detection (tests and fuzzers use this).
-Result<ReadOutcome> readTrialBytes(std::span<const std::byte> bytes, const std::string& name,
-                                   const ReadOptions& options = {});
+Result<ReadOutcome> readTrialBytes(
+    std::span<const std::byte> bytes, const std::string& name, const ReadOptions& options = {});
 
 /// Write a file in the given format (id; empty = from the extension), through a temporary file
 /// in the target folder that is renamed over the target only when complete.
-Status writeTrialFile(const Trial& trial, const std::string& path, const std::string& formatId = {},
-                      const WriteOptions& options = {});
+Status writeTrialFile(
+    const Trial& trial, const std::string& path, const std::string& formatId = {}, const WriteOptions& options = {});
 
 /// Atomic write of raw bytes (temp file + fsync + rename). Used by writeTrialFile.
 Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes);

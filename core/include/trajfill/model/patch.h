@@ -19,7 +19,7 @@ struct TrajectoryPatch
     FrameRange range;
     std::vector<double> x, y, z;
     std::vector<std::uint8_t> valid;
-    std::vector<float> residual;          ///< empty when the trajectory has none
+    std::vector<float> residual; ///< empty when the trajectory has none
     std::vector<std::uint8_t> cameraMask; ///< empty when the trajectory has none
 
     /// Records appended to Trial::fills by the swap that applies the patch (and removed by the
@@ -28,8 +28,8 @@ struct TrajectoryPatch
     bool recordsApplied = false;
 
     /// A patch that sets frames [range) of marker to the given valid samples (residual 0).
-    static TrajectoryPatch filled(std::size_t marker, FrameRange range, std::vector<double> x,
-                                  std::vector<double> y, std::vector<double> z);
+    static TrajectoryPatch filled(
+        std::size_t marker, FrameRange range, std::vector<double> x, std::vector<double> y, std::vector<double> z);
 
     /// Exchange the patch's samples with the trial's. Applies on the first call, undoes on the second.
     void swapWith(Trial& trial);

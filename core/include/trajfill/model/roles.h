@@ -15,7 +15,7 @@ namespace trajfill {
 /// One naming rule of the role table.
 struct RoleNameRule
 {
-    const char* id;          ///< stable name, e.g. "pig-bone", "cgm2-segment", "joint-centre"
+    const char* id; ///< stable name, e.g. "pig-bone", "cgm2-segment", "joint-centre"
     PointRole role;
     const char* description; ///< for docs and `trajfill-cli info`
 };

@@ -15,8 +15,8 @@ namespace trajfill {
 struct Trajectory
 {
     std::vector<double> x, y, z;
-    std::vector<std::uint8_t> valid;      ///< 1 = measured or filled, 0 = missing
-    std::vector<float> residual;          ///< C3D residual (>= 0 for valid samples); may be empty
+    std::vector<std::uint8_t> valid; ///< 1 = measured or filled, 0 = missing
+    std::vector<float> residual; ///< C3D residual (>= 0 for valid samples); may be empty
     std::vector<std::uint8_t> cameraMask; ///< C3D camera contribution byte; may be empty
 
     std::size_t frameCount() const { return valid.size(); }

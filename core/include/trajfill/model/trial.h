@@ -18,16 +18,16 @@ struct Marker
     std::string label;
     std::string description;
     Trajectory traj;
-    PointRole role = PointRole::Marker;  ///< set by the readers (assignPointRoles in trajfill/model/roles.h)
+    PointRole role = PointRole::Marker; ///< set by the readers (assignPointRoles in trajfill/model/roles.h)
     DonorUse donorUse = DonorUse::ByRole; ///< the user's donor override; not saved in files
 };
 
 struct Event
 {
-    std::string label;   ///< e.g. "Foot Strike"
+    std::string label; ///< e.g. "Foot Strike"
     std::string context; ///< e.g. "Left"; may be empty
     std::string subject; ///< may be empty
-    double time = 0.0;   ///< seconds, as in the file (C3D EVENT:TIMES)
+    double time = 0.0; ///< seconds, as in the file (C3D EVENT:TIMES)
     std::string description;
 };
 
@@ -35,8 +35,8 @@ struct Event
 /// C3D writers use C3dMeta's raw bytes to write them back bit for bit.
 struct AnalogData
 {
-    double rate = 0.0;                  ///< Hz; 0 when there is no analog data
-    int samplesPerFrame = 0;            ///< analog samples per point frame
+    double rate = 0.0; ///< Hz; 0 when there is no analog data
+    int samplesPerFrame = 0; ///< analog samples per point frame
     std::vector<std::string> labels;
     std::vector<std::string> units;
     std::vector<std::vector<float>> channels; ///< channels[c][sample]
@@ -47,19 +47,19 @@ struct AnalogData
 struct SourceInfo
 {
     std::string path;
-    std::string format;        ///< reader id: "c3d", "trc", "mokka", "nexus-csv", "csv"
-    std::string detail;        ///< e.g. "Intel float", "DEC int16 (scale 0.0744)"
+    std::string format; ///< reader id: "c3d", "trc", "mokka", "nexus-csv", "csv"
+    std::string detail; ///< e.g. "Intel float", "DEC int16 (scale 0.0744)"
 };
 
 /// The record of one fill applied to a trial: which marker, which frames, which method.
 /// Written into C3D as parameter group TRAJFILL so a reopened file shows what was filled.
 struct FillRecord
 {
-    std::string marker;                        ///< marker label
-    FrameRange range;                          ///< 0-based frames filled
-    std::string method;                        ///< method id, e.g. "lagrange5"
+    std::string marker; ///< marker label
+    FrameRange range; ///< 0-based frames filled
+    std::string method; ///< method id, e.g. "lagrange5"
     std::map<std::string, std::string> params; ///< parameters as given
-    std::string note;                          ///< e.g. "auto chose cubic-spline (0.41 mm)"
+    std::string note; ///< e.g. "auto chose cubic-spline (0.41 mm)"
     /// The fill's estimated error (auto: mean and SD over its test gaps, mm); tests = 0 when unknown.
     double estimatedErrorMm = 0.0;
     double estimatedErrorSdMm = 0.0;
@@ -69,15 +69,15 @@ struct FillRecord
 /// A motion-capture trial: everything a reader found, in one value.
 struct Trial
 {
-    double frameRate = 0.0;     ///< point frames per second
+    double frameRate = 0.0; ///< point frames per second
     std::int64_t firstFrame = 1; ///< the file's own number of frame index 0 (C3D: 1-based)
-    std::string units = "mm";   ///< point units
+    std::string units = "mm"; ///< point units
     std::vector<Marker> markers;
     std::vector<Event> events;
     AnalogData analog;
     std::vector<FillRecord> fills; ///< provenance of filled samples
     SourceInfo source;
-    std::optional<C3dMeta> c3d;  ///< C3D pass-through (parameters, header, raw analog); set by the C3D reader
+    std::optional<C3dMeta> c3d; ///< C3D pass-through (parameters, header, raw analog); set by the C3D reader
 
     std::size_t frameCount() const { return markers.empty() ? m_frames : markers.front().traj.frameCount(); }
     /// For trials with no markers, the frame count still matters (analog-only C3D).

@@ -12,24 +12,24 @@ namespace trajfill {
 /// What went wrong, for a user to read. Problems with user data are Errors;
 /// programming errors are assertions.
 enum class ErrorCode {
-    Io,                 ///< the file could not be opened, read or written
-    UnknownFormat,      ///< no reader recognises the content
-    Truncated,          ///< the file ends before the data it announces
-    Malformed,          ///< the bytes do not follow the format
-    Unsupported,        ///< valid, but a variant we do not handle
-    InvalidArgument,    ///< a parameter or request a user gave is wrong
-    NotEnoughContext,   ///< a fill method lacks valid frames around the gap
-    NotEnoughDonors,    ///< an inter-marker method lacks usable donor markers
-    Refused,            ///< a fill method declines for another stated reason
-    Cancelled,          ///< the user cancelled a long operation
+    Io, ///< the file could not be opened, read or written
+    UnknownFormat, ///< no reader recognises the content
+    Truncated, ///< the file ends before the data it announces
+    Malformed, ///< the bytes do not follow the format
+    Unsupported, ///< valid, but a variant we do not handle
+    InvalidArgument, ///< a parameter or request a user gave is wrong
+    NotEnoughContext, ///< a fill method lacks valid frames around the gap
+    NotEnoughDonors, ///< an inter-marker method lacks usable donor markers
+    Refused, ///< a fill method declines for another stated reason
+    Cancelled, ///< the user cancelled a long operation
 };
 
 struct Error
 {
     ErrorCode code = ErrorCode::Malformed;
-    std::string message;                  ///< plain words; readers name the file and where
-    std::optional<std::uint64_t> offset;  ///< byte offset in the input, where known
-    std::optional<std::int64_t> line;     ///< 1-based line, for text formats
+    std::string message; ///< plain words; readers name the file and where
+    std::optional<std::uint64_t> offset; ///< byte offset in the input, where known
+    std::optional<std::int64_t> line; ///< 1-based line, for text formats
 
     /// "message (at byte N)" / "message (line N)".
     std::string describe() const;
@@ -40,8 +40,14 @@ template <typename T>
 class [[nodiscard]] Result
 {
 public:
-    Result(T value) : m_v(std::in_place_index<0>, std::move(value)) { }
-    Result(Error error) : m_v(std::in_place_index<1>, std::move(error)) { }
+    Result(T value)
+        : m_v(std::in_place_index<0>, std::move(value))
+    {
+    }
+    Result(Error error)
+        : m_v(std::in_place_index<1>, std::move(error))
+    {
+    }
 
     bool ok() const { return m_v.index() == 0; }
     explicit operator bool() const { return ok(); }

@@ -14,8 +14,8 @@ public:
     std::vector<std::string> extensions() const override { return { "c3d" }; }
     bool canWrite() const override { return true; }
     int sniff(std::span<const std::byte> head) const override { return io::c3d::sniffC3d(head); }
-    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
-                             const ReadOptions& options) const override
+    Result<ReadOutcome> read(
+        std::span<const std::byte> bytes, const std::string& name, const ReadOptions& options) const override
     {
         return io::c3d::readC3d(bytes, name, options);
     }

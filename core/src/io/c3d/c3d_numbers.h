@@ -49,10 +49,8 @@ inline float decodeDecFloat(std::uint32_t le)
 inline float loadF32(const std::uint8_t* p, Processor proc)
 {
     switch (proc) {
-    case Processor::Intel:
-        return std::bit_cast<float>(loadU32Le(p));
-    case Processor::Dec:
-        return decodeDecFloat(loadU32Le(p));
+    case Processor::Intel: return std::bit_cast<float>(loadU32Le(p));
+    case Processor::Dec: return decodeDecFloat(loadU32Le(p));
     case Processor::Mips: {
         const std::uint32_t be = (static_cast<std::uint32_t>(p[0]) << 24) | (static_cast<std::uint32_t>(p[1]) << 16)
             | (static_cast<std::uint32_t>(p[2]) << 8) | static_cast<std::uint32_t>(p[3]);

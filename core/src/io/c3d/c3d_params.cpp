@@ -16,7 +16,8 @@ namespace {
 
 std::string trimRight(std::string s)
 {
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\0' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n'))
+    while (
+        !s.empty() && (s.back() == ' ' || s.back() == '\0' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n'))
         s.pop_back();
     return s;
 }
@@ -34,7 +35,8 @@ std::string suffixName(std::string_view base, std::size_t index)
 std::vector<std::pair<std::size_t, std::size_t>> chunksOf(const std::vector<std::string>& values, std::size_t width)
 {
     std::vector<std::pair<std::size_t, std::size_t>> out;
-    const std::size_t perChunk = std::max<std::size_t>(1, std::min<std::size_t>(255, 32000 / std::max<std::size_t>(1, width)));
+    const std::size_t perChunk =
+        std::max<std::size_t>(1, std::min<std::size_t>(255, 32000 / std::max<std::size_t>(1, width)));
     for (std::size_t b = 0; b < values.size(); b += perChunk)
         out.emplace_back(b, std::min(values.size(), b + perChunk));
     if (out.empty())
@@ -99,7 +101,8 @@ std::vector<double> numbers(const Item& p, bool asUnsigned)
         if (p.type == 1)
             out.push_back(static_cast<double>(q[0]));
         else if (p.type == 2)
-            out.push_back(asUnsigned ? static_cast<double>(loadU16(q, Processor::Intel)) : static_cast<double>(intelI16(q)));
+            out.push_back(
+                asUnsigned ? static_cast<double>(loadU16(q, Processor::Intel)) : static_cast<double>(intelI16(q)));
         else if (p.type == 4)
             out.push_back(static_cast<double>(intelF32(q)));
     }
@@ -263,8 +266,8 @@ std::vector<FillRecord> decodeFills(const Items& items, std::int64_t firstFrame)
         if (i < errors.size()) {
             double mean = 0.0, sd = 0.0;
             int tests = 0;
-            if (std::sscanf(errors[i].c_str(), "%lf %lf %d", &mean, &sd, &tests) == 3 && tests > 0 && std::isfinite(mean)
-                && std::isfinite(sd)) {
+            if (std::sscanf(errors[i].c_str(), "%lf %lf %d", &mean, &sd, &tests) == 3 && tests > 0
+                && std::isfinite(mean) && std::isfinite(sd)) {
                 r.estimatedErrorMm = mean;
                 r.estimatedErrorSdMm = sd;
                 r.estimateTests = tests;
@@ -315,7 +318,7 @@ std::size_t ParamEditor::insertPosition(int groupId) const
 }
 
 void ParamEditor::set(std::string_view group, std::string_view name, std::int8_t type, std::vector<std::uint8_t> dims,
-                      std::vector<std::uint8_t> data, std::string_view description)
+    std::vector<std::uint8_t> data, std::string_view description)
 {
     if (Item* p = findParam(m_items, group, name)) {
         std::size_t n = 1;
@@ -341,8 +344,8 @@ void ParamEditor::set(std::string_view group, std::string_view name, std::int8_t
     m_items.insert(m_items.begin() + static_cast<std::ptrdiff_t>(insertPosition(g)), std::move(p));
 }
 
-void ParamEditor::setNumber(std::string_view group, std::string_view name, double value, std::int8_t type,
-                            std::string_view description)
+void ParamEditor::setNumber(
+    std::string_view group, std::string_view name, double value, std::int8_t type, std::string_view description)
 {
     const Item* old = findParam(m_items, group, name);
     std::int8_t t = type;
@@ -367,7 +370,7 @@ void ParamEditor::setNumber(std::string_view group, std::string_view name, doubl
 }
 
 void ParamEditor::setInts(std::string_view group, std::string_view name, const std::vector<std::int16_t>& values,
-                          std::string_view description)
+    std::string_view description)
 {
     std::vector<std::uint8_t> data(values.size() * 2);
     for (std::size_t i = 0; i < values.size(); ++i)
@@ -377,7 +380,7 @@ void ParamEditor::setInts(std::string_view group, std::string_view name, const s
 }
 
 void ParamEditor::setFloats(std::string_view group, std::string_view name, const std::vector<float>& values,
-                            std::vector<std::uint8_t> dims, std::string_view description)
+    std::vector<std::uint8_t> dims, std::string_view description)
 {
     std::vector<std::uint8_t> data(values.size() * 4);
     for (std::size_t i = 0; i < values.size(); ++i)
@@ -387,10 +390,11 @@ void ParamEditor::setFloats(std::string_view group, std::string_view name, const
     set(group, name, 4, std::move(dims), std::move(data), description);
 }
 
-void ParamEditor::setString(std::string_view group, std::string_view name, const std::string& value,
-                            std::string_view description)
+void ParamEditor::setString(
+    std::string_view group, std::string_view name, const std::string& value, std::string_view description)
 {
-    if (const Item* old = findParam(m_items, group, name); old && firstString(old) == value && strings(*old).size() == 1)
+    if (const Item* old = findParam(m_items, group, name);
+        old && firstString(old) == value && strings(*old).size() == 1)
         return;
     const std::string v = value.substr(0, 255);
     std::vector<std::uint8_t> data(v.begin(), v.end());
@@ -398,7 +402,7 @@ void ParamEditor::setString(std::string_view group, std::string_view name, const
 }
 
 void ParamEditor::setStringList(std::string_view group, std::string_view base, const std::vector<std::string>& values,
-                                std::string_view description, bool keepLonger)
+    std::string_view description, bool keepLonger)
 {
     if (findParam(m_items, group, base)) {
         const auto old = stringList(m_items, group, base);
@@ -450,7 +454,8 @@ void ParamEditor::setStringList(std::string_view group, std::string_view base, c
         p.data.assign(width * (e - b), static_cast<std::uint8_t>(' '));
         for (std::size_t i = b; i < e; ++i) {
             const std::string& s = values[i];
-            std::copy_n(s.begin(), std::min(width, s.size()), p.data.begin() + static_cast<std::ptrdiff_t>((i - b) * width));
+            std::copy_n(
+                s.begin(), std::min(width, s.size()), p.data.begin() + static_cast<std::ptrdiff_t>((i - b) * width));
         }
         m_items.insert(m_items.begin() + static_cast<std::ptrdiff_t>(pos + c), std::move(p));
     }

@@ -49,28 +49,31 @@ std::vector<FillRecord> decodeFills(const Items& items, std::int64_t firstFrame)
 class ParamEditor
 {
 public:
-    explicit ParamEditor(Items& items) : m_items(items) { }
+    explicit ParamEditor(Items& items)
+        : m_items(items)
+    {
+    }
 
     /// Id of the group, created (at the end, next free id) when absent.
     int ensureGroup(std::string_view group, std::string_view description = {});
     /// Replace the value of GROUP:NAME in place, or add it after the group's last item.
     void set(std::string_view group, std::string_view name, std::int8_t type, std::vector<std::uint8_t> dims,
-             std::vector<std::uint8_t> data, std::string_view description = {});
+        std::vector<std::uint8_t> data, std::string_view description = {});
     /// A number, stored in the parameter's existing type when it can hold it, else in `type`.
     void setNumber(std::string_view group, std::string_view name, double value, std::int8_t type,
-                   std::string_view description = {});
+        std::string_view description = {});
     void setInts(std::string_view group, std::string_view name, const std::vector<std::int16_t>& values,
-                 std::string_view description = {});
+        std::string_view description = {});
     void setFloats(std::string_view group, std::string_view name, const std::vector<float>& values,
-                   std::vector<std::uint8_t> dims = {}, std::string_view description = {});
-    void setString(std::string_view group, std::string_view name, const std::string& value,
-                   std::string_view description = {});
+        std::vector<std::uint8_t> dims = {}, std::string_view description = {});
+    void setString(
+        std::string_view group, std::string_view name, const std::string& value, std::string_view description = {});
     /// A list of strings as BASE, BASE2, ... (each at most 255 strings and 32 KiB), replacing
     /// the old ones in place. Nothing changes when the list already reads back the same.
     /// With keepLonger, a list that starts with `values` and goes on (C3D files often name more
     /// points than POINT:USED) is kept as it is.
     void setStringList(std::string_view group, std::string_view base, const std::vector<std::string>& values,
-                       std::string_view description = {}, bool keepLonger = false);
+        std::string_view description = {}, bool keepLonger = false);
     void remove(std::string_view group, std::string_view name);
     /// Remove a group and every parameter in it.
     void removeGroup(std::string_view group);

@@ -124,7 +124,7 @@ Items Reader::parseParameters(std::size_t start)
     std::set<int> groupIds;
     auto damaged = [&](const std::string& why, std::size_t at) {
         warn("parameter section damaged at byte " + std::to_string(at) + " (" + why + "); kept the "
-             + std::to_string(items.size()) + " items before it");
+            + std::to_string(items.size()) + " items before it");
     };
     while (true) {
         if (pos + 2 > size) {
@@ -179,8 +179,8 @@ Items Reader::parseParameters(std::size_t start)
             const std::size_t bytes = count * static_cast<std::size_t>(std::abs(static_cast<int>(it.type)));
             if (cur + bytes > size || (next != 0 && cur + bytes > next)) {
                 damaged("the value of parameter " + it.name + " (" + std::to_string(bytes) + " bytes) overruns "
-                            + (cur + bytes > size ? "the end of the file" : "the next item"),
-                        pos);
+                        + (cur + bytes > size ? "the end of the file" : "the next item"),
+                    pos);
                 break;
             }
             it.data = valueToIntel(data + cur, bytes, it.type, proc);
@@ -223,25 +223,25 @@ ReadOutcome Reader::run()
         fail(ErrorCode::Truncated, name + ": the file is empty (0 bytes)");
     if (size >= 2 && data[1] != 0x50)
         fail(ErrorCode::Malformed,
-             name + ": not a C3D file: the second byte is " + hexByte(data[1]) + ", a C3D header has 0x50 there", 1);
+            name + ": not a C3D file: the second byte is " + hexByte(data[1]) + ", a C3D header has 0x50 there", 1);
     if (size < kBlock)
-        fail(ErrorCode::Truncated, name + ": the file is " + std::to_string(size)
-                                       + " bytes, shorter than the 512-byte C3D header");
+        fail(ErrorCode::Truncated,
+            name + ": the file is " + std::to_string(size) + " bytes, shorter than the 512-byte C3D header");
     const unsigned paramBlock = data[0];
     if (paramBlock == 0)
         fail(ErrorCode::Malformed, name + ": not a C3D file: the header points to parameter block 0", 0);
     const std::size_t paramStart = (static_cast<std::size_t>(paramBlock) - 1) * kBlock;
     if (paramStart + 4 > size)
-        fail(ErrorCode::Truncated, name + ": the parameter section starts at block " + std::to_string(paramBlock)
-                                       + " (byte " + std::to_string(paramStart) + "), past the end of the file ("
-                                       + std::to_string(size) + " bytes)",
-             0);
+        fail(ErrorCode::Truncated,
+            name + ": the parameter section starts at block " + std::to_string(paramBlock) + " (byte "
+                + std::to_string(paramStart) + "), past the end of the file (" + std::to_string(size) + " bytes)",
+            0);
     const unsigned procByte = data[paramStart + 3];
     if (procByte == 84 || procByte == 85 || procByte == 86)
         proc = static_cast<Processor>(procByte);
     else
         warn("unknown processor type " + std::to_string(procByte) + " at byte " + std::to_string(paramStart + 3)
-             + "; reading as Intel");
+            + "; reading as Intel");
 
     C3dMeta meta;
     meta.processor = proc;
@@ -267,10 +267,10 @@ ReadOutcome Reader::run()
         const auto u = *used;
         if (u > 65535) {
             warn("POINT:USED says " + std::to_string(u) + " points, more than C3D can hold; using the header's "
-                 + std::to_string(hPoints));
+                + std::to_string(hPoints));
         } else if (u != hPoints) {
             warn("POINT:USED says " + std::to_string(u) + " points, the header " + std::to_string(hPoints)
-                 + "; using POINT:USED");
+                + "; using POINT:USED");
             nPoints = u;
         }
     }
@@ -279,7 +279,7 @@ ReadOutcome Reader::run()
         if (std::isfinite(*s) && *s != 0.0) {
             if (std::isfinite(scale) && scale != 0.0 && std::fabs(*s - scale) > 1e-6 * std::fabs(scale))
                 warn("POINT:SCALE (" + fmtNumber(*s) + ") and the header scale (" + fmtNumber(scale)
-                     + ") differ; using POINT:SCALE");
+                    + ") differ; using POINT:SCALE");
             scale = *s;
         }
     }
@@ -303,7 +303,7 @@ ReadOutcome Reader::run()
             rate = 0.0;
     } else if (pRate && std::isfinite(*pRate) && *pRate > 0.0 && std::fabs(*pRate - rate) > 1e-3 * rate) {
         warn("POINT:RATE (" + fmtNumber(*pRate) + " Hz) and the header rate (" + fmtNumber(rate)
-             + " Hz) differ; using the header");
+            + " Hz) differ; using the header");
     }
 
     // --- analog layout
@@ -312,7 +312,7 @@ ReadOutcome Reader::run()
         channels = *used;
     else if (hAnalogPerFrame > 0)
         warn("the header announces " + std::to_string(hAnalogPerFrame)
-             + " analog samples per frame but there is no ANALOG:USED; analog data skipped as unlabelled words");
+            + " analog samples per frame but there is no ANALOG:USED; analog data skipped as unlabelled words");
     std::int64_t spf = 0;
     const auto aRate = firstNumber(findParam(items, "ANALOG", "RATE"));
     if (channels > 0) {
@@ -321,8 +321,8 @@ ReadOutcome Reader::run()
         else if (aRate && rate > 0 && std::isfinite(*aRate) && *aRate > 0 && *aRate / rate < 65536.0) {
             spf = std::max<std::int64_t>(1, std::llround(*aRate / rate));
             warn("the header's analog sample count (" + std::to_string(hAnalogPerFrame)
-                 + ") does not fit ANALOG:USED = " + std::to_string(channels) + "; using ANALOG:RATE / POINT:RATE = "
-                 + std::to_string(spf));
+                + ") does not fit ANALOG:USED = " + std::to_string(channels)
+                + "; using ANALOG:RATE / POINT:RATE = " + std::to_string(spf));
         } else {
             spf = 1;
             warn("cannot tell the analog samples per frame; assuming 1");
@@ -340,25 +340,26 @@ ReadOutcome Reader::run()
     std::int64_t dataStart = hDataStart;
     if (!validStart(dataStart)) {
         if (pDataStart && validStart(*pDataStart)) {
-            warn("the header's data start block " + std::to_string(hDataStart) + " is impossible; using POINT:DATA_START = "
-                 + std::to_string(*pDataStart));
+            warn("the header's data start block " + std::to_string(hDataStart)
+                + " is impossible; using POINT:DATA_START = " + std::to_string(*pDataStart));
             dataStart = *pDataStart;
         } else if (frameBytes > 0) {
-            fail(ErrorCode::Malformed, name + ": the data section start (block " + std::to_string(hDataStart)
-                                           + ") lies outside the file (" + std::to_string(size) + " bytes)",
-                 16);
+            fail(ErrorCode::Malformed,
+                name + ": the data section start (block " + std::to_string(hDataStart) + ") lies outside the file ("
+                    + std::to_string(size) + " bytes)",
+                16);
         } else {
             dataStart = 0;
         }
     } else if (pDataStart && *pDataStart != dataStart) {
-        warn("POINT:DATA_START (" + std::to_string(*pDataStart) + ") contradicts the header (" + std::to_string(hDataStart)
-             + "); using the header");
+        warn("POINT:DATA_START (" + std::to_string(*pDataStart) + ") contradicts the header ("
+            + std::to_string(hDataStart) + "); using the header");
     }
     const std::size_t dataOffset = dataStart > 0 ? static_cast<std::size_t>(dataStart - 1) * kBlock : size;
 
     // --- frames
-    const std::uint64_t avail = frameBytes > 0 ? (size - std::min(size, dataOffset)) / frameBytes
-                                               : std::numeric_limits<std::uint64_t>::max();
+    const std::uint64_t avail =
+        frameBytes > 0 ? (size - std::min(size, dataOffset)) / frameBytes : std::numeric_limits<std::uint64_t>::max();
     std::int64_t nHeader = hLast >= hFirst ? hLast - hFirst + 1 : 0;
     const auto pFrames = toCount(firstNumber(findParam(items, "POINT", "FRAMES"), true));
     const auto pLong = toCount(firstNumber(findParam(items, "POINT", "LONG_FRAMES")));
@@ -406,20 +407,21 @@ ReadOutcome Reader::run()
             const std::int64_t said = frames;
             frames = best >= 0 ? best : static_cast<std::int64_t>(avail);
             warn(candidates.front().first + " says " + std::to_string(said) + " frames but the file holds only "
-                 + std::to_string(avail) + " complete frames; reading " + std::to_string(frames)
-                 + (best >= 0 ? " (as " + chosenFrom + " says)" : ""));
+                + std::to_string(avail) + " complete frames; reading " + std::to_string(frames)
+                + (best >= 0 ? " (as " + chosenFrom + " says)" : ""));
         }
         for (const auto& [who, n] : candidates) {
             if (n == frames || who == chosenFrom)
                 continue;
             if (n == 65535 || (who == "the header" && headerSaturated))
                 continue; // a 16-bit field at its limit: the longer count lives elsewhere
-            warn(who + " says " + std::to_string(n) + " frames; using " + std::to_string(frames) + " ("
-                 + chosenFrom + ", which the data confirm)");
+            warn(who + " says " + std::to_string(n) + " frames; using " + std::to_string(frames) + " (" + chosenFrom
+                + ", which the data confirm)");
         }
     } else if (frameBytes > 0 && avail > 0) {
         frames = static_cast<std::int64_t>(avail);
-        warn("no frame count in the header or parameters; reading the " + std::to_string(frames) + " frames the file holds");
+        warn("no frame count in the header or parameters; reading the " + std::to_string(frames)
+            + " frames the file holds");
     }
     if (chosenFrom == "TRIAL:ACTUAL_START_FIELD/END_FIELD" && actualFirst)
         first = *actualFirst;
@@ -439,7 +441,7 @@ ReadOutcome Reader::run()
     auto descriptions = stringList(items, "POINT", "DESCRIPTIONS");
     if (static_cast<std::int64_t>(labels.size()) < nPoints && nPoints > 0) {
         warn("POINT:LABELS names " + std::to_string(labels.size()) + " of " + std::to_string(nPoints)
-             + " points; the others are named by number");
+            + " points; the others are named by number");
     }
     {
         std::map<std::string, int> seen;

@@ -9,9 +9,9 @@
 #include "io/c3d/c3d_params.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <thread>
@@ -82,8 +82,8 @@ std::vector<std::uint8_t> serializeParameters(const Items& items, Error* error)
         const std::size_t next = out.size() - offPos;
         if (next > 32767) {
             if (error)
-                *error = makeError(ErrorCode::InvalidArgument, "parameter " + nm + " is too large for a C3D parameter ("
-                                                                   + std::to_string(next) + " bytes)");
+                *error = makeError(ErrorCode::InvalidArgument,
+                    "parameter " + nm + " is too large for a C3D parameter (" + std::to_string(next) + " bytes)");
             return {};
         }
         // The last item says "no more" with offset 0; the others point at the next item.
@@ -112,8 +112,9 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     for (const auto& m : trial.markers) {
         const auto& t = m.traj;
         if (t.valid.size() != nFrames || t.x.size() != nFrames || t.y.size() != nFrames || t.z.size() != nFrames)
-            return makeError(ErrorCode::InvalidArgument, "marker " + m.label + " has " + std::to_string(t.valid.size())
-                                                             + " frames, the trial " + std::to_string(nFrames));
+            return makeError(ErrorCode::InvalidArgument,
+                "marker " + m.label + " has " + std::to_string(t.valid.size()) + " frames, the trial "
+                    + std::to_string(nFrames));
     }
     if (nMarkers > 65535)
         return makeError(ErrorCode::InvalidArgument, "C3D holds at most 65535 points");
@@ -121,9 +122,8 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     const double rate = trial.frameRate > 0 && std::isfinite(trial.frameRate) ? trial.frameRate : 0.0;
     const std::int64_t first = trial.firstFrame;
     const std::int64_t last = first + static_cast<std::int64_t>(nFrames) - 1;
-    const float absScale = meta && meta->pointScale != 0.0f && std::isfinite(meta->pointScale)
-        ? std::fabs(meta->pointScale)
-        : 1.0f;
+    const float absScale =
+        meta && meta->pointScale != 0.0f && std::isfinite(meta->pointScale) ? std::fabs(meta->pointScale) : 1.0f;
     const float scale = -absScale;
 
     // --- analog: bit for bit from the source when it still fits the frames, else re-encoded
@@ -134,7 +134,8 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     if (meta && meta->analogChannels > 0 && meta->frames == static_cast<std::int64_t>(nFrames)
         && static_cast<std::size_t>(meta->analogChannels) == nc
         && meta->analogRaw.size()
-            == nFrames * static_cast<std::size_t>(meta->analogChannels) * static_cast<std::size_t>(meta->analogSamplesPerFrame)
+            == nFrames * static_cast<std::size_t>(meta->analogChannels)
+                * static_cast<std::size_t>(meta->analogSamplesPerFrame)
                 * static_cast<std::size_t>(meta->analogWordSize)) {
         analogMode = AnalogMode::Raw;
         spf = static_cast<std::size_t>(meta->analogSamplesPerFrame);
@@ -143,11 +144,12 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
         for (const auto& ch : trial.analog.channels)
             if (ch.size() != nFrames * spf)
                 return makeError(ErrorCode::InvalidArgument,
-                                 "analog channel has " + std::to_string(ch.size()) + " samples, expected "
-                                     + std::to_string(nFrames * spf));
+                    "analog channel has " + std::to_string(ch.size()) + " samples, expected "
+                        + std::to_string(nFrames * spf));
         if (trial.analog.channels.size() != nc)
-            return makeError(ErrorCode::InvalidArgument, "analog data has " + std::to_string(trial.analog.channels.size())
-                                                             + " channels but " + std::to_string(nc) + " labels");
+            return makeError(ErrorCode::InvalidArgument,
+                "analog data has " + std::to_string(trial.analog.channels.size()) + " channels but "
+                    + std::to_string(nc) + " labels");
         analogMode = AnalogMode::Encoded;
     } else {
         nc = 0;
@@ -212,7 +214,8 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
         || findParam(items, "TRIAL", "ACTUAL_END_FIELD")) {
         const auto split = [](std::int64_t v) {
             const auto u = static_cast<std::uint32_t>(std::max<std::int64_t>(0, v));
-            return std::vector<std::int16_t> { static_cast<std::int16_t>(u & 0xFFFF), static_cast<std::int16_t>(u >> 16) };
+            return std::vector<std::int16_t> { static_cast<std::int16_t>(u & 0xFFFF),
+                static_cast<std::int16_t>(u >> 16) };
         };
         ed.setInts("TRIAL", "ACTUAL_START_FIELD", split(first));
         ed.setInts("TRIAL", "ACTUAL_END_FIELD", split(std::max(first, last)));
@@ -255,13 +258,14 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
         for (const auto& r : trial.fills) {
             char est[64] = "";
             if (r.estimateTests > 0) {
-                std::snprintf(est, sizeof est, "%.3f %.3f %d", r.estimatedErrorMm, r.estimatedErrorSdMm, r.estimateTests);
+                std::snprintf(
+                    est, sizeof est, "%.3f %.3f %d", r.estimatedErrorMm, r.estimatedErrorSdMm, r.estimateTests);
                 anyEstimate = true;
             }
             errors.emplace_back(est);
             markers.push_back(r.marker);
             ranges.push_back(std::to_string(trial.toFileFrame(r.range.begin)) + "-"
-                             + std::to_string(trial.toFileFrame(r.range.end - 1)));
+                + std::to_string(trial.toFileFrame(r.range.end - 1)));
             methods.push_back(r.method);
             std::string p;
             for (const auto& [k, v] : r.params) {
@@ -273,7 +277,7 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
             notes.push_back(escape(r.note, false));
         }
         ed.setNumber(kFillGroup, "USED", static_cast<double>(std::min<std::size_t>(trial.fills.size(), 32767)), 2,
-                     "number of fill records");
+            "number of fill records");
         ed.setStringList(kFillGroup, "MARKERS", markers, "marker label of each fill");
         ed.setStringList(kFillGroup, "RANGES", ranges, "first-last frame filled (file numbering)");
         ed.setStringList(kFillGroup, "METHODS", methods, "fill method id");
@@ -305,7 +309,9 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     header[1] = 0x50;
     // Words 148-149 point to a label-and-range section that is not written again.
     std::fill(header.begin() + 294, header.begin() + 298, std::uint8_t { 0 });
-    const auto clampU16 = [](std::int64_t v) { return static_cast<std::uint16_t>(std::clamp<std::int64_t>(v, 0, 65535)); };
+    const auto clampU16 = [](std::int64_t v) {
+        return static_cast<std::uint16_t>(std::clamp<std::int64_t>(v, 0, 65535));
+    };
     storeU16(header.data() + 2, clampU16(static_cast<std::int64_t>(nMarkers)));
     storeU16(header.data() + 4, clampU16(static_cast<std::int64_t>(nc * spf)));
     storeU16(header.data() + 6, clampU16(first));
@@ -372,14 +378,16 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
                 for (std::size_t f = c0; f < c1; ++f) {
                     std::uint8_t* p = dataOut + f * frameBytes + pointWords * 4;
                     if (analogMode == AnalogMode::Raw) {
-                        const std::uint8_t* r = meta->analogRaw.data() + f * per * static_cast<std::size_t>(meta->analogWordSize);
+                        const std::uint8_t* r =
+                            meta->analogRaw.data() + f * per * static_cast<std::size_t>(meta->analogWordSize);
                         if (meta->analogWordSize == 4) {
                             std::memcpy(p, r, per * 4);
                         } else {
                             for (std::size_t i = 0; i < per; ++i) {
                                 const std::uint16_t u = loadU16(r + 2 * i, Processor::Intel);
-                                storeF32(p + 4 * i, rawUnsigned ? static_cast<float>(u)
-                                                                : static_cast<float>(static_cast<std::int16_t>(u)));
+                                storeF32(p + 4 * i,
+                                    rawUnsigned ? static_cast<float>(u)
+                                                : static_cast<float>(static_cast<std::int16_t>(u)));
                             }
                         }
                     } else {
@@ -392,7 +400,8 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
             sinceReport += c1 - c0;
             if (report && options.progress && sinceReport >= 8192) {
                 sinceReport = 0;
-                if (!options.progress(static_cast<double>(c1 - f0) / static_cast<double>(std::max<std::size_t>(1, f1 - f0))))
+                if (!options.progress(
+                        static_cast<double>(c1 - f0) / static_cast<double>(std::max<std::size_t>(1, f1 - f0))))
                     cancelled = true;
             }
         }

@@ -55,8 +55,8 @@ std::optional<std::string_view> axisStem(std::string_view cell, char axis)
     if (last != axis && last != axis - 'A' + 'a')
         return std::nullopt;
     std::string_view stem = cell.substr(0, cell.size() - 1);
-    if (!stem.empty() && (stem.back() == '_' || stem.back() == '.' || stem.back() == ':' || stem.back() == ' '
-                          || stem.back() == '-'))
+    if (!stem.empty()
+        && (stem.back() == '_' || stem.back() == '.' || stem.back() == ':' || stem.back() == ' ' || stem.back() == '-'))
         stem.remove_suffix(1);
     else
         return std::nullopt;
@@ -79,8 +79,9 @@ Layout headerLayout(const std::vector<std::string_view>& cells)
     std::size_t c = 0;
     for (; c < cells.size() && c < 2; ++c) {
         const auto t = trim(cells[c]);
-        if (L.frameCol < 0 && (equalsNoCase(t, "frame") || equalsNoCase(t, "frame#") || equalsNoCase(t, "frames")
-                               || equalsNoCase(t, "frame number") || equalsNoCase(t, "field #")))
+        if (L.frameCol < 0
+            && (equalsNoCase(t, "frame") || equalsNoCase(t, "frame#") || equalsNoCase(t, "frames")
+                || equalsNoCase(t, "frame number") || equalsNoCase(t, "field #")))
             L.frameCol = static_cast<int>(c);
         else if (L.timeCol < 0 && startsWithNoCase(t, "time"))
             L.timeCol = static_cast<int>(c);
@@ -94,7 +95,10 @@ Layout headerLayout(const std::vector<std::string_view>& cells)
 class CsvFormat final : public TextFormat
 {
 public:
-    CsvFormat() : TextFormat({ "csv", "Numeric CSV (x, y, z columns)", { "csv", "txt" }, "CSV", true }) { }
+    CsvFormat()
+        : TextFormat({ "csv", "Numeric CSV (x, y, z columns)", { "csv", "txt" }, "CSV", true })
+    {
+    }
 
     int sniff(std::span<const std::byte> head) const override
     {
@@ -118,8 +122,8 @@ public:
                 if (!allNumeric(cells)) {
                     const Layout L = headerLayout(cells);
                     const std::size_t nc = cells.size() - L.firstCoord;
-                    pattern = nc >= 3 && nc % 3 == 0 && axisStem(cells[L.firstCoord], 'X') && axisStem(cells[L.firstCoord + 1], 'Y')
-                        && axisStem(cells[L.firstCoord + 2], 'Z');
+                    pattern = nc >= 3 && nc % 3 == 0 && axisStem(cells[L.firstCoord], 'X')
+                        && axisStem(cells[L.firstCoord + 1], 'Y') && axisStem(cells[L.firstCoord + 2], 'Z');
                     width = cells.size();
                     continue;
                 }
@@ -142,11 +146,11 @@ public:
 
 private:
     void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-               std::vector<std::string>& warnings) const override;
+        std::vector<std::string>& warnings) const override;
 };
 
 void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-                      std::vector<std::string>& warnings) const
+    std::vector<std::string>& warnings) const
 {
     LineReader lr(bytes);
     Progress progress(options, bytes.size());
@@ -168,8 +172,8 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         const std::size_t used = usedCells(cells, L.firstCoord);
         const std::size_t nc = used - L.firstCoord;
         if (nc == 0 || nc % 3 != 0)
-            fail(ErrorCode::Malformed, firstLineNo, "the header names " + std::to_string(nc)
-                                                        + " coordinate columns; a marker needs three (x, y, z)");
+            fail(ErrorCode::Malformed, firstLineNo,
+                "the header names " + std::to_string(nc) + " coordinate columns; a marker needs three (x, y, z)");
         for (std::size_t k = 0; k < nc / 3; ++k) {
             const std::size_t c = L.firstCoord + 3 * k;
             const auto sx = axisStem(cells[c], 'X'), sy = axisStem(cells[c + 1], 'Y'), sz = axisStem(cells[c + 2], 'Z');
@@ -191,8 +195,8 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         if (sep != 0 && used > 1 && trim(cells[used - 1]).empty())
             --used;
         if (used % 3 != 0)
-            fail(ErrorCode::Malformed, firstLineNo, "the rows have " + std::to_string(used)
-                                                        + " columns, not a multiple of 3 (x, y, z per marker)");
+            fail(ErrorCode::Malformed, firstLineNo,
+                "the rows have " + std::to_string(used) + " columns, not a multiple of 3 (x, y, z per marker)");
         for (std::size_t k = 0; k < used / 3; ++k)
             L.names.push_back("M" + std::to_string(k + 1));
         columns = used;
@@ -213,8 +217,8 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     auto addRow = [&](std::int64_t ln) {
         const std::size_t used = usedCells(cells, columns);
         if (used > columns)
-            fail(ErrorCode::Malformed, ln, "this row has " + std::to_string(used) + " columns; the first row has "
-                                               + std::to_string(columns));
+            fail(ErrorCode::Malformed, ln,
+                "this row has " + std::to_string(used) + " columns; the first row has " + std::to_string(columns));
         checkRowBudget(n, rows, budget, ln, "markers");
         for (std::size_t c = 0; c < used; ++c)
             if (!isNumericCell(cells[c]))
@@ -225,7 +229,9 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
                 firstFrame = *f;
         }
         if (L.timeCol >= 0) {
-            const auto t = static_cast<std::size_t>(L.timeCol) < used ? parseNumber(cells[static_cast<std::size_t>(L.timeCol)]) : std::nullopt;
+            const auto t = static_cast<std::size_t>(L.timeCol) < used
+                ? parseNumber(cells[static_cast<std::size_t>(L.timeCol)])
+                : std::nullopt;
             if (!t || !std::isfinite(*t))
                 timeOk = false;
             else {
@@ -268,7 +274,10 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         warnings.push_back("CSV: no data rows");
     trial.setFrameCountHint(rows);
     trial.source.format = "csv";
-    trial.source.detail = std::string(sep == ',' ? "comma" : sep == ';' ? "semicolon" : sep == '\t' ? "tab" : "space")
+    trial.source.detail = std::string(sep == ',' ? "comma"
+                                  : sep == ';'   ? "semicolon"
+                                  : sep == '\t'  ? "tab"
+                                                 : "space")
         + "-separated" + (L.header ? ", with header" : ", no header");
 }
 
@@ -276,7 +285,8 @@ Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
 {
     const std::string& S = options.separator;
     if (S != "," && S != ";" && S != "\t")
-        return makeError(ErrorCode::InvalidArgument, "numeric CSV is written with ',', ';' or tab as separator, not '" + S + "'");
+        return makeError(
+            ErrorCode::InvalidArgument, "numeric CSV is written with ',', ';' or tab as separator, not '" + S + "'");
     const double rate = trial.frameRate;
     if (!(rate > 0) || !std::isfinite(rate))
         return makeError(ErrorCode::InvalidArgument, "the trial has no frame rate; the CSV Time column needs one");

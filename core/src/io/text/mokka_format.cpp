@@ -64,7 +64,7 @@ std::size_t axesTriplets(std::string_view line, std::string_view sep, std::vecto
 
 struct PointBlock
 {
-    std::size_t timeLine = 0;  ///< index into lines
+    std::size_t timeLine = 0; ///< index into lines
     std::size_t unitsLine = 0; ///< index, or npos
     std::size_t axesLine = 0;
     std::string sep;
@@ -72,8 +72,8 @@ struct PointBlock
 };
 
 /// The point block whose Time line is line i, if it is one.
-std::optional<PointBlock> pointBlockAt(const std::vector<std::string_view>& lines, std::size_t i,
-                                       std::vector<std::string_view>& cells)
+std::optional<PointBlock> pointBlockAt(
+    const std::vector<std::string_view>& lines, std::size_t i, std::vector<std::string_view>& cells)
 {
     if (!startsWithTimeWord(lines[i]))
         return std::nullopt;
@@ -96,8 +96,8 @@ std::optional<PointBlock> pointBlockAt(const std::vector<std::string_view>& line
 }
 
 /// Find the first point block at or after line `from`.
-std::optional<PointBlock> findPointBlock(const std::vector<std::string_view>& lines, std::size_t from,
-                                         std::vector<std::string_view>& cells)
+std::optional<PointBlock> findPointBlock(
+    const std::vector<std::string_view>& lines, std::size_t from, std::vector<std::string_view>& cells)
 {
     for (std::size_t i = from; i < lines.size(); ++i)
         if (auto b = pointBlockAt(lines, i, cells))
@@ -138,8 +138,8 @@ Event parseEventName(std::string_view name)
 }
 
 /// The names on a "Time S name S S ..." line, for a point block of n triplets.
-std::vector<std::string> pointNames(std::string_view line, std::string_view sep, std::size_t n,
-                                    std::vector<std::string_view>& cells)
+std::vector<std::string> pointNames(
+    std::string_view line, std::string_view sep, std::size_t n, std::vector<std::string_view>& cells)
 {
     std::vector<std::string> names;
     // Each name is followed by two empty cells, so names are separated by three separators in a
@@ -181,7 +181,10 @@ std::vector<std::string> pointNames(std::string_view line, std::string_view sep,
 class MokkaFormat final : public TextFormat
 {
 public:
-    MokkaFormat() : TextFormat({ "mokka", "Mokka ASCII / text", { "txt", "csv" }, "text", true }) { }
+    MokkaFormat()
+        : TextFormat({ "mokka", "Mokka ASCII / text", { "txt", "csv" }, "text", true })
+    {
+    }
 
     int sniff(std::span<const std::byte> head) const override
     {
@@ -210,11 +213,11 @@ public:
 
 private:
     void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-               std::vector<std::string>& warnings) const override;
+        std::vector<std::string>& warnings) const override;
 };
 
 void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-                        std::vector<std::string>& warnings) const
+    std::vector<std::string>& warnings) const
 {
     Progress progress(options, bytes.size());
 
@@ -237,10 +240,10 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         for (std::size_t i = 0; i < lines.size(); ++i)
             if (startsWithTimeWord(lines[i]))
                 fail(ErrorCode::Malformed, lineNo(i),
-                     "the Time line is not followed by an axes line (separator, X, Y, Z, ...) within two lines");
+                    "the Time line is not followed by an axes line (separator, X, Y, Z, ...) within two lines");
         fail(ErrorCode::Malformed, 0,
-             "no point block found: a Mokka text file has a line starting with Time and the marker names, "
-             "a units line and an X, Y, Z axes line");
+            "no point block found: a Mokka text file has a line starting with Time and the marker names, "
+            "a units line and an X, Y, Z axes line");
     }
     const std::string sep = block->sep;
 
@@ -260,7 +263,7 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         std::string_view key;
         const std::string_view lt = trim(lines[i]);
         for (auto [k, dst] : { std::pair { "Frame number", &hdrFrames }, std::pair { "First frame", &hdrFirst },
-                               std::pair { "Point frequency", &hdrRate }, std::pair { "Analog frequency", &hdrAnalogRate } }) {
+                 std::pair { "Point frequency", &hdrRate }, std::pair { "Analog frequency", &hdrAnalogRate } }) {
             const std::string_view ks(k);
             if (startsWithNoCase(lt, ks) && lt.substr(ks.size(), sep.size()) == sep) {
                 slot = dst;
@@ -272,7 +275,8 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
             splitOn(lt.substr(key.size() + sep.size()), sep, cells);
             const auto value = parseNumber(cells[0]);
             if (!value)
-                warnings.push_back("line " + std::to_string(lineNo(i)) + ": '" + std::string(key) + "' has no number; ignored");
+                warnings.push_back(
+                    "line " + std::to_string(lineNo(i)) + ": '" + std::string(key) + "' has no number; ignored");
             else
                 *slot = value;
             continue;
@@ -298,8 +302,9 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
                 times.push_back(*t);
         }
         if (!timesOk || times.empty()) {
-            warnings.push_back("line " + std::to_string(lineNo(i)) + " before the point block is neither a header "
-                               "line nor an event line; skipped");
+            warnings.push_back("line " + std::to_string(lineNo(i))
+                + " before the point block is neither a header "
+                  "line nor an event line; skipped");
             continue;
         }
         std::string nm;
@@ -334,12 +339,14 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         splitOn(lines[i], sep, cells);
         const auto time = parseNumber(cells[0]);
         if (!time)
-            fail(ErrorCode::Malformed, lineNo(i), "expected a time in the first cell, found '" + excerpt(cells[0]) + "'");
+            fail(ErrorCode::Malformed, lineNo(i),
+                "expected a time in the first cell, found '" + excerpt(cells[0]) + "'");
         checkRowBudget(n, rows, budget, lineNo(i), "points");
         const std::size_t used = usedCells(cells, 1);
         if (used > 1 + 3 * n)
-            fail(ErrorCode::Malformed, lineNo(i), "this row has " + std::to_string(used) + " cells; the point block has "
-                                                      + std::to_string(n) + " points (" + std::to_string(1 + 3 * n) + " cells)");
+            fail(ErrorCode::Malformed, lineNo(i),
+                "this row has " + std::to_string(used) + " cells; the point block has " + std::to_string(n)
+                    + " points (" + std::to_string(1 + 3 * n) + " cells)");
         for (std::size_t k = 0; k < n; ++k) {
             double v[3] = { 0, 0, 0 };
             bool ok = readPoint(cells, 1 + 3 * k, lineNo(i), "cell", false, v);
@@ -364,13 +371,13 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         trial.frameRate = *hdrRate;
         if (timeRate > 0 && std::fabs(timeRate - *hdrRate) > 0.01 * *hdrRate)
             warnings.push_back("header Point frequency " + formatRate(*hdrRate) + " Hz disagrees with the Time column ("
-                               + formatRate(timeRate) + " Hz); using the header");
+                + formatRate(timeRate) + " Hz); using the header");
     } else if (timeRate > 0) {
         trial.frameRate = timeRate;
     } else {
         trial.frameRate = kDefaultRate;
         warnings.push_back("no Point frequency header and too few frames to tell the rate; assuming "
-                           + formatRate(kDefaultRate) + " Hz");
+            + formatRate(kDefaultRate) + " Hz");
     }
     if (hdrFirst && std::isfinite(*hdrFirst) && std::fabs(*hdrFirst) < 1e15) {
         trial.firstFrame = static_cast<std::int64_t>(std::llround(*hdrFirst));
@@ -379,7 +386,7 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
     }
     if (hdrFrames && *hdrFrames != static_cast<double>(rows))
         warnings.push_back("header Frame number says " + formatRate(*hdrFrames) + " frames but the point block has "
-                           + std::to_string(rows) + " rows; using the rows");
+            + std::to_string(rows) + " rows; using the rows");
     if (rows == 0)
         warnings.push_back("the point block has no data rows");
 
@@ -392,7 +399,8 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
             trial.events.push_back(std::move(e));
         }
     }
-    std::stable_sort(trial.events.begin(), trial.events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
+    std::stable_sort(
+        trial.events.begin(), trial.events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
 
     // Further sections: force-plate point blocks (skipped) and the analog block (read).
     bool analogRead = false;
@@ -411,7 +419,7 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         const auto other = pointBlockAt(lines, start, cells);
         if (other) {
             warnings.push_back("a second point block (force-plate quantities) at line " + std::to_string(lineNo(start))
-                               + " was skipped");
+                + " was skipped");
             i = other->axesLine + 1;
             while (i < lines.size() && !isBlank(lines[i]))
                 ++i;
@@ -447,8 +455,8 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
             splitOn(lines[i], sep, cells);
             const auto t = parseNumber(cells[0]);
             if (!t)
-                fail(ErrorCode::Malformed, lineNo(i), "expected a time in the first cell of the analog row, found '"
-                                                          + excerpt(cells[0]) + "'");
+                fail(ErrorCode::Malformed, lineNo(i),
+                    "expected a time in the first cell of the analog row, found '" + excerpt(cells[0]) + "'");
             if (channels > budget / (samples + 1))
                 fail(ErrorCode::Malformed, lineNo(i), "more analog samples than the size of the file can hold");
             for (std::size_t c = 0; c < channels; ++c) {
@@ -495,9 +503,10 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
         return makeError(ErrorCode::InvalidArgument, "the separator is empty");
     for (char c : S)
         if (c == '\n' || c == '\r' || isAlnum(c) || c == '.' || c == '-' || c == '+')
-            return makeError(ErrorCode::InvalidArgument, "the separator '" + S
-                                                             + "' cannot be used: it must not contain letters, digits, "
-                                                               "'.', '+', '-' or line ends");
+            return makeError(ErrorCode::InvalidArgument,
+                "the separator '" + S
+                    + "' cannot be used: it must not contain letters, digits, "
+                      "'.', '+', '-' or line ends");
     const int prec = options.precision;
     const std::size_t frames = trial.frameCount();
     const std::size_t nm = trial.markers.size();
@@ -541,7 +550,8 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
         }
         for (auto& g : groups)
             std::sort(g.second.begin(), g.second.end());
-        std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.second.front() < b.second.front(); });
+        std::stable_sort(groups.begin(), groups.end(),
+            [](const auto& a, const auto& b) { return a.second.front() < b.second.front(); });
         for (const auto& g : groups) {
             s += g.first;
             for (double t : g.second) {

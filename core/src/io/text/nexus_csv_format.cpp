@@ -35,7 +35,10 @@ std::string_view otherSection(std::string_view line)
 class NexusCsvFormat final : public TextFormat
 {
 public:
-    NexusCsvFormat() : TextFormat({ "nexus-csv", "Vicon Nexus CSV", { "csv" }, "CSV", false }) { }
+    NexusCsvFormat()
+        : TextFormat({ "nexus-csv", "Vicon Nexus CSV", { "csv" }, "CSV", false })
+    {
+    }
 
     int sniff(std::span<const std::byte> head) const override
     {
@@ -58,11 +61,11 @@ public:
 
 private:
     void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-               std::vector<std::string>& warnings) const override;
+        std::vector<std::string>& warnings) const override;
 };
 
 void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-                           std::vector<std::string>& warnings) const
+    std::vector<std::string>& warnings) const
 {
     LineReader lr(bytes);
     Progress progress(options, bytes.size());
@@ -77,7 +80,7 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
         }
         if (const auto sec = otherSection(*line); !sec.empty())
             warnings.push_back("Nexus CSV: section '" + std::string(sec) + "' (line " + std::to_string(lr.lineNumber())
-                               + ") skipped; only Trajectories are read");
+                + ") skipped; only Trajectories are read");
     }
     if (!found) {
         if (lr.lineNumber() == 0)
@@ -91,13 +94,14 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
     const auto rateLine = lr.next();
     if (!rateLine)
         fail(ErrorCode::Truncated, sectionLine, std::string("the file ends after the TRAJECTORIES line; ") + layout);
-    const char sepChar = (rateLine->find(',') == std::string_view::npos && rateLine->find('\t') != std::string_view::npos) ? '\t' : ',';
+    const char sepChar =
+        (rateLine->find(',') == std::string_view::npos && rateLine->find('\t') != std::string_view::npos) ? '\t' : ',';
     const std::string_view sep(&sepChar, 1);
     splitOn(*rateLine, sep, cells);
     const auto rate = parseNumber(cells[0]);
     if (!rate || !std::isfinite(*rate) || *rate <= 0)
-        fail(ErrorCode::Malformed, lr.lineNumber(), "expected the frame rate (e.g. 100,Hz) after TRAJECTORIES, found '"
-                                                        + excerpt(*rateLine) + "'");
+        fail(ErrorCode::Malformed, lr.lineNumber(),
+            "expected the frame rate (e.g. 100,Hz) after TRAJECTORIES, found '" + excerpt(*rateLine) + "'");
 
     const auto namesLine = lr.next();
     if (!namesLine)
@@ -120,13 +124,14 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
         fail(ErrorCode::Malformed, axesLineNo, "expected 'Field #,X,Y,Z,...' or 'Frame,Sub Frame,X,Y,Z,...'");
     const std::size_t used = usedCells(cells, offset);
     if ((used - offset) % 3 != 0)
-        fail(ErrorCode::Malformed, axesLineNo, "the X,Y,Z columns do not come in threes ("
-                                                   + std::to_string(used - offset) + " coordinate columns)");
+        fail(ErrorCode::Malformed, axesLineNo,
+            "the X,Y,Z columns do not come in threes (" + std::to_string(used - offset) + " coordinate columns)");
     static const char* axes[3] = { "X", "Y", "Z" };
     for (std::size_t c = offset; c < used; ++c)
         if (!equalsNoCase(trim(cells[c]), axes[(c - offset) % 3]))
-            fail(ErrorCode::Malformed, axesLineNo, "column " + std::to_string(c + 1) + " should be " + axes[(c - offset) % 3]
-                                                       + ", found '" + excerpt(cells[c]) + "'");
+            fail(ErrorCode::Malformed, axesLineNo,
+                "column " + std::to_string(c + 1) + " should be " + axes[(c - offset) % 3] + ", found '"
+                    + excerpt(cells[c]) + "'");
     const std::size_t n = (used - offset) / 3;
     const std::size_t budget = sampleBudget(bytes.size());
 
@@ -143,7 +148,7 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
     }
     if (unnamed)
         warnings.push_back("Nexus CSV line " + std::to_string(namesLineNo) + ": " + std::to_string(unnamed)
-                           + " trajectories have no name; named Unlabel#k");
+            + " trajectories have no name; named Unlabel#k");
 
     // Optional units line (Nexus 2.x).
     if (auto u = lr.peek(); u && !isBlank(*u)) {
@@ -168,14 +173,15 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
         if (!frame) {
             if (!otherSection(*line).empty())
                 break;
-            fail(ErrorCode::Malformed, ln, "expected a frame number in the first cell, found '"
-                                               + excerpt(cells[0]) + "'");
+            fail(ErrorCode::Malformed, ln,
+                "expected a frame number in the first cell, found '" + excerpt(cells[0]) + "'");
         }
         checkRowBudget(n, rows, budget, ln, "markers");
         const std::size_t rowCells = usedCells(cells, offset);
         if (rowCells > offset + 3 * n)
-            fail(ErrorCode::Malformed, ln, "this row has " + std::to_string(rowCells) + " cells; the header has "
-                                               + std::to_string(offset + 3 * n));
+            fail(ErrorCode::Malformed, ln,
+                "this row has " + std::to_string(rowCells) + " cells; the header has "
+                    + std::to_string(offset + 3 * n));
         for (std::size_t k = 0; k < n; ++k) {
             double v[3] = { 0, 0, 0 };
             const bool ok = readPoint(cells, offset + 3 * k, ln, "cell", false, v);
@@ -185,7 +191,7 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
             firstFrame = *frame;
         else if (*frame != lastFrame + 1 && !jumpWarned) {
             warnings.push_back("Nexus CSV: frame numbers are not consecutive at line " + std::to_string(ln)
-                               + "; rows are read in file order");
+                + "; rows are read in file order");
             jumpWarned = true;
         }
         lastFrame = *frame;
@@ -194,7 +200,7 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
     while ((line = lr.next()))
         if (const auto sec = otherSection(*line); !sec.empty())
             warnings.push_back("Nexus CSV: section '" + std::string(sec) + "' (line " + std::to_string(lr.lineNumber())
-                               + ") skipped; only Trajectories are read");
+                + ") skipped; only Trajectories are read");
     if (rows == 0)
         warnings.push_back("Nexus CSV: the Trajectories section has no data rows");
 

@@ -24,8 +24,8 @@ Error toError(const ParseError& e, const std::string& name)
     return err;
 }
 
-Result<ReadOutcome> TextFormat::read(std::span<const std::byte> bytes, const std::string& name,
-                                     const ReadOptions& options) const
+Result<ReadOutcome> TextFormat::read(
+    std::span<const std::byte> bytes, const std::string& name, const ReadOptions& options) const
 {
     try {
         ReadOutcome outcome;
@@ -219,8 +219,8 @@ std::string excerpt(std::string_view cell)
 
 void failNotNumber(std::int64_t line, std::string_view what, std::size_t index, std::string_view cell)
 {
-    fail(ErrorCode::Malformed, line, std::string(what) + " " + std::to_string(index + 1) + " ('" + excerpt(cell)
-                                         + "') is not a number");
+    fail(ErrorCode::Malformed, line,
+        std::string(what) + " " + std::to_string(index + 1) + " ('" + excerpt(cell) + "') is not a number");
 }
 
 std::size_t usedCells(const std::vector<std::string_view>& cells, std::size_t keep)
@@ -234,11 +234,12 @@ std::size_t usedCells(const std::vector<std::string_view>& cells, std::size_t ke
 void checkRowBudget(std::size_t perRow, std::size_t rows, std::size_t budget, std::int64_t line, std::string_view what)
 {
     if (perRow > budget / (rows + 1))
-        fail(ErrorCode::Malformed, line, "more frames and " + std::string(what) + " than the size of the file can hold");
+        fail(
+            ErrorCode::Malformed, line, "more frames and " + std::string(what) + " than the size of the file can hold");
 }
 
 bool readPoint(const std::vector<std::string_view>& cells, std::size_t first, std::int64_t line, std::string_view what,
-               bool stopAtMissing, double v[3])
+    bool stopAtMissing, double v[3])
 {
     bool ok = true;
     for (std::size_t a = 0; a < 3; ++a) {

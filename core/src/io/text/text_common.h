@@ -50,14 +50,17 @@ public:
     std::string displayName() const final { return m_info.displayName; }
     std::vector<std::string> extensions() const final { return m_info.extensions; }
     bool canWrite() const final { return m_info.canWrite; }
-    Result<ReadOutcome> read(std::span<const std::byte> bytes, const std::string& name,
-                             const ReadOptions& options) const final;
+    Result<ReadOutcome> read(
+        std::span<const std::byte> bytes, const std::string& name, const ReadOptions& options) const final;
 
 protected:
-    explicit TextFormat(TextFormatInfo info) : m_info(std::move(info)) { }
+    explicit TextFormat(TextFormatInfo info)
+        : m_info(std::move(info))
+    {
+    }
     /// Fill the trial and the warnings, or throw ParseError.
     virtual void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-                       std::vector<std::string>& warnings) const = 0;
+        std::vector<std::string>& warnings) const = 0;
 
 private:
     TextFormatInfo m_info;
@@ -90,7 +93,11 @@ private:
 class Progress
 {
 public:
-    Progress(const ReadOptions& options, std::size_t total) : m_options(options), m_total(total) { }
+    Progress(const ReadOptions& options, std::size_t total)
+        : m_options(options)
+        , m_total(total)
+    {
+    }
     void update(std::size_t position, std::int64_t line);
 
 private:
@@ -131,7 +138,7 @@ void checkRowBudget(std::size_t perRow, std::size_t rows, std::size_t budget, st
 /// missing cell; fails, naming the cell "<what> N", when one is not a number. With stopAtMissing
 /// the cells after a missing one are not looked at.
 bool readPoint(const std::vector<std::string_view>& cells, std::size_t first, std::int64_t line, std::string_view what,
-               bool stopAtMissing, double v[3]);
+    bool stopAtMissing, double v[3]);
 /// Appends one frame: the point when `ok` and finite, else a missing sample. Returns whether it is valid.
 bool appendSample(Trajectory& t, const double v[3], bool ok);
 /// Appends a marker with this label and no samples.

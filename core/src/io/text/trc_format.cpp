@@ -19,7 +19,10 @@ using namespace text;
 class TrcFormat final : public TextFormat
 {
 public:
-    TrcFormat() : TextFormat({ "trc", "TRC (OpenSim / Motion Analysis)", { "trc" }, "TRC", true }) { }
+    TrcFormat()
+        : TextFormat({ "trc", "TRC (OpenSim / Motion Analysis)", { "trc" }, "TRC", true })
+    {
+    }
 
     int sniff(std::span<const std::byte> head) const override
     {
@@ -37,11 +40,11 @@ public:
 
 private:
     void parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-               std::vector<std::string>& warnings) const override;
+        std::vector<std::string>& warnings) const override;
 };
 
 void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& options, Trial& trial,
-                      std::vector<std::string>& warnings) const
+    std::vector<std::string>& warnings) const
 {
     LineReader lr(bytes);
     Progress progress(options, bytes.size());
@@ -68,7 +71,7 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         warnings.push_back("TRC line 2 should list the header keys starting with DataRate; it does not");
     if (keys.size() != values.size())
         warnings.push_back("TRC header: line 2 has " + std::to_string(keys.size()) + " keys but line 3 has "
-                           + std::to_string(values.size()) + " values; using those that pair up");
+            + std::to_string(values.size()) + " values; using those that pair up");
     std::map<std::string, std::string_view> header;
     for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i)
         header[std::string(keys[i])] = values[i];
@@ -125,7 +128,8 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         if (!t.empty() && (t[0] == 'X' || t[0] == 'x'))
             lr.next();
         else
-            warnings.push_back("TRC line " + std::to_string(namesLineNo + 1) + " is not the X1 Y1 Z1 line; reading it as data");
+            warnings.push_back(
+                "TRC line " + std::to_string(namesLineNo + 1) + " is not the X1 Y1 Z1 line; reading it as data");
     } else if (!axes) {
         fail(ErrorCode::Truncated, namesLineNo, std::string("the file ends after the marker names; ") + layout);
     }
@@ -156,8 +160,9 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         else
             splitWhitespace(*row, fields);
         if (fields.size() < 2)
-            fail(ErrorCode::Malformed, ln, "a data row needs Frame#, Time and coordinates; this one has "
-                                               + std::to_string(fields.size()) + " field");
+            fail(ErrorCode::Malformed, ln,
+                "a data row needs Frame#, Time and coordinates; this one has " + std::to_string(fields.size())
+                    + " field");
         const auto frameNo = parseInteger(fields[0]);
         if (!frameNo)
             fail(ErrorCode::Malformed, ln, "the frame number '" + excerpt(fields[0]) + "' is not a whole number");
@@ -168,8 +173,9 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         const std::size_t triplets = (coords + 2) / 3;
         if (triplets > trial.markers.size()) {
             if (triplets > budget / (rows + 1))
-                fail(ErrorCode::Malformed, ln, "this row holds " + std::to_string(triplets)
-                                                   + " coordinate triplets, too many for the size of the file");
+                fail(ErrorCode::Malformed, ln,
+                    "this row holds " + std::to_string(triplets)
+                        + " coordinate triplets, too many for the size of the file");
             for (std::size_t m = trial.markers.size(); m < triplets; ++m) {
                 addMarker(trial.markers, unlabeledName(m));
                 trial.markers.back().traj.resize(rows);
@@ -186,8 +192,7 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
             firstTime = *time;
         } else if (*frameNo != lastFrameNo + 1 && !frameJumpWarned) {
             warnings.push_back("TRC: frame numbers are not consecutive at line " + std::to_string(ln) + " ("
-                               + std::to_string(lastFrameNo) + " then " + std::to_string(*frameNo)
-                               + "); rows are read in file order");
+                + std::to_string(lastFrameNo) + " then " + std::to_string(*frameNo) + "); rows are read in file order");
             frameJumpWarned = true;
         }
         lastFrameNo = *frameNo;
@@ -197,15 +202,15 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
 
     if (trial.markers.size() > namedCount)
         warnings.push_back("TRC: rows hold up to " + std::to_string(trial.markers.size())
-                           + " coordinate triplets but line 4 names " + std::to_string(namedCount)
-                           + " markers; the extra ones are named Unlabel#" + std::to_string(namedCount + 1)
-                           + " to Unlabel#" + std::to_string(trial.markers.size()));
+            + " coordinate triplets but line 4 names " + std::to_string(namedCount)
+            + " markers; the extra ones are named Unlabel#" + std::to_string(namedCount + 1) + " to Unlabel#"
+            + std::to_string(trial.markers.size()));
     if (const auto nm = headerNumber("NumMarkers"); nm && *nm != static_cast<double>(namedCount))
         warnings.push_back("TRC header says NumMarkers=" + std::string(header["NumMarkers"]) + " but line 4 names "
-                           + std::to_string(namedCount) + " markers; using the names and the data");
+            + std::to_string(namedCount) + " markers; using the names and the data");
     if (const auto nf = headerNumber("NumFrames"); nf && *nf != static_cast<double>(rows))
         warnings.push_back("TRC header says NumFrames=" + std::string(header["NumFrames"]) + " but the file holds "
-                           + std::to_string(rows) + " data rows; using the rows");
+            + std::to_string(rows) + " data rows; using the rows");
 
     // Frame rate: DataRate, else CameraRate, else from the time column.
     double rate = 0.0;
@@ -218,11 +223,12 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     if (rate <= 0) {
         rate = rateFromTimes(firstTime, lastTime, rows);
         if (rate > 0)
-            warnings.push_back("TRC header has no usable DataRate; frame rate " + formatRate(rate) + " Hz taken from the Time column");
+            warnings.push_back(
+                "TRC header has no usable DataRate; frame rate " + formatRate(rate) + " Hz taken from the Time column");
         else {
             rate = kDefaultRate;
             warnings.push_back("TRC header has no usable DataRate and the Time column cannot tell; assuming "
-                               + formatRate(rate) + " Hz");
+                + formatRate(rate) + " Hz");
         }
     }
     trial.frameRate = rate;
@@ -236,7 +242,8 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         warnings.push_back("TRC file has a header but no data rows");
     trial.setFrameCountHint(rows);
     trial.source.format = "trc";
-    trial.source.detail = std::string(tabs ? "tab" : "space") + "-separated, " + std::to_string(namedCount) + " named markers";
+    trial.source.detail =
+        std::string(tabs ? "tab" : "space") + "-separated, " + std::to_string(namedCount) + " named markers";
 }
 
 /// A label as a TRC field: no tabs or line ends inside, never empty.
@@ -308,7 +315,8 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     const Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         appendInteger(s, trial.firstFrame + static_cast<std::int64_t>(i));
         s += '\t';
-        appendFixedShortest(s, static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
+        appendFixedShortest(
+            s, static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
         s += '\t';
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
