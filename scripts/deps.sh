@@ -4,7 +4,7 @@ set -euo pipefail
 PKGS=(cmake ninja-build g++ pkgconf
       qt6-base-dev libqcustomplot-dev libqcustomplot2.1-qt6 libeigen3-dev
       libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-      xvfb xauth x11-utils fonts-dejavu-core locales)
+      xvfb xauth x11-utils fonts-dejavu-core locales clang-format)
 missing=()
 for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
