@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "trial_builders.h"
 
+#include <trajfill/gaps/gap_navigation.h>
 #include <trajfill/gaps/gaps.h>
 
 #include <gtest/gtest.h>
@@ -58,4 +59,95 @@ TEST(Gaps, NeverSeenMarker)
     ASSERT_EQ(gaps.size(), 1u);
     EXPECT_TRUE(gaps[0].atStart && gaps[0].atEnd);
     EXPECT_TRUE(summarizeGaps(t.markers[0].traj).neverSeen);
+}
+
+// ---- navigation order (N / P in the editor) ----------------------------------------------
+
+namespace {
+
+/// Three markers of 300 frames: marker 0 has an interior gap; marker 1 a start gap, an
+/// interior gap and an end gap; marker 2 an interior gap.
+Trial navigationTrial()
+{
+    Trial t = test::makeHelix(300, 3);
+    test::punch(t, 0, 50, 60);
+    test::punch(t, 1, 0, 8);
+    test::punch(t, 1, 100, 104);
+    test::punch(t, 1, 290, 300);
+    test::punch(t, 2, 10, 20);
+    return t;
+}
+
+FrameRange rangeOf(const std::optional<Gap>& g)
+{
+    return g ? g->range : FrameRange { -1, -1 };
+}
+
+} // namespace
+
+TEST(GapNavigation, NextAndPreviousSkipEndGapsByDefault)
+{
+    const auto gaps = findGaps(navigationTrial());
+    ASSERT_EQ(gaps.size(), 5u);
+    // Before anything: the first interior gap of the trial.
+    auto g = neighbourGap(gaps, { 0, -1 }, GapDirection::Next);
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->marker, 0u);
+    EXPECT_EQ(g->range, (FrameRange { 50, 60 }));
+    // Marker 1's start gap is passed over.
+    g = neighbourGap(gaps, { 0, 50 }, GapDirection::Next);
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->marker, 1u);
+    EXPECT_EQ(g->range, (FrameRange { 100, 104 }));
+    // ... and so is its end gap.
+    g = neighbourGap(gaps, { 1, 100 }, GapDirection::Next);
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->marker, 2u);
+    EXPECT_EQ(g->range, (FrameRange { 10, 20 }));
+    // Past the last gap: wraps to the first.
+    g = neighbourGap(gaps, { 2, 10 }, GapDirection::Next);
+    EXPECT_EQ(rangeOf(g), (FrameRange { 50, 60 }));
+    EXPECT_EQ(g->marker, 0u);
+    // Previous goes back the same way and wraps to the last.
+    g = neighbourGap(gaps, { 2, 10 }, GapDirection::Previous);
+    EXPECT_EQ(rangeOf(g), (FrameRange { 100, 104 }));
+    g = neighbourGap(gaps, { 0, 50 }, GapDirection::Previous);
+    EXPECT_EQ(g->marker, 2u);
+    EXPECT_EQ(rangeOf(g), (FrameRange { 10, 20 }));
+}
+
+TEST(GapNavigation, EndGapsVisitedWhenAsked)
+{
+    const auto gaps = findGaps(navigationTrial());
+    GapNavigationOptions all;
+    all.skipEndGaps = false;
+    auto g = neighbourGap(gaps, { 0, 50 }, GapDirection::Next, all);
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->marker, 1u);
+    EXPECT_EQ(g->range, (FrameRange { 0, 8 }));
+    EXPECT_TRUE(g->atStart);
+    g = neighbourGap(gaps, { 1, 100 }, GapDirection::Next, all);
+    EXPECT_EQ(rangeOf(g), (FrameRange { 290, 300 }));
+    EXPECT_TRUE(g->atEnd);
+    g = neighbourGap(gaps, { 2, 10 }, GapDirection::Previous, all);
+    EXPECT_EQ(rangeOf(g), (FrameRange { 290, 300 }));
+    // From the middle of a marker's frames: the next gap starting after that frame.
+    g = neighbourGap(gaps, { 1, 50 }, GapDirection::Next, all);
+    EXPECT_EQ(rangeOf(g), (FrameRange { 100, 104 }));
+    g = neighbourGap(gaps, { 1, 50 }, GapDirection::Previous, all);
+    EXPECT_EQ(rangeOf(g), (FrameRange { 0, 8 }));
+}
+
+TEST(GapNavigation, NothingToVisit)
+{
+    EXPECT_FALSE(neighbourGap({}, { 0, -1 }, GapDirection::Next));
+    // Only end gaps, skipped: nothing; not skipped: the one gap, from either side.
+    Trial t = test::makeHelix(100, 1);
+    test::punch(t, 0, 0, 5);
+    const auto gaps = findGaps(t);
+    EXPECT_FALSE(neighbourGap(gaps, { 0, -1 }, GapDirection::Next));
+    GapNavigationOptions all;
+    all.skipEndGaps = false;
+    EXPECT_EQ(rangeOf(neighbourGap(gaps, { 0, 0 }, GapDirection::Next, all)), (FrameRange { 0, 5 }));
+    EXPECT_EQ(rangeOf(neighbourGap(gaps, { 0, 0 }, GapDirection::Previous, all)), (FrameRange { 0, 5 }));
 }
