@@ -386,7 +386,7 @@ private slots:
         test::punch(t, 1, 0, 5);
         w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
         w.setMaxGap(20);
-        w.fillAll(2);
+        w.fillAll(FillScope::Trial);
         QVERIFY(w.document()->trial().markers[0].traj.isValid(55));
         QVERIFY(!w.document()->trial().markers[0].traj.isValid(120));
         QCOMPARE(w.document()->undoStack()->count(), 1);

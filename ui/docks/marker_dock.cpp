@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "docks/marker_dock.h"
+
+#include "document.h"
+#include "models/marker_list_model.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QHeaderView>
+#include <QKeyEvent>
+#include <QLineEdit>
+#include <QMenu>
+#include <QScrollBar>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace trajfill::ui {
+
+int tableContentWidth(const QTableView* v)
+{
+    int w = 0;
+    const int columns = v->model()->columnCount();
+    for (int c = 0; c < columns; ++c) {
+        // The columns as resized to their contents; the stretched last one does not shrink
+        // below the header's default section size.
+        const int hint = std::max(
+            static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
+        w += c + 1 < columns ? std::max(hint, v->columnWidth(c))
+                             : std::max(hint, v->horizontalHeader()->defaultSectionSize());
+    }
+    return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
+}
+
+MarkerDock::MarkerDock(Document* document, MarkerListModel* model, QWidget* parent)
+    : QDockWidget(tr("Markers"), parent)
+    , m_document(document)
+    , m_model(model)
+    , m_proxy(new QSortFilterProxyModel(this))
+{
+    setObjectName(QStringLiteral("markersDock"));
+    m_proxy->setSourceModel(model);
+    m_proxy->setSortRole(MarkerListModel::SortRole);
+    m_proxy->setFilterKeyColumn(MarkerListModel::Label);
+    m_proxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
+
+    auto* panel = new QWidget(this);
+    auto* l = new QVBoxLayout(panel);
+    l->setContentsMargins(4, 4, 4, 4);
+    m_filter = new QLineEdit(panel);
+    m_filter->setObjectName(QStringLiteral("markerFilter"));
+    m_filter->setPlaceholderText(tr("Filter markers"));
+    m_filter->setClearButtonEnabled(true);
+    l->addWidget(m_filter);
+    m_view = new QTableView(panel);
+    m_view->setObjectName(QStringLiteral("markerView"));
+    m_view->setModel(m_proxy);
+    m_view->setSortingEnabled(true);
+    m_view->sortByColumn(-1, Qt::AscendingOrder);
+    m_view->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_view->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    m_view->verticalHeader()->hide();
+    m_view->verticalHeader()->setDefaultSectionSize(m_view->fontMetrics().height() + 6);
+    m_view->horizontalHeader()->setStretchLastSection(true);
+    m_view->setAlternatingRowColors(true);
+    m_view->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_view->setContextMenuPolicy(Qt::CustomContextMenu);
+    l->addWidget(m_view);
+    setWidget(panel);
+
+    connect(m_filter, &QLineEdit::textChanged, m_proxy,
+        qOverload<const QString&>(&QSortFilterProxyModel::setFilterFixedString));
+    connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+        [this] { emit currentMarkerChanged(currentMarker()); });
+    connect(m_view, &QWidget::customContextMenuRequested, this, &MarkerDock::showContextMenu);
+}
+
+int MarkerDock::currentMarker() const
+{
+    const QModelIndex pi = m_view->selectionModel()->currentIndex();
+    return pi.isValid() ? m_proxy->mapToSource(pi).row() : -1;
+}
+
+void MarkerDock::selectMarker(int marker)
+{
+    if (marker < 0 || marker >= m_model->rowCount())
+        return;
+    if (!m_proxy->mapFromSource(m_model->index(marker, 0)).isValid())
+        m_filter->clear();
+    const QModelIndex pi = m_proxy->mapFromSource(m_model->index(marker, 0));
+    m_view->selectionModel()->setCurrentIndex(pi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    m_view->scrollTo(pi);
+}
+
+std::vector<std::size_t> MarkerDock::selectedMarkers() const
+{
+    std::vector<std::size_t> out;
+    for (const QModelIndex& pi : m_view->selectionModel()->selectedRows())
+        out.push_back(static_cast<std::size_t>(m_proxy->mapToSource(pi).row()));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+int MarkerDock::contentWidth() const
+{
+    return tableContentWidth(m_view);
+}
+
+void MarkerDock::leaveFilter()
+{
+    if (m_filter->hasFocus())
+        m_view->setFocus(Qt::OtherFocusReason);
+}
+
+bool MarkerDock::eventFilter(QObject* watched, QEvent* event)
+{
+    // Esc leaves the filter (its text stays), so the single-key shortcuts work again.
+    if (watched == m_filter && event->type() == QEvent::KeyPress
+        && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+        leaveFilter();
+        return true;
+    }
+    return QDockWidget::eventFilter(watched, event);
+}
+
+void MarkerDock::showContextMenu(const QPoint& pos)
+{
+    // Use the clicked (or the selected) points as donors, never, or by their role
+    // (Document::setDonorUse; the preview recomputes). Actions are named actionDonorAlways,
+    // actionDonorNever and actionDonorByRole.
+    const QModelIndex at = m_view->indexAt(pos);
+    if (!at.isValid() || !m_document->hasTrial())
+        return;
+    std::vector<std::size_t> markers;
+    if (m_view->selectionModel()->isRowSelected(at.row(), at.parent())) {
+        for (const QModelIndex& pi : m_view->selectionModel()->selectedRows())
+            markers.push_back(static_cast<std::size_t>(m_proxy->mapToSource(pi).row()));
+    } else {
+        markers.push_back(static_cast<std::size_t>(m_proxy->mapToSource(at).row()));
+    }
+    const Trial& t = m_document->trial();
+    const DonorUse current = t.markers[markers.front()].donorUse;
+    const bool same =
+        std::all_of(markers.begin(), markers.end(), [&](std::size_t m) { return t.markers[m].donorUse == current; });
+    QMenu menu(m_view);
+    auto* group = new QActionGroup(&menu);
+    Document* document = m_document;
+    auto add = [&](const QString& text, const char* name, DonorUse use) {
+        QAction* a = menu.addAction(text);
+        a->setObjectName(QLatin1String(name));
+        a->setCheckable(true);
+        a->setChecked(same && use == current);
+        group->addAction(a);
+        connect(a, &QAction::triggered, document, [document, markers, use] {
+            for (std::size_t m : markers)
+                document->setDonorUse(m, use);
+        });
+    };
+    add(tr("Use as donor"), "actionDonorAlways", DonorUse::Always);
+    add(tr("Never use as donor"), "actionDonorNever", DonorUse::Never);
+    add(tr("Donor by role"), "actionDonorByRole", DonorUse::ByRole);
+    menu.exec(m_view->viewport()->mapToGlobal(pos));
+}
+
+} // namespace trajfill::ui

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "welcome_page.h"
+
+#include <QDir>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace trajfill::ui {
+
+WelcomePage::WelcomePage(const QString& samplePath, QWidget* parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("welcomePage"));
+    auto* l = new QVBoxLayout(this);
+    l->addStretch();
+    auto* title = new QLabel(tr("<h2>TrajFill</h2><p>Open a C3D, TRC, Mokka text or CSV trial to find and fill "
+                                "the gaps in its marker trajectories.</p>"),
+        this);
+    title->setAlignment(Qt::AlignCenter);
+    l->addWidget(title);
+    auto* row = new QHBoxLayout;
+    row->addStretch();
+    auto* openButton = new QPushButton(tr("Open a file..."), this);
+    auto* sampleButton = new QPushButton(tr("Open the sample trial"), this);
+    sampleButton->setObjectName(QStringLiteral("openSample"));
+    row->addWidget(openButton);
+    row->addWidget(sampleButton);
+    row->addStretch();
+    l->addLayout(row);
+    auto* sampleLabel = new QLabel(this);
+    sampleLabel->setAlignment(Qt::AlignCenter);
+    l->addWidget(sampleLabel);
+    l->addStretch();
+    sampleButton->setEnabled(!samplePath.isEmpty());
+    sampleLabel->setText(samplePath.isEmpty() ? tr("(no sample trial found next to the program)")
+                                              : tr("Sample: %1").arg(QDir::toNativeSeparators(samplePath)));
+    connect(openButton, &QPushButton::clicked, this, &WelcomePage::openRequested);
+    connect(sampleButton, &QPushButton::clicked, this, &WelcomePage::openSampleRequested);
+}
+
+} // namespace trajfill::ui
