@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "docks/marker_dock.h"
 #include "document.h"
 #include "fill/fill_controller.h"
+#include "fill/fill_panel.h"
 #include "main_window.h"
 #include "models/gap_table_model.h"
 #include "models/marker_list_model.h"
@@ -13,18 +15,25 @@
 #include <trajfill/model/compare.h>
 
 #include <QAction>
+#include <QApplication>
 #include <QDialog>
+#include <QElapsedTimer>
 #include <QFontMetrics>
 #include <QHeaderView>
 #include <QImage>
+#include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QPointer>
+#include <QProgressDialog>
 #include <QScrollBar>
 #include <QSortFilterProxyModel>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -114,11 +123,9 @@ private slots:
         QVERIFY(zlo <= 150 && zhi >= 180);
         QVERIFY(zhi - zlo < 300); // zoomed to the gap with 1 s (100 frames) of context each side
 
-        // The grab shows the green measured curve and the red preview.
-        QTest::qWait(50);
-        const QImage img = w.tracePlot()->grab().toImage();
-        QVERIFY2(countColor(img, QColor(220, 0, 0)) > 50, "no red preview pixels");
-        QVERIFY2(countColor(img, QColor(0, 150, 0)) > 50, "no green measured pixels");
+        // The grab shows the green measured curve and the red preview (once the queued replot ran).
+        QTRY_VERIFY2(countColor(w.tracePlot()->grab().toImage(), QColor(220, 0, 0)) > 50, "no red preview pixels");
+        QVERIFY2(countColor(w.tracePlot()->grab().toImage(), QColor(0, 150, 0)) > 50, "no green measured pixels");
 
         const TrajectoryPatch preview = w.fillController()->preview()->patch;
         const Trajectory before = w.document()->trial().markers[1].traj;
@@ -218,8 +225,7 @@ private slots:
         QString msg;
         QVERIFY2(load(w, samplePath("561xxa01_anonym.C3D"), &msg), qPrintable(msg));
         const QStringList warnings = w.readerWarnings();
-        if (warnings.isEmpty())
-            QSKIP("the reader gives no warning for this sample in this build");
+        QVERIFY2(!warnings.isEmpty(), "this sample's reader warnings are what this test lists");
         // The status bar names the first warning instead of ending in "warnings:".
         const QString status = w.statusBar()->currentMessage();
         QVERIFY2(!status.trimmed().endsWith(QLatin1Char(':')), qPrintable(status));
@@ -250,15 +256,13 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QString msg;
         QVERIFY2(load(w, samplePath("walkingOptiTrack.c3d"), &msg), qPrintable(msg));
-        QTest::qWait(50);
         w.selectGap(6, { 873, 923 }); // as in docs/screenshots/editor.png
-        QTest::qWait(50);
-        QCOMPARE(w.gapView()->horizontalScrollBar()->maximum(), 0);
+        QTRY_COMPARE(w.gapView()->horizontalScrollBar()->maximum(), 0);
         QTableView* v = w.markerView();
         const int last = v->model()->columnCount() - 1;
         QVERIFY(last >= 4);
         // Every column, the last ("Filled") included, fits in the view at its content width.
-        QCOMPARE(v->horizontalScrollBar()->maximum(), 0);
+        QTRY_COMPARE(v->horizontalScrollBar()->maximum(), 0);
         for (int c = 0; c <= last; ++c)
             QVERIFY2(v->columnWidth(c) >= std::max(static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c),
                                               v->horizontalHeader()->sectionSizeHint(c))
@@ -272,8 +276,7 @@ private slots:
         // Many markers (a vertical scroll bar) and the compare dock open: still no column cut off.
         QVERIFY2(load(w, samplePath("PiG_Motion-FlatFoot-Hole.c3d"), &msg), qPrintable(msg));
         w.showCompare(true);
-        QTest::qWait(50);
-        QVERIFY2(v->horizontalHeader()->length() <= v->viewport()->width(),
+        QTRY_VERIFY2(v->horizontalHeader()->length() <= v->viewport()->width(),
             qPrintable(QStringLiteral("%1 > %2").arg(v->horizontalHeader()->length()).arg(v->viewport()->width())));
         QVERIFY(w.gapView()->horizontalHeader()->length() <= w.gapView()->viewport()->width());
     }
@@ -314,8 +317,8 @@ private slots:
         test::punch(t, 0, 60, 80);
         test::punch(t, 0, 200, 230);
         w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
-        QTest::qWait(20);
         QWidget* plot = w.tracePlot()->plotWidget();
+        QTRY_VERIFY(plot->isVisible() && plot->rect().contains(w.tracePlot()->pixelOf(215, 1)));
         QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, w.tracePlot()->pixelOf(215, 1));
         QVERIFY(w.fillController()->hasGap());
         QCOMPARE(w.fillController()->gap(), (FrameRange { 200, 230 }));
@@ -355,8 +358,10 @@ private slots:
         }
         MainWindow w2;
         QCOMPARE(w2.fillController()->methodId(), QStringLiteral("cubic-spline"));
+        QCOMPARE(w2.fillPanel()->maxGap(), 42);
         QVERIFY(w2.action(QStringLiteral("actionApply")));
         w2.setMethod(QStringLiteral("linear"));
+        w2.setMaxGap(25);
         w2.close();
     }
 
@@ -424,10 +429,7 @@ private slots:
         w.resize(1300, 850);
         w.show();
         QString msg;
-        const bool ok = load(w, samplePath("561xxa01_anonym.C3D"), &msg);
-        if (!ok && msg.contains(QStringLiteral("not available yet")))
-            QSKIP("the C3D reader is not in this build yet");
-        QVERIFY2(ok, qPrintable(msg));
+        QVERIFY2(load(w, samplePath("561xxa01_anonym.C3D"), &msg), qPrintable(msg));
         const Trial& t = w.document()->trial();
         // Facts from resources/samples/PROVENANCE.md.
         QCOMPARE(t.markers.size(), std::size_t(34));
@@ -461,10 +463,7 @@ private slots:
         QVERIFY(dir.isValid());
         const QString out = dir.filePath(QStringLiteral("filled.c3d"));
         QSignalSpy saved(&w, &MainWindow::saveFinished);
-        const bool wrote = w.saveTo(out);
-        if (!wrote && w.lastMessage().contains(QStringLiteral("cannot be written")))
-            QSKIP("the C3D writer is not in this build yet");
-        QVERIFY2(wrote, qPrintable(w.lastMessage()));
+        QVERIFY2(w.saveTo(out), qPrintable(w.lastMessage()));
         QCOMPARE(saved.count(), 1);
         QVERIFY2(saved.first().at(2).toString().contains(QStringLiteral("verified")),
             qPrintable(saved.first().at(2).toString()));
@@ -496,10 +495,7 @@ private slots:
         MainWindow w;
         w.setInteractive(false);
         QString msg;
-        const bool ok = load(w, samplePath("PiG_Motion-FlatFoot-Hole.c3d"), &msg);
-        if (!ok && msg.contains(QStringLiteral("not available yet")))
-            QSKIP("the C3D reader is not in this build yet");
-        QVERIFY2(ok, qPrintable(msg));
+        QVERIFY2(load(w, samplePath("PiG_Motion-FlatFoot-Hole.c3d"), &msg), qPrintable(msg));
         QCOMPARE(w.document()->trial().frameCount(), std::size_t(320));
         QCOMPARE(w.document()->trial().firstFrame, std::int64_t(143));
         // The 35 physical markers are complete (PROVENANCE.md); their rows show no gaps.
@@ -511,8 +507,8 @@ private slots:
         QCOMPARE(w.tracePlot()->eventLineCount(), 30);
         // Plug-in Gait model outputs stand apart from the measured markers.
         const int lkneeAngles = w.document()->trial().findMarker("LKneeAngles");
-        if (lkneeAngles >= 0)
-            QVERIFY(w.markerModel()->index(lkneeAngles, 0).data(Qt::FontRole).value<QFont>().italic());
+        QVERIFY(lkneeAngles >= 0);
+        QVERIFY(w.markerModel()->index(lkneeAngles, 0).data(Qt::FontRole).value<QFont>().italic());
         QVERIFY(!w.markerModel()->index(lbhd, 0).data(Qt::FontRole).value<QFont>().italic());
     }
 
