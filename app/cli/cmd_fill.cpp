@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // trajfill-cli fill | evaluate | paper
 #include "cli.h"
+#include "cli_common.h"
 
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/batch.h>
@@ -424,7 +425,7 @@ void addFillCommands(CLI::App& app, Context& ctx)
             if (plan->suspectFilled > 0)
                 out << "; " << plan->suspectFilled << " suspect filled as asked";
             out << "\n";
-            if (auto st = writeTrialFile(*trial, o->out); !st) {
+            if (auto st = writeTrialFile(*trial, o->out, {}, cliWriteOptions(o->out)); !st) {
                 *ctx.err << "trajfill-cli: " << st.error().describe() << "\n";
                 ctx.exitCode = st.error().code == ErrorCode::InvalidArgument ? kUsage : kFailed;
                 return;

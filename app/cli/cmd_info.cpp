@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // trajfill-cli info | gaps | convert
 #include "cli.h"
+#include "cli_common.h"
 #include "json.h"
 
 #include <trajfill/fill/donors.h>
@@ -296,7 +297,7 @@ void addInfoCommands(CLI::App& app, Context& ctx)
             auto ro = load(*in, ctx);
             if (!ro)
                 return;
-            WriteOptions opt;
+            WriteOptions opt = cliWriteOptions(*outPath, *to);
             if (auto s = separatorFromName(*sep))
                 opt.separator = *s;
             opt.missing = *missing == "zero" ? MissingStyle::Zero : MissingStyle::Empty;

@@ -167,7 +167,7 @@ TEST(MokkaWriter, ExactlyMokkaLayout)
 
 TEST(MokkaWriter, DefaultStreamNumberFormat)
 {
-    // 6 significant digits, shortest of fixed/exponent: 1234.57, 0.0166667, 1e-05.
+    // Mokka's 6 significant digits, shortest of fixed/exponent: 1234.57, 0.0166667, 1e-05.
     Trial t;
     t.frameRate = 60;
     Marker m;
@@ -176,10 +176,15 @@ TEST(MokkaWriter, DefaultStreamNumberFormat)
     m.traj.set(0, 1234.5678, 0.01666666666, 0.00001);
     m.traj.set(1, 1, 2, 3);
     t.markers.push_back(m);
-    const std::string s = writeAs("mokka", t);
+    WriteOptions o;
+    o.precision = 6;
+    const std::string s = writeAs("mokka", t, o);
     EXPECT_NE(s.find("\n0,1234.57,0.0166667,1e-05\n"), std::string::npos) << s;
     EXPECT_NE(s.find("\n0.0166667,1,2,3\n"), std::string::npos) << s;
-    WriteOptions o;
+    // The default is exact: the shortest text that reads back to the same double.
+    const std::string exact = writeAs("mokka", t);
+    EXPECT_NE(exact.find("\n0,1234.5678,0.01666666666,1e-05\n"), std::string::npos) << exact;
+    EXPECT_NE(exact.find("\n0.016666666666666666,1,2,3\n"), std::string::npos) << exact;
     o.precision = 3;
     EXPECT_NE(writeAs("mokka", t, o).find("\n0,1.23e+03,0.0167,1e-05\n"), std::string::npos);
 }

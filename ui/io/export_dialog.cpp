@@ -25,9 +25,12 @@ ExportDialog::ExportDialog(QWidget* parent)
     m_separator->addItem(tr("Space"), QStringLiteral(" "));
     m_missing->addItem(tr("Empty field"), static_cast<int>(MissingStyle::Empty));
     m_missing->addItem(tr("Zero"), static_cast<int>(MissingStyle::Zero));
+    // Digits, never kExactPrecision: the export is verified by reading it back within this precision.
     m_precision->setRange(3, 17);
-    m_precision->setValue(WriteOptions {}.precision);
+    m_precision->setValue(kDefaultPrecision);
     m_precision->setSuffix(tr(" significant digits"));
+    m_precision->setToolTip(tr("Significant digits of every coordinate in TRC, Mokka text and CSV "
+                               "(6 is what Mokka writes; 17 reads back exactly)"));
 
     auto* form = new QFormLayout(this);
     form->addRow(tr("Format"), m_format);

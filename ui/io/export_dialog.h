@@ -18,7 +18,11 @@ class ExportDialog : public QDialog
 public:
     explicit ExportDialog(QWidget* parent = nullptr);
 
+    /// The precision the dialog starts with: Mokka's 6 significant digits.
+    static constexpr int kDefaultPrecision = 6;
+
     QString formatId() const;
+    /// Separator, missing style and precision, for whichever format is chosen (precision applies to all).
     WriteOptions options() const;
 
 private:

@@ -234,8 +234,11 @@ Status writeTrialFile(
             path + ": cannot tell which format to write; use .c3d, .trc, .txt or .csv, or name the format");
     if (!format->canWrite())
         return makeError(ErrorCode::Unsupported, path + ": " + format->displayName() + " cannot be written");
+    WriteOptions named = options;
+    if (named.fileName.empty())
+        named.fileName = std::filesystem::path(path).filename().string();
     std::vector<std::byte> out;
-    if (auto st = format->write(trial, out, options); !st) {
+    if (auto st = format->write(trial, out, named); !st) {
         Error e = st.error();
         e.message = path + ": " + e.message;
         return e;

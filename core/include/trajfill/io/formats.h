@@ -28,11 +28,22 @@ struct ReadOutcome
 
 enum class MissingStyle { Empty, Zero };
 
+/// WriteOptions::precision meaning "every coordinate as the shortest text that reads back to the
+/// same value" (samples from a C3D file: to the same float), so a file round-trips losslessly.
+inline constexpr int kExactPrecision = 0;
+
 struct WriteOptions
 {
     std::string separator = ","; ///< text formats
     MissingStyle missing = MissingStyle::Empty;
-    int precision = 6; ///< significant digits for text formats (Mokka style)
+    /// Significant digits of the coordinates in every text format (TRC, Mokka text, CSV), 1 to 17,
+    /// or kExactPrecision (0 or less). The default is exact, so a write never loses data unless asked;
+    /// Mokka itself writes 6. TRC keeps fixed notation (no exponent) at any precision. The Time column
+    /// of TRC and CSV is always exact; Mokka text writes every number, times too, at this precision.
+    int precision = kExactPrecision;
+    /// The name of the file being written, for formats whose header names it (TRC's PathFileType
+    /// line). writeTrialFile sets it from the path it writes; empty: named after the source file.
+    std::string fileName;
     std::function<bool(double)> progress;
 };
 

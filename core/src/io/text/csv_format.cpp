@@ -316,7 +316,7 @@ Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
             for (int a = 0; a < 3; ++a) {
                 s += S;
                 if (ok)
-                    appendShortest(s, a == 0 ? t.x[i] : a == 1 ? t.y[i] : t.z[i]);
+                    appendCoordinateText(s, a == 0 ? t.x[i] : a == 1 ? t.y[i] : t.z[i], options.precision);
                 else
                     s += missing;
             }

@@ -518,7 +518,7 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
 
     std::string s;
     s.reserve(4096 + frames * (16 + nm * 30));
-    auto num = [&](double v) { appendGeneral(s, v, prec); };
+    auto num = [&](double v) { appendCoordinateText(s, v, prec); };
 
     // 1. Header.
     s += "Frame number" + S;

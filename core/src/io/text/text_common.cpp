@@ -320,6 +320,23 @@ void appendGeneral(std::string& out, double v, int precision)
     out.append(buf, r.ptr);
 }
 
+void appendCoordinateText(std::string& out, double v, int precision)
+{
+    if (precision <= kExactPrecision)
+        appendShortest(out, v);
+    else
+        appendGeneral(out, v, precision);
+}
+
+double roundToSignificant(double v, int precision)
+{
+    std::string s;
+    appendGeneral(s, v, precision);
+    double r = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), r);
+    return ec == std::errc() && end == s.data() + s.size() ? r : v;
+}
+
 void appendInteger(std::string& out, std::int64_t v)
 {
     char buf[32];

@@ -171,6 +171,11 @@ void appendFixedShortest(std::string& out, double v);
 void appendShortest(std::string& out, double v);
 /// C++ default stream format (printf %.<precision>g), C locale.
 void appendGeneral(std::string& out, double v, int precision);
+/// A coordinate at WriteOptions::precision: the shortest exact text for kExactPrecision, else
+/// printf %.<precision>g (an exponent where %g uses one).
+void appendCoordinateText(std::string& out, double v, int precision);
+/// The value rounded to `precision` significant digits (1 to 17), as printf %.<precision>g reads back.
+double roundToSignificant(double v, int precision);
 void appendInteger(std::string& out, std::int64_t v);
 
 /// Append a string's bytes to the output buffer.

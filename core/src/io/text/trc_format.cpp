@@ -257,11 +257,16 @@ std::string trcLabel(const std::string& label, std::size_t index)
     return s;
 }
 
-/// A coordinate that reads back exactly, in fixed notation for every TRC reader. Samples that came
-/// from a C3D file are floats: their shortest float text reads back to the same float (and keeps
-/// the file small); any other value gets the shortest text that reads back to the same double.
-void appendCoordinate(std::string& out, double v, bool floatOrigin)
+/// A coordinate in fixed notation for every TRC reader, at WriteOptions::precision. Exact: samples
+/// that came from a C3D file are floats, and their shortest float text reads back to the same float
+/// (and keeps the file small); any other value gets the shortest text that reads back to the same
+/// double. With N significant digits: the shortest fixed text of the value rounded to N digits.
+void appendCoordinate(std::string& out, double v, bool floatOrigin, int precision)
 {
+    if (precision > kExactPrecision) {
+        appendFixedShortest(out, roundToSignificant(v, precision));
+        return;
+    }
     const float f = static_cast<float>(v);
     if (floatOrigin && static_cast<double>(f) == v) {
         char buf[128];
@@ -283,12 +288,17 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     std::string s;
     s.reserve(4096 + frames * (24 + nm * 36));
 
-    std::string fileName = baseName(trial.source.path);
-    if (const auto dot = fileName.find_last_of('.'); dot != std::string::npos)
-        fileName = fileName.substr(0, dot);
-    if (fileName.empty())
-        fileName = "trajfill";
-    fileName = trcLabel(fileName, 0) + ".trc";
+    // The header names the file written; without a name (writes to memory), the source's, as .trc.
+    std::string fileName = baseName(options.fileName);
+    if (fileName.empty()) {
+        fileName = baseName(trial.source.path);
+        if (const auto dot = fileName.find_last_of('.'); dot != std::string::npos)
+            fileName = fileName.substr(0, dot);
+        if (fileName.empty())
+            fileName = "trajfill";
+        fileName += ".trc";
+    }
+    fileName = trcLabel(fileName, 0);
 
     std::string rate;
     appendFixedShortest(rate, trial.frameRate);
@@ -321,11 +331,11 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
             if (writableSample(t, i)) {
-                appendCoordinate(s, t.x[i], floatOrigin);
+                appendCoordinate(s, t.x[i], floatOrigin, options.precision);
                 s += '\t';
-                appendCoordinate(s, t.y[i], floatOrigin);
+                appendCoordinate(s, t.y[i], floatOrigin, options.precision);
                 s += '\t';
-                appendCoordinate(s, t.z[i], floatOrigin);
+                appendCoordinate(s, t.z[i], floatOrigin, options.precision);
                 s += '\t';
             } else {
                 s += "\t\t\t";
