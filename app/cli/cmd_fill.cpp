@@ -4,6 +4,7 @@
 #include "cli_common.h"
 
 #include <trajfill/eval/evaluation.h>
+#include <trajfill/eval/evaluation_csv.h>
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/io/formats.h>
@@ -212,35 +213,9 @@ void printTable(const Trial& t, const EvalReport& r, std::ostream& out)
         out << "warning: " << wmsg << "\n";
 }
 
-std::string csvText(const EvalReport& r)
-{
-    std::ostringstream o;
-    o << "marker,method,gap_frames,gap_ms,gaps,failures,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,simultaneous\n";
-    auto num = [](double v) {
-        if (!std::isfinite(v))
-            return std::string();
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.6g", v);
-        return std::string(buf);
-    };
-    auto quote = [](const std::string& s) {
-        if (s.find_first_of(",\"\n") == std::string::npos)
-            return s;
-        std::string q = "\"";
-        for (char c : s)
-            q += c == '"' ? std::string("\"\"") : std::string(1, c);
-        return q + "\"";
-    };
-    for (const auto& s : r.stats)
-        o << quote(s.markerLabel) << "," << quote(s.method) << "," << s.gapFrames << "," << num(s.gapMs) << ","
-          << s.gaps << "," << s.failures << "," << num(s.meanMm) << "," << num(s.rmseMm) << "," << num(s.medianMm)
-          << "," << num(s.p95Mm) << "," << num(s.maxMm) << "," << s.simultaneous << "\n";
-    return o.str();
-}
-
 bool writeCsv(const EvalReport& r, const std::string& path, Context& ctx)
 {
-    const std::string text = csvText(r);
+    const std::string text = evaluationCsv(r);
     auto st = writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
     if (!st) {
         *ctx.err << "trajfill-cli: " << st.error().describe() << "\n";

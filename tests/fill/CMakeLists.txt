@@ -10,6 +10,7 @@ add_executable(fill_test
   param_locale_test.cpp
   fill_real_data_test.cpp
   roles_test.cpp
-  fill_engine_v2_test.cpp)
+  fill_engine_v2_test.cpp
+  evaluation_csv_test.cpp)
 target_link_libraries(fill_test PRIVATE trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
 gtest_discover_tests(fill_test DISCOVERY_TIMEOUT 30)
