@@ -91,59 +91,27 @@ bool applyDonorOverrides(
     return true;
 }
 
-/// Check key=value parameters against a method's ParamSpecs.
+/// key=value items checked by validateParam (core) and stored in `out`; false (exit 1) on the first bad one.
 bool parseParams(const FillMethod& method, const std::vector<std::string>& items, ParamValues& out, Context& ctx)
 {
-    const auto specs = method.parameters();
     for (const auto& item : items) {
         const auto eq = item.find('=');
         if (eq == std::string::npos || eq == 0)
             return usageError(ctx, "parameter '" + item + "' is not key=value");
         const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
-        const auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.key == key; });
-        if (it == specs.end()) {
-            std::string known;
-            for (const auto& p : specs)
-                known += (known.empty() ? "" : ", ") + p.key;
-            return usageError(ctx,
-                "method " + method.id() + " has no parameter '" + key + "'"
-                    + (known.empty() ? " (it takes none)" : " (it takes: " + known + ")"));
-        }
-        if (it->kind == ParamSpec::Kind::Int || it->kind == ParamSpec::Kind::Double) {
-            char* end = nullptr;
-            const double v = std::strtod(value.c_str(), &end);
-            const bool integral = it->kind == ParamSpec::Kind::Double || std::floor(v) == v;
-            if (value.empty() || *end != '\0' || !integral || v < it->min || v > it->max)
-                return usageError(ctx,
-                    "parameter " + key + " must be " + (it->kind == ParamSpec::Kind::Int ? "an integer" : "a number")
-                        + " from " + fmt(it->min, it->kind == ParamSpec::Kind::Int ? 0 : 4) + " to "
-                        + fmt(it->max, it->kind == ParamSpec::Kind::Int ? 0 : 4));
-        }
-        if (it->kind == ParamSpec::Kind::Choice
-            && std::find(it->choices.begin(), it->choices.end(), value) == it->choices.end()) {
-            std::string known;
-            for (const auto& c : it->choices)
-                known += (known.empty() ? "" : ", ") + c;
-            return usageError(ctx, "parameter " + key + " must be one of: " + known);
-        }
+        if (auto st = validateParam(method, key, value); !st)
+            return usageError(ctx, st.error().message);
         out.set(key, value);
     }
     return true;
 }
 
-/// Marker-valued parameters must name markers of the trial ("auto" and empty mean automatic).
+/// Marker-valued parameters name markers of the trial (validateMarkerParams); false (exit 1) otherwise.
 bool checkMarkerParams(
     const FillMethod& method, const ParamValues& values, const Trial& t, const std::string& file, Context& ctx)
 {
-    for (const auto& spec : method.parameters()) {
-        if (spec.kind != ParamSpec::Kind::Marker && spec.kind != ParamSpec::Kind::MarkerList)
-            continue;
-        if (!values.has(spec.key))
-            continue;
-        for (const auto& label : values.list(spec.key))
-            if (label != "auto" && t.findMarker(label) < 0)
-                return usageError(ctx, file + ": parameter " + spec.key + ": no marker named '" + label + "'");
-    }
+    if (auto st = validateMarkerParams(method, values, t); !st)
+        return usageError(ctx, file + ": " + st.error().message);
     return true;
 }
 

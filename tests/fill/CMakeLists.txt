@@ -11,6 +11,7 @@ add_executable(fill_test
   fill_real_data_test.cpp
   roles_test.cpp
   fill_engine_v2_test.cpp
-  evaluation_csv_test.cpp)
+  evaluation_csv_test.cpp
+  param_validation_test.cpp)
 target_link_libraries(fill_test PRIVATE trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
 gtest_discover_tests(fill_test DISCOVERY_TIMEOUT 30)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <trajfill/fill/fill_method.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <system_error>
 
 namespace trajfill {
@@ -80,6 +82,104 @@ std::vector<std::string> ParamValues::list(const std::string& key) const
         start = comma + 1;
     }
     return out;
+}
+
+namespace {
+
+/// printf %.<decimals>f in C-locale form, for the ranges in messages.
+std::string fixed(double v, int decimals)
+{
+    char buf[400];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+    return r.ec == std::errc() ? std::string(buf, r.ptr) : std::string();
+}
+
+std::string joined(const std::vector<std::string>& items, const char* sep)
+{
+    std::string out;
+    for (const auto& s : items)
+        out += (out.empty() ? "" : sep) + s;
+    return out;
+}
+
+/// The whole text is a number as ParamValues::number (Double) or ParamValues::integer (Int) reads it.
+bool parsesAs(ParamSpec::Kind kind, const std::string& text, double& v)
+{
+    const char* end = text.data() + text.size();
+    if (kind == ParamSpec::Kind::Int) {
+        std::int64_t i = 0;
+        const auto [p, ec] = std::from_chars(skipPlus(text), end, i);
+        v = static_cast<double>(i);
+        return ec == std::errc() && p == end && !text.empty();
+    }
+    const auto [p, ec] = std::from_chars(skipPlus(text), end, v);
+    return ec == std::errc() && p == end && !text.empty() && std::isfinite(v);
+}
+
+} // namespace
+
+Status validateParam(const FillMethod& method, const std::string& key, const std::string& value)
+{
+    const auto specs = method.parameters();
+    const auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.key == key; });
+    if (it == specs.end()) {
+        std::vector<std::string> keys;
+        for (const auto& p : specs)
+            keys.push_back(p.key);
+        return makeError(ErrorCode::InvalidArgument,
+            "method " + method.id() + " has no parameter '" + key + "'"
+                + (keys.empty() ? " (it takes none)" : " (it takes: " + joined(keys, ", ") + ")"));
+    }
+    switch (it->kind) {
+    case ParamSpec::Kind::Int:
+    case ParamSpec::Kind::Double: {
+        const bool integer = it->kind == ParamSpec::Kind::Int;
+        double v = 0.0;
+        if (!parsesAs(it->kind, value, v) || v < it->min || v > it->max)
+            return makeError(ErrorCode::InvalidArgument,
+                "parameter " + key + " must be " + (integer ? "an integer" : "a number") + " from "
+                    + fixed(it->min, integer ? 0 : 4) + " to " + fixed(it->max, integer ? 0 : 4));
+        break;
+    }
+    case ParamSpec::Kind::Bool: {
+        ParamValues probe;
+        probe.set(key, value);
+        if (probe.flag(key, false) != probe.flag(key, true))
+            return makeError(ErrorCode::InvalidArgument, "parameter " + key + " must be true or false");
+        break;
+    }
+    case ParamSpec::Kind::Choice:
+        if (std::find(it->choices.begin(), it->choices.end(), value) == it->choices.end())
+            return makeError(
+                ErrorCode::InvalidArgument, "parameter " + key + " must be one of: " + joined(it->choices, ", "));
+        break;
+    case ParamSpec::Kind::Marker:
+    case ParamSpec::Kind::MarkerList: break;
+    }
+    return Ok {};
+}
+
+Status validateParams(const FillMethod& method, const ParamValues& values)
+{
+    for (const auto& [key, value] : values.all())
+        if (auto st = validateParam(method, key, value); !st)
+            return st;
+    return Ok {};
+}
+
+Status validateMarkerParams(const FillMethod& method, const ParamValues& values, const Trial& trial)
+{
+    for (const auto& spec : method.parameters()) {
+        if (spec.kind != ParamSpec::Kind::Marker && spec.kind != ParamSpec::Kind::MarkerList)
+            continue;
+        if (!values.has(spec.key))
+            continue;
+        for (const auto& label : values.list(spec.key))
+            if (label != "auto" && trial.findMarker(label) < 0)
+                return makeError(
+                    ErrorCode::InvalidArgument, "parameter " + spec.key + ": no marker named '" + label + "'");
+    }
+    return Ok {};
 }
 
 void FillRegistry::add(std::unique_ptr<FillMethod> method)

@@ -119,6 +119,22 @@ private:
     std::vector<std::unique_ptr<FillMethod>> m_methods;
 };
 
+/// Check one parameter value against the method's ParamSpecs, as the CLI's --param and the
+/// editor's method form both need: the key is one of the method's; Int and Double values are
+/// numbers as ParamValues reads them (C-locale text, whatever the process locale), finite, from
+/// min to max, Int ones whole; Bool values are true/false, 1/0, yes/no or on/off; Choice values
+/// are among the choices. Marker-valued parameters need a trial: validateMarkerParams.
+/// Fails with InvalidArgument and a message for the user ("parameter degree must be an integer
+/// from 1 to 9", "method linear has no parameter 'x' (it takes none)").
+Status validateParam(const FillMethod& method, const std::string& key, const std::string& value);
+
+/// validateParam for every value, in key order; the first problem fails.
+Status validateParams(const FillMethod& method, const ParamValues& values);
+
+/// Marker and MarkerList values name markers of the trial (Trial::findMarker; "auto" and empty
+/// mean automatic). Fails with InvalidArgument: "parameter donors: no marker named 'X'".
+Status validateMarkerParams(const FillMethod& method, const ParamValues& values, const Trial& trial);
+
 /// Register every built-in method into the registry.
 void registerBuiltinFillMethods(FillRegistry& registry);
 
