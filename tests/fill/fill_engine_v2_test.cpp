@@ -7,6 +7,7 @@
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/fill_method.h>
+#include <trajfill/fill/model_averaging.h>
 #include <trajfill/fill/work_count.h>
 #include <trajfill/io/formats.h>
 
@@ -141,4 +142,41 @@ TEST(AutoFill, EveryFillCarriesItsEstimateIntoTheRecord)
     EXPECT_GT(rec.estimateTests, 0);
     EXPECT_GE(rec.estimatedErrorMm, 0.0);
     EXPECT_NE(rec.note.find("\u00b1"), std::string::npos) << rec.note;
+}
+
+TEST(ModelAveraging, IndependentErrorsGetInverseVarianceWeights)
+{
+    const auto w = stackingWeights({ 4.0, 0.0, 0.0, 1.0 }, 2);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NEAR(w[0], 0.2, 1e-6);
+    EXPECT_NEAR(w[1], 0.8, 1e-6);
+}
+
+TEST(ModelAveraging, ACandidateThatOnlyAddsNoiseGetsNoWeight)
+{
+    // e_B = e_A + n with n independent of e_A: var(e_A) = 2, var(n) = 3.
+    const auto w = stackingWeights({ 2.0, 2.0, 2.0, 5.0 }, 2);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NEAR(w[0], 1.0, 1e-5);
+    EXPECT_NEAR(w[1], 0.0, 1e-5);
+}
+
+TEST(ModelAveraging, WeightsNeverGoNegativeAndSumToOne)
+{
+    // e_B = 2 e_A: unconstrained, 2A - B would cancel every error (weights 2 and -1), which is an
+    // extrapolation no fill should make; B is dropped instead.
+    const auto w = stackingWeights({ 1.0, 2.0, 2.0, 4.0 }, 2);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NEAR(w[0], 1.0, 1e-9);
+    EXPECT_EQ(w[1], 0.0);
+    // Three candidates with correlated errors.
+    const auto w3 = stackingWeights({ 3.0, 1.0, -0.5, 1.0, 2.0, 0.2, -0.5, 0.2, 4.0 }, 3);
+    ASSERT_EQ(w3.size(), 3u);
+    double sum = 0.0;
+    for (const double v : w3) {
+        EXPECT_GE(v, 0.0);
+        sum += v;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+    EXPECT_TRUE(stackingWeights({}, 0).empty());
 }

@@ -14,16 +14,21 @@
 //  4. Every other method fills every test gap; one that refuses any is out. Single-marker
 //     interpolators may not win a gap longer than 10 frames on fewer than 3 test gaps.
 //  5. Combinations scored on the test fills: model averaging (Tits et al. 2018, weights from the
-//     test errors) of the best methods within 1.5x of the best error (at most 3, weights 1/error^2),
-//     and blends of the best interpolator at the gap's edges into the best inter-marker method
-//     inside it; a combination is used when it measures better than the best single method.
+//     test errors) of the best methods within 1.5x of the best error (at most 3, weights 1/error^2);
+//     stacking of the best 4 within 3x (the non-negative weights summing to 1 that minimise the
+//     squared test error, scored with each test gap left out of its own fit); and blends of the
+//     best interpolator at the gap's edges into the best inter-marker method, or into the average
+//     of the best inter-marker methods, inside it. A combination is used when it measures better
+//     than the best single method.
 //  6. With nothing to test on, methods are tried in a fixed order, inter-marker first (kFallback).
 // Every fill carries its estimate: mean and SD over the test gaps of each gap's mean error.
 #include "fill/fill_util.h"
 #include "fill/methods.h"
 
 #include <trajfill/fill/donors.h>
+#include <trajfill/fill/model_averaging.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -334,8 +339,11 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     // 5. Combinations, scored on the test fills already made (no further fills):
     //    - average: the best methods within 1.5x of the best error (at most 3), weights 1/error^2
     //      (Tits et al. 2018's model averaging, with weights from the measured errors);
+    //    - stacking: the best 4 within 3x, weights from stackingWeights (least squares, >= 0, sum 1),
+    //      each test gap scored with the weights fitted on the others;
     //    - blend: the best interpolator near the gap's edges handing over to the best inter-marker
-    //      method inside it, w(t) = exp(-d(t)/tau), d = frames to the nearer edge, tau in L/8..L/2.
+    //      method (or the 1/error^2 average of the best 3 within 1.5x) inside it,
+    //      w(t) = exp(-d(t)/tau), d = frames to the nearer edge, tau in L/8..L/2.
     //    The combination is used when it measures better than the best single method.
     struct Combo
     {
@@ -344,13 +352,14 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         double tau = 0.0; // blend: > 0 (members = interpolator, inter-marker)
         std::string how;
         std::vector<double> errors;
+        std::vector<std::vector<double>> heldOut; // stacked: per test gap, weights fitted without it
     };
     auto weightAt = [&](const Combo& cb, std::size_t k, std::size_t i) {
         if (cb.tau <= 0.0)
             return cb.weights[k];
         const double d = static_cast<double>(std::min<std::size_t>(i + 1, static_cast<std::size_t>(len) - i));
         const double wi = std::exp(-d / cb.tau);
-        return k == 0 ? wi : 1.0 - wi;
+        return k == 0 ? wi : (1.0 - wi) * cb.weights[k];
     };
     auto scoreCombo = [&](Combo& cb) {
         for (std::size_t t = 0; t < tests.size(); ++t) {
@@ -359,48 +368,126 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
             for (std::size_t i = 0; i < n; ++i)
                 for (std::size_t k = 0; k < cb.members.size(); ++k)
                     for (std::size_t d = 0; d < 3; ++d)
-                        blend[d * n + i] += weightAt(cb, k, i) * cands[cb.members[k]].fills[t][d * n + i];
+                        blend[d * n + i] += (cb.heldOut.empty() ? weightAt(cb, k, i) : cb.heldOut[t][k])
+                            * cands[cb.members[k]].fills[t][d * n + i];
             cb.errors.push_back(meanError(
                 blend, trial.markers[tests[t].marker].traj, static_cast<std::size_t>(tests[t].range.begin + wBegin)));
         }
     };
     std::vector<Combo> combos;
+    // Weights 1/error^2 over `members` (normalised), and the "a 60% + b 40%" text.
+    auto averageWeights = [&](const std::vector<std::size_t>& members, std::vector<double>& weights) {
+        double wsum = 0.0;
+        for (const std::size_t c : members) {
+            const double e = std::max(cands[c].mean, 1e-9);
+            weights.push_back(1.0 / (e * e));
+            wsum += weights.back();
+        }
+        std::string how;
+        for (std::size_t k = 0; k < members.size(); ++k) {
+            weights[k] /= wsum;
+            char b[64];
+            std::snprintf(
+                b, sizeof b, "%s%s %.0f%%", k ? " + " : "", cands[members[k]].method->id().c_str(), 100.0 * weights[k]);
+            how += b;
+        }
+        return how;
+    };
     if (average && !ranked.empty()) {
         Combo avg;
         for (const std::size_t c : ranked)
             if (avg.members.size() < 3 && cands[c].mean <= 1.5 * cands[ranked.front()].mean)
                 avg.members.push_back(c);
         if (avg.members.size() >= 2) {
-            double wsum = 0.0;
-            for (const std::size_t c : avg.members) {
-                const double e = std::max(cands[c].mean, 1e-9);
-                avg.weights.push_back(1.0 / (e * e));
-                wsum += avg.weights.back();
-            }
-            for (std::size_t k = 0; k < avg.members.size(); ++k) {
-                avg.weights[k] /= wsum;
-                char b[64];
-                std::snprintf(b, sizeof b, "%s%s %.0f%%", k ? " + " : "", cands[avg.members[k]].method->id().c_str(),
-                    100.0 * avg.weights[k]);
-                avg.how += b;
-            }
-            avg.how = "average of " + avg.how;
+            avg.how = "average of " + averageWeights(avg.members, avg.weights);
             combos.push_back(std::move(avg));
         }
+        // Stacking: the weights (summing to 1, none negative) that minimise the squared error of the
+        // combined test fills, from the Gram matrix of the members' errors. Scored by leaving each
+        // test gap out of the fit in turn, so it competes with the single methods on equal terms.
+        std::vector<std::size_t> stack;
+        for (const std::size_t c : ranked)
+            if (stack.size() < 4 && cands[c].mean <= 3.0 * cands[ranked.front()].mean)
+                stack.push_back(c);
+        if (stack.size() >= 2 && tests.size() >= 3) {
+            const auto m = static_cast<Eigen::Index>(stack.size());
+            std::vector<Eigen::MatrixXd> gram(tests.size(), Eigen::MatrixXd::Zero(m, m));
+            const auto n = static_cast<std::size_t>(len);
+            for (std::size_t t = 0; t < tests.size(); ++t) {
+                const Trajectory& truth = trial.markers[tests[t].marker].traj;
+                const auto first = static_cast<std::size_t>(tests[t].range.begin + wBegin);
+                Eigen::MatrixXd r(static_cast<Eigen::Index>(3 * n), m);
+                for (Eigen::Index k = 0; k < m; ++k) {
+                    const auto& f = cands[stack[static_cast<std::size_t>(k)]].fills[t];
+                    for (std::size_t i = 0; i < n; ++i) {
+                        r(static_cast<Eigen::Index>(i), k) = f[i] - truth.x[first + i];
+                        r(static_cast<Eigen::Index>(n + i), k) = f[n + i] - truth.y[first + i];
+                        r(static_cast<Eigen::Index>(2 * n + i), k) = f[2 * n + i] - truth.z[first + i];
+                    }
+                }
+                gram[t].noalias() = r.transpose() * r;
+            }
+            auto solve = [&](const Eigen::MatrixXd& g) {
+                std::vector<double> flat(static_cast<std::size_t>(m * m));
+                for (Eigen::Index j = 0; j < m; ++j)
+                    for (Eigen::Index k = 0; k < m; ++k)
+                        flat[static_cast<std::size_t>(j * m + k)] = g(j, k);
+                return stackingWeights(flat, stack.size());
+            };
+            Eigen::MatrixXd all = Eigen::MatrixXd::Zero(m, m);
+            for (const auto& g : gram)
+                all += g;
+            Combo st;
+            st.members = stack;
+            st.weights = solve(all);
+            for (std::size_t t = 0; t < tests.size(); ++t)
+                st.heldOut.push_back(solve(all - gram[t]));
+            std::string how;
+            for (std::size_t k = 0; k < stack.size(); ++k) {
+                if (st.weights[k] <= 0.0)
+                    continue;
+                char b[64];
+                std::snprintf(b, sizeof b, "%s%s %.0f%%", how.empty() ? "" : " + ",
+                    cands[stack[k]].method->id().c_str(), 100.0 * st.weights[k]);
+                how += b;
+            }
+            st.how = "least-squares blend of " + how;
+            combos.push_back(std::move(st));
+        }
+        // The inter-marker methods alone, averaged the same way: what the edge blends hand over to.
+        std::vector<std::size_t> inters;
+        for (const std::size_t c : ranked)
+            if (!isInterpolator(*cands[c].method, len) && inters.size() < 3
+                && (inters.empty() || cands[c].mean <= 1.5 * cands[inters.front()].mean))
+                inters.push_back(c);
         const auto interp = std::find_if(
             ranked.begin(), ranked.end(), [&](std::size_t c) { return isInterpolator(*cands[c].method, len); });
-        const auto inter = std::find_if(
-            ranked.begin(), ranked.end(), [&](std::size_t c) { return !isInterpolator(*cands[c].method, len); });
-        if (interp != ranked.end() && inter != ranked.end() && len >= 4) {
-            for (const double frac : { 0.125, 0.25, 0.5 }) {
-                Combo bl;
-                bl.members = { *interp, *inter };
-                bl.tau = std::max(1.0, frac * static_cast<double>(len));
-                char b[120];
-                std::snprintf(b, sizeof b, "%s at the edges into %s (%.0f frames)", cands[*interp].method->id().c_str(),
-                    cands[*inter].method->id().c_str(), bl.tau);
-                bl.how = b;
-                combos.push_back(std::move(bl));
+        if (interp != ranked.end() && !inters.empty() && len >= 4) {
+            std::vector<double> interWeights;
+            const std::string interHow = averageWeights(inters, interWeights);
+            for (const bool averaged : { false, true }) {
+                if (averaged && inters.size() < 2)
+                    continue;
+                for (const double frac : { 0.125, 0.25, 0.5 }) {
+                    Combo bl;
+                    bl.members = { *interp };
+                    bl.weights = { 0.0 };
+                    if (averaged) {
+                        bl.members.insert(bl.members.end(), inters.begin(), inters.end());
+                        bl.weights.insert(bl.weights.end(), interWeights.begin(), interWeights.end());
+                    } else {
+                        bl.members.push_back(inters.front());
+                        bl.weights.push_back(1.0);
+                    }
+                    bl.tau = std::max(1.0, frac * static_cast<double>(len));
+                    char b[160];
+                    std::snprintf(b, sizeof b, "%s at the edges into %s (%.0f frames)",
+                        cands[*interp].method->id().c_str(),
+                        averaged ? ("the average of " + interHow).c_str() : cands[inters.front()].method->id().c_str(),
+                        bl.tau);
+                    bl.how = b;
+                    combos.push_back(std::move(bl));
+                }
             }
         }
     }
@@ -412,6 +499,17 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
             bestComboErr = meanOf(cb.errors);
             bestCombo = &cb;
         }
+    }
+    Combo pruned; // a stacked blend without its zero-weight members (they need no real fill)
+    if (bestCombo && !bestCombo->heldOut.empty()) {
+        for (std::size_t k = 0; k < bestCombo->members.size(); ++k)
+            if (bestCombo->weights[k] > 0.0) {
+                pruned.members.push_back(bestCombo->members[k]);
+                pruned.weights.push_back(bestCombo->weights[k]);
+            }
+        pruned.how = bestCombo->how;
+        pruned.errors = bestCombo->errors;
+        bestCombo = &pruned;
     }
     if (bestCombo) {
         std::vector<FillOutcome> parts;
