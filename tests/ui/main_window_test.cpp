@@ -532,6 +532,89 @@ private slots:
         QCOMPARE(w.document()->path(), QStringLiteral("kept"));
         QCOMPARE(w.document()->trial().frameCount(), std::size_t(50));
     }
+
+    void failedOpenErrorBoxCanBeClosed()
+    {
+        // Issue 12, defect 1: with a trial open, a file that cannot be read gives an error box
+        // that Enter closes; the "Reading..." progress dialog never comes back over it.
+        QTemporaryDir dir;
+        const QString bad = dir.filePath(QStringLiteral("empty.c3d"));
+        {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+        }
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QString msg;
+        QVERIFY2(load(w, samplePath("561xxa01_anonym.C3D"), &msg), qPrintable(msg));
+        w.setInteractive(true);
+
+        QPointer<QMessageBox> box; // null again once the box is gone
+        bool shown = false;
+        QElapsedTimer sinceShown;
+        QString onTop; // what Enter went to, when not the box
+        bool pressed = false;
+        bool forced = false; // Enter did not close it; the test did
+        QTimer poll;
+        poll.setInterval(50);
+        connect(&poll, &QTimer::timeout, &w, [&] {
+            QWidget* modal = QApplication::activeModalWidget();
+            if (!shown) {
+                for (QWidget* top : QApplication::topLevelWidgets())
+                    if (auto* b = qobject_cast<QMessageBox*>(top); b && b->isVisible()) {
+                        box = b;
+                        shown = true;
+                        sinceShown.start();
+                        b->activateWindow(); // as the window system does for a new box
+                    }
+                return;
+            }
+            if (!pressed && !box) {
+                poll.stop(); // closed before Enter: "pressed" stays false
+                return;
+            }
+            if (!pressed) {
+                // Past the progress dialog's 400 ms, as a user reading the message would be.
+                if (sinceShown.elapsed() < 900)
+                    return;
+                // Enter goes to the window on top, as it would for the user.
+                QWidget* top = modal != box ? modal : nullptr;
+                for (QWidget* t : QApplication::topLevelWidgets())
+                    if (qobject_cast<QProgressDialog*>(t) && t->isVisible())
+                        top = t;
+                if (top)
+                    onTop = QString::fromLatin1(top->metaObject()->className());
+                QWidget* focus = QApplication::focusWidget();
+                QTest::keyClick(top ? top : focus && box->isAncestorOf(focus) ? focus : box.data(), Qt::Key_Return);
+                pressed = true;
+                sinceShown.restart();
+                return;
+            }
+            if (box && box->isVisible() && sinceShown.elapsed() > 1000) {
+                // Enter did not close it: close everything so the test ends (and fails).
+                forced = true;
+                poll.stop();
+                for (QWidget* t : QApplication::topLevelWidgets())
+                    if (qobject_cast<QProgressDialog*>(t))
+                        t->hide();
+                box->done(QMessageBox::Ok);
+            }
+        });
+        poll.start();
+        QSignalSpy finished(&w, &MainWindow::loadFinished);
+        QVERIFY(w.openFile(bad));
+        QVERIFY(finished.wait(30000));
+        poll.stop();
+        QVERIFY2(shown, qPrintable(QStringLiteral("no error box was shown; ") + finished.first().at(1).toString()));
+        QVERIFY2(onTop.isEmpty(), qPrintable(QStringLiteral("%1 was over the error box").arg(onTop)));
+        QVERIFY2(pressed, "Enter was never pressed");
+        QVERIFY2(!forced && !box, "Enter did not close the error box");
+        QVERIFY(!finished.first().at(0).toBool());
+        QCOMPARE(w.document()->trial().markers.size(), std::size_t(34)); // the open trial is kept
+    }
 };
 
 QTEST_MAIN(MainWindowTest)

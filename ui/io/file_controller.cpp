@@ -222,10 +222,10 @@ bool FileController::openFile(const QString& path)
 
 void FileController::closeProgress()
 {
-    if (m_progress) {
-        m_progress->deleteLater();
-        m_progress = nullptr;
-    }
+    // Gone at once, not by deleteLater(): the error box that may follow runs its own event loop,
+    // where a deferred delete never happens and the dialog's show timer would put it over the box.
+    delete m_progress;
+    m_progress = nullptr;
 }
 
 void FileController::onLoadFinished()
