@@ -257,6 +257,7 @@ void MainWindow::onTrialReset()
     m_fillPanel->refreshMethod();
     if (!has)
         return;
+    m_markerDock->leaveFilter(); // a new trial starts with the shortcuts working
     markerView()->resizeColumnsToContents();
     // Start on the first marker with a gap (or the first marker).
     const auto gaps = findGaps(m_document->trial());

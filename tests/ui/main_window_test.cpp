@@ -61,6 +61,13 @@ int countColor(const QImage& img, QColor c, int tol = 40)
     return n;
 }
 
+/// A key as the user types it: to the widget with the focus (the window when none has it).
+void press(MainWindow& w, Qt::Key key, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+    QWidget* target = QApplication::focusWidget();
+    QTest::keyClick(target ? target : &w, key, modifiers);
+}
+
 } // namespace
 
 class MainWindowTest : public QObject
@@ -614,6 +621,57 @@ private slots:
         QVERIFY2(!forced && !box, "Enter did not close the error box");
         QVERIFY(!finished.first().at(0).toBool());
         QCOMPARE(w.document()->trial().markers.size(), std::size_t(34)); // the open trial is kept
+    }
+
+    void singleKeyShortcutsWorkAfterOpen()
+    {
+        // Issue 12, defect 2: N, P, F, Space ... work wherever the focus is after an open; the
+        // marker filter does not take the focus, Esc leaves it.
+        MainWindow w;
+        w.setInteractive(false);
+        w.setMethod(QStringLiteral("linear"));
+        w.resize(1500, 950);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QString msg;
+        QVERIFY2(load(w, samplePath("walkingOptiTrack.c3d"), &msg), qPrintable(msg));
+        QLineEdit* filter = w.markerDock()->filter();
+        const int markers = w.markerModel()->rowCount();
+        QVERIFY(!filter->hasFocus());
+        QVERIFY(!w.fillController()->hasGap());
+
+        press(w, Qt::Key_N);
+        QVERIFY2(filter->text().isEmpty(), qPrintable(filter->text()));
+        QCOMPARE(w.markerDock()->proxy()->rowCount(), markers);
+        QVERIFY(w.fillController()->hasGap());
+        const FrameRange first = w.fillController()->gap();
+        const std::size_t firstMarker = w.fillController()->gapMarker();
+        press(w, Qt::Key_N);
+        QVERIFY(w.fillController()->gap() != first || w.fillController()->gapMarker() != firstMarker);
+        press(w, Qt::Key_P);
+        QCOMPARE(w.fillController()->gap(), first);
+        QCOMPARE(w.fillController()->gapMarker(), firstMarker);
+        press(w, Qt::Key_F); // the whole trial in view
+        auto [lo, hi] = w.tracePlot()->visibleFrames();
+        QVERIFY(lo <= 0 && hi >= static_cast<double>(w.document()->trial().frameCount()) - 1);
+        // Space applies the preview of an interior gap.
+        w.selectGap(6, { 873, 923 });
+        QVERIFY(w.fillController()->preview());
+        press(w, Qt::Key_Space);
+        QCOMPARE(w.document()->undoStack()->count(), 1);
+        QCOMPARE(filter->text(), QString());
+
+        // Typing in the filter filters; Esc leaves it and the shortcuts work again.
+        QTest::mouseClick(filter, Qt::LeftButton);
+        QVERIFY(filter->hasFocus());
+        QTest::keyClicks(filter, QStringLiteral("L"));
+        QCOMPARE(filter->text(), QStringLiteral("L"));
+        press(w, Qt::Key_Escape);
+        QVERIFY(!filter->hasFocus());
+        const FrameRange before = w.fillController()->gap();
+        press(w, Qt::Key_N);
+        QVERIFY(w.fillController()->gap() != before);
+        QVERIFY(filter->text() == QStringLiteral("L") || filter->text().isEmpty());
     }
 };
 

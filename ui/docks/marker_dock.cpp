@@ -53,6 +53,10 @@ MarkerDock::MarkerDock(Document* document, MarkerListModel* model, QWidget* pare
     m_filter->setObjectName(QStringLiteral("markerFilter"));
     m_filter->setPlaceholderText(tr("Filter markers"));
     m_filter->setClearButtonEnabled(true);
+    // Only a click enters the filter: it never takes the focus when the window opens or on Tab,
+    // where it would swallow the editor's single-key shortcuts (N, P, Space, F, Z ...).
+    m_filter->setFocusPolicy(Qt::ClickFocus);
+    m_filter->installEventFilter(this);
     l->addWidget(m_filter);
     m_view = new QTableView(panel);
     m_view->setObjectName(QStringLiteral("markerView"));
