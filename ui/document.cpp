@@ -109,4 +109,12 @@ const FillRecord* Document::fillRecordFor(std::size_t marker, FrameRange range) 
     return nullptr;
 }
 
+void Document::clearRefusals()
+{
+    if (m_refusals.empty())
+        return;
+    m_refusals.clear();
+    emit notesChanged();
+}
+
 } // namespace trajfill::ui

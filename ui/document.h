@@ -49,6 +49,8 @@ public:
     /// Why a fill of this gap was refused (empty when none was).
     QString refusal(std::size_t marker, FrameRange range) const;
     void setRefusal(std::size_t marker, FrameRange range, const QString& reason);
+    /// Forget every refusal note (the batch fill that made them was undone).
+    void clearRefusals();
 
     /// The fill record covering this frame range of the marker, or nullptr.
     const FillRecord* fillRecordFor(std::size_t marker, FrameRange range) const;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "main_window.h"
 
+#include "commands/command_ids.h"
 #include "compare/compare_view.h"
 #include "docks/gap_dock.h"
 #include "docks/marker_dock.h"
@@ -29,8 +30,10 @@
 #include <QStyle>
 #include <QTableView>
 #include <QToolButton>
+#include <QUndoStack>
 
 #include <algorithm>
+#include <utility>
 
 namespace trajfill::ui {
 
@@ -103,6 +106,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_files, &FileController::saveFinished, this, &MainWindow::saveFinished);
 
     connect(m_document, &Document::markersReset, this, &MainWindow::onTrialReset);
+    connect(m_document->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::onHistoryIndexChanged);
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::pathChanged, this, &MainWindow::updateTitle);
     connect(m_markerDock, &MarkerDock::currentMarkerChanged, this, &MainWindow::onMarkerSelected);
@@ -253,6 +257,7 @@ void MainWindow::onTrialReset()
     m_stack->setCurrentIndex(has ? 1 : 0);
     m_currentMarker = -1;
     m_fillPanel->clearSummary();
+    m_cursorLabel->clear(); // no frame of the previous trial
     m_plot->setMessage({});
     m_fillPanel->refreshMethod();
     if (!has)
@@ -275,6 +280,21 @@ void MainWindow::selectMarker(int marker)
     m_markerDock->selectMarker(marker);
     if (m_currentMarker != marker)
         onMarkerSelected();
+}
+
+void MainWindow::onHistoryIndexChanged(int index)
+{
+    QUndoStack* stack = m_document->undoStack();
+    const int before = std::exchange(m_historyIndex, index);
+    if (index >= before || stack->count() == 0) // a push, a redo, or the history cleared
+        return;
+    // What the undone steps said is no longer true: "Filled ...", a batch's summary and refusals.
+    for (int i = index; i < before && i < stack->count(); ++i)
+        if (stack->command(i)->id() == static_cast<int>(CommandId::BatchFill)) {
+            m_fillPanel->clearSummary();
+            m_document->clearRefusals();
+        }
+    report(tr("Undone: %1").arg(stack->text(index)));
 }
 
 void MainWindow::onMarkerSelected()

@@ -114,6 +114,8 @@ private:
     void fitListDocks();
 
     void onTrialReset();
+    /// After an undo: clear what the undone step put on screen (status, batch summary, refusals).
+    void onHistoryIndexChanged(int index);
     void onMarkerSelected();
     void onGapSelected(std::size_t marker, FrameRange range);
     void onGapTableRebuilt();
@@ -141,6 +143,7 @@ private:
     QString m_lastMessage;
     bool m_interactive = true;
     int m_currentMarker = -1;
+    int m_historyIndex = 0;
     bool m_selecting = false;
 };
 

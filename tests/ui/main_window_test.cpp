@@ -673,6 +673,53 @@ private slots:
         QVERIFY(w.fillController()->gap() != before);
         QVERIFY(filter->text() == QStringLiteral("L") || filter->text().isEmpty());
     }
+
+    void staleStateResetOnNewTrialAndUndo()
+    {
+        // Issue 12, defect 7: nothing of the previous trial or of an undone fill stays on screen.
+        MainWindow w;
+        w.setInteractive(false);
+        w.setMethod(QStringLiteral("linear"));
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        Trial t = test::makeHelix(300, 2);
+        test::punch(t, 0, 50, 60);
+        test::punch(t, 0, 100, 160);
+        test::punch(t, 1, 200, 205);
+        w.document()->setTrial(t, QStringLiteral("first"));
+        auto* cursor = w.findChild<QLabel*>(QStringLiteral("cursorLabel"));
+        QVERIFY(cursor);
+        QWidget* plot = w.tracePlot()->plotWidget();
+        QTRY_VERIFY(plot->rect().contains(w.tracePlot()->pixelOf(250, 0)));
+        QTest::mouseMove(plot, w.tracePlot()->pixelOf(250, 0));
+        QTRY_VERIFY2(cursor->text().startsWith(QStringLiteral("frame")), qPrintable(cursor->text()));
+        // Another trial: no frame of the old one in the status bar.
+        w.document()->setTrial(test::makeHelix(100, 1), QStringLiteral("second"));
+        QVERIFY2(cursor->text().isEmpty(), qPrintable(cursor->text()));
+
+        // Undo of a fill: the status bar no longer says it was filled.
+        w.document()->setTrial(t, QStringLiteral("first"));
+        w.selectGap(0, { 50, 60 });
+        QVERIFY(w.applyPreview());
+        QVERIFY(w.statusBar()->currentMessage().startsWith(QStringLiteral("Filled")));
+        press(w, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.document()->undoStack()->index(), 0);
+        QVERIFY2(!w.statusBar()->currentMessage().startsWith(QStringLiteral("Filled")),
+            qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY(!w.lastMessage().startsWith(QStringLiteral("Filled")));
+
+        // Undo of a batch fill: its summary and its refusal notes go with it.
+        w.setMaxGap(20);
+        w.fillAll(FillScope::Trial);
+        QVERIFY(!w.batchSummary().isEmpty());
+        QVERIFY(!w.document()->refusal(0, { 100, 160 }).isEmpty());
+        press(w, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.document()->undoStack()->index(), 0);
+        QVERIFY2(w.batchSummary().isEmpty(), qPrintable(w.batchSummary()));
+        QVERIFY(w.document()->refusal(0, { 100, 160 }).isEmpty());
+        QVERIFY(!w.document()->trial().markers[0].traj.isValid(55));
+    }
 };
 
 QTEST_MAIN(MainWindowTest)
