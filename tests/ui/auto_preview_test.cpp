@@ -19,6 +19,7 @@
 #include <QMenu>
 #include <QSortFilterProxyModel>
 #include <QTableView>
+#include <QThreadPool>
 #include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
@@ -56,6 +57,15 @@ Trial rigidCluster(std::size_t frames = 600)
 bool startsWithProvisional(const FillOutcome* p)
 {
     return p && QString::fromStdString(p->note).startsWith(QStringLiteral("provisional ("));
+}
+
+/// Wait until every worker (QtConcurrent's global pool) is done and its answer has been
+/// delivered: a dropped request must be seen to arrive and not be applied, not just waited for.
+void settleWorkers()
+{
+    QTRY_VERIFY_WITH_TIMEOUT(QThreadPool::globalInstance()->activeThreadCount() == 0, 30000);
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
 }
 
 /// Open the marker list's context menu at this row (a real context-menu event on the view's
@@ -187,7 +197,7 @@ private slots:
         fill.setGap(1, { 100, 120 }); // another gap: the request is dropped
         QVERIFY(!fill.isApplyPending());
         QTRY_VERIFY_WITH_TIMEOUT(!fill.isComputing(), 30000);
-        QTest::qWait(20);
+        settleWorkers();
         QCOMPARE(doc.undoStack()->count(), 0);
         QVERIFY(fill.preview());
 
@@ -196,7 +206,7 @@ private slots:
         QVERIFY(fill.applyPreview());
         fill.setMethod(QStringLiteral("linear"));
         QVERIFY(!fill.isApplyPending());
-        QTest::qWait(50);
+        settleWorkers(); // the dropped auto request's answer has arrived, and is not applied
         QCOMPARE(doc.undoStack()->count(), 0);
 
         // A synchronous method applies at once.
