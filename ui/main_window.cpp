@@ -79,15 +79,14 @@ MainWindow::MainWindow(QWidget* parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_gapDock);
     resizeDocks({ m_markerDock }, { 390 }, Qt::Horizontal);
     m_fillPanel = new FillPanel(m_document, m_fill, this);
-    addDock(this, tr("Fill"), "fillDock", m_fillPanel, Qt::RightDockWidgetArea);
+    QDockWidget* fillDock = addDock(this, tr("Fill"), "fillDock", m_fillPanel, Qt::RightDockWidgetArea);
     m_compare = new CompareView(m_document, m_fill, this);
     m_compareDock = addDock(this, tr("Compare methods"), "compareDock", m_compare, Qt::BottomDockWidgetArea);
     m_compareDock->hide();
 
-    QList<QAction*> toggles;
-    for (auto* dock : findChildren<QDockWidget*>())
-        toggles << dock->toggleViewAction();
-    m_actions->addMenusAndToolBar(this, m_files->recentMenu(), toggles);
+    m_actions->addMenusAndToolBar(this, m_files->recentMenu(),
+        { m_markerDock->toggleViewAction(), m_gapDock->toggleViewAction(), fillDock->toggleViewAction(),
+            m_compareDock->toggleViewAction() });
     connectActions();
 
     statusBar()->addPermanentWidget(m_files->warningsButton());
