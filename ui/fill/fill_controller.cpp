@@ -7,7 +7,6 @@
 
 #include <QElapsedTimer>
 #include <QUndoStack>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 
@@ -45,7 +44,6 @@ FillController::FillController(Document* document, QObject* parent)
         if (m_gap)
             recompute();
     });
-    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<Work>>::finished, this, &FillController::onWorkerFinished);
 }
 
 const FillMethod* FillController::method() const
@@ -169,14 +167,16 @@ void FillController::recompute(bool keepPendingApply)
                     work->generation = m_generation;
                     work->trial = m_document->snapshot();
                     m_computing = true;
-                    m_watcher.setFuture(QtConcurrent::run([work, fm, req]() mutable {
-                        QElapsedTimer timer;
-                        timer.start();
-                        req.trial = work->trial.get();
-                        work->result = fm->fill(req);
-                        work->milliseconds = static_cast<double>(timer.nsecsElapsed()) / 1e6;
-                        return work;
-                    }));
+                    m_job.start(
+                        [work, fm, req](JobControl&) mutable {
+                            QElapsedTimer timer;
+                            timer.start();
+                            req.trial = work->trial.get();
+                            work->result = fm->fill(req);
+                            work->milliseconds = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+                            return work;
+                        },
+                        [this](std::shared_ptr<Work> done) { onWorkerFinished(done); });
                     if (slow)
                         computeProvisional(trial, req);
                 } else {
@@ -196,9 +196,8 @@ void FillController::recompute(bool keepPendingApply)
     emit previewChanged();
 }
 
-void FillController::onWorkerFinished()
+void FillController::onWorkerFinished(const std::shared_ptr<Work>& work)
 {
-    const std::shared_ptr<Work> work = m_watcher.result();
     if (!work)
         return;
     // Let go of the snapshot at once: while it is held, every edit copies the trial.

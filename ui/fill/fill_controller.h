@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "util/background_job.h"
+
 #include <trajfill/fill/batch.h>
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/model/frame_range.h>
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
@@ -82,12 +83,20 @@ signals:
     void previewApplied(std::size_t marker, trajfill::FrameRange gap);
 
 private:
+    struct Work
+    {
+        quint64 generation = 0;
+        std::shared_ptr<const Trial> trial;
+        std::optional<Result<FillOutcome>> result;
+        double milliseconds = 0.0;
+    };
+
     /// keepPendingApply: a recomputation of the same request (the trial changed under the
     /// worker) keeps a pending apply.
     void recompute(bool keepPendingApply = false);
     void computeProvisional(const Trial& trial, const FillRequest& request);
     bool applyNow();
-    void onWorkerFinished();
+    void onWorkerFinished(const std::shared_ptr<Work>& work);
     void onTrajectoryChanged(int marker, qint64 begin, qint64 end);
 
     Document* m_document;
@@ -104,14 +113,7 @@ private:
     bool m_applyPending = false;
     std::size_t m_asyncThreshold = 250000;
     quint64 m_generation = 0;
-    struct Work
-    {
-        quint64 generation = 0;
-        std::shared_ptr<const Trial> trial;
-        std::optional<Result<FillOutcome>> result;
-        double milliseconds = 0.0;
-    };
-    QFutureWatcher<std::shared_ptr<Work>> m_watcher;
+    BackgroundJob<std::shared_ptr<Work>> m_job { this };
 };
 
 } // namespace trajfill::ui

@@ -2,26 +2,19 @@
 #include "io/load_job.h"
 
 #include <QElapsedTimer>
-#include <QMetaObject>
-#include <QtConcurrent/QtConcurrentRun>
 
 namespace trajfill::ui {
 
 LoadJob::LoadJob(QObject* parent)
     : QObject(parent)
 {
-    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<LoadResult>>::finished, this, [this] {
-        auto r = m_watcher.result();
-        m_result = r ? std::move(*r) : LoadResult {};
-        emit finished();
-    });
+    m_job.setProgressHandler([this](int permille) { emit progress(permille); });
 }
 
 LoadJob::~LoadJob()
 {
-    if (m_shared)
-        m_shared->cancel = true;
-    m_watcher.waitForFinished();
+    m_job.cancel();
+    m_job.waitForFinished();
 }
 
 LoadResult LoadJob::load(const QString& path, const std::function<bool(double)>& progress)
@@ -47,29 +40,21 @@ void LoadJob::start(const QString& path)
 {
     if (isRunning())
         return;
-    m_shared = std::make_shared<Shared>();
-    auto shared = m_shared;
-    // The job waits for the worker in its destructor, so `this` outlives every queued call.
-    auto report = [this, shared](double p) {
-        const int permille = static_cast<int>(p * 1000.0);
-        if (shared->lastPermille.exchange(permille) != permille)
-            QMetaObject::invokeMethod(
-                this, [this, permille] { emit progress(permille); }, Qt::QueuedConnection);
-        return !shared->cancel.load();
-    };
-    m_watcher.setFuture(
-        QtConcurrent::run([path, report]() { return std::make_shared<LoadResult>(load(path, report)); }));
+    m_job.start([path](JobControl& control) { return load(path, control.callback()); },
+        [this](LoadResult r) {
+            m_result = std::move(r);
+            emit finished();
+        });
 }
 
 bool LoadJob::isRunning() const
 {
-    return m_watcher.isRunning();
+    return m_job.isRunning();
 }
 
 void LoadJob::cancel()
 {
-    if (m_shared)
-        m_shared->cancel = true;
+    m_job.cancel();
 }
 
 LoadResult LoadJob::takeResult()

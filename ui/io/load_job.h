@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "util/background_job.h"
+
 #include <trajfill/io/formats.h>
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
-#include <atomic>
-#include <memory>
+#include <functional>
 #include <optional>
 
 namespace trajfill::ui {
@@ -23,7 +23,7 @@ struct LoadResult
     double milliseconds = 0.0;
 };
 
-/// Reads a trial file on a worker thread (QtConcurrent) and hands the result back by value.
+/// Reads a trial file on a worker thread (BackgroundJob) and hands the result back by value.
 /// Progress arrives as signals on the GUI thread; cancel() makes the reader stop.
 class LoadJob : public QObject
 {
@@ -46,13 +46,7 @@ signals:
     void finished();
 
 private:
-    struct Shared
-    {
-        std::atomic<bool> cancel { false };
-        std::atomic<int> lastPermille { -1 };
-    };
-    QFutureWatcher<std::shared_ptr<LoadResult>> m_watcher;
-    std::shared_ptr<Shared> m_shared;
+    BackgroundJob<LoadResult> m_job { this };
     LoadResult m_result;
 };
 
