@@ -7,6 +7,7 @@
 #include "fill/fill_controller.h"
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
+#include "style/method_palette.h"
 #include "trial_builders.h"
 #include "ui_test_support.h"
 
@@ -22,6 +23,8 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <set>
 
 using namespace trajfill;
 using namespace trajfill::ui;
@@ -62,7 +65,11 @@ private slots:
             filling += model->row(r).fills ? 1 : 0;
         QVERIFY(filling >= 1); // linear at least
         QCOMPARE(static_cast<int>(w.compareView()->overlays().size()), filling);
-        QCOMPARE(w.tracePlot()->overlayGraphCount(), 3 * filling); // x, y and z of each
+        // Each fill is drawn over the traces, joined to the measured frames either side of the gap.
+        QCOMPARE(w.tracePlot()->series().overlays().size(), std::size_t(filling));
+        for (std::size_t k = 0; k < w.tracePlot()->series().overlays().size(); ++k)
+            for (int c = 0; c < 3; ++c)
+                QCOMPARE(w.tracePlot()->series().overlay(k, c).size(), std::size_t(20 + 2));
 
         // The numbers are the core evaluation's for the same seed and count.
         EvalConfig cfg;
@@ -91,7 +98,7 @@ private slots:
         w.showCompare(false);
         QCOMPARE(w.document()->undoStack()->count(), 0);
         QVERIFY(!w.document()->trial().markers[0].traj.isValid(250));
-        QCOMPARE(w.tracePlot()->overlayGraphCount(), 0);
+        QVERIFY(w.tracePlot()->series().overlays().empty());
     }
 
     void largeTrialsCompareOffTheGuiThread()
@@ -107,7 +114,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!w.compareView()->isComputing(), 60000);
         QCOMPARE(w.compareView()->model()->rowCount(), static_cast<int>(builtinFillMethods().methods().size()));
         QVERIFY(!w.compareView()->overlays().empty());
-        QCOMPARE(w.tracePlot()->overlayGraphCount(), 3 * static_cast<int>(w.compareView()->overlays().size()));
+        QCOMPARE(w.tracePlot()->series().overlays().size(), w.compareView()->overlays().size());
     }
 
     void applyingARowEqualsApplyingThatMethod()
@@ -293,6 +300,185 @@ private slots:
         QCOMPARE(doc.undoStack()->count(), 0);
         QVERIFY(test::sameTrajectory(doc.trial().markers[0].traj, before.markers[0].traj));
         QVERIFY(test::sameTrajectory(doc.trial().markers[2].traj, before.markers[2].traj));
+    }
+
+    void everyMethodHasItsOwnLookInCompareAndEvaluation()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.document()->setTrial(walkLike(), QStringLiteral("synthetic"));
+        w.showCompare(true);
+        w.compareView()->setTestGapCount(5);
+        w.selectGap(0, { 240, 260 });
+        const MethodPalette& palette = MethodPalette::builtin();
+        std::set<std::pair<QRgb, int>> seen;
+        CompareModel* model = w.compareView()->model();
+        for (int r = 0; r < model->rowCount(); ++r) {
+            const CompareModel::Row& row = model->row(r);
+            const MethodStyle s = palette.style(row.id.toStdString());
+            QCOMPARE(row.color, s.color);
+            QCOMPARE(row.dash, s.dash);
+            QVERIFY2(seen.insert({ row.color.rgb(), static_cast<int>(row.dash) }).second, qPrintable(row.id));
+        }
+        QVERIFY(!w.compareView()->overlays().empty());
+        for (const auto& o : w.compareView()->overlays()) {
+            const MethodStyle s = palette.style(o.name.toStdString()); // named by the method id
+            QCOMPARE(o.color, s.color);
+            QCOMPARE(o.dash, s.dash);
+        }
+        // The evaluation plot (and so its exported figures) draws each method the same way.
+        Document doc;
+        doc.setTrial(walkLike(), QStringLiteral("walk.c3d"));
+        EvaluationWindow ev(&doc);
+        const std::vector<std::string> methods = { "linear", "rigid-body", "lagrange5", "pca" };
+        ev.configure({ "RBHD" }, { 5 }, 3, 1, methods);
+        QSignalSpy done(&ev, &EvaluationWindow::finished);
+        ev.run();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(ev.errorGraphCount(), 4);
+        for (int i = 0; i < 4; ++i) {
+            // Columns and graphs follow the method list (registry order).
+            const std::string& id = ev.report()->config.methods[static_cast<std::size_t>(i)].id;
+            QVERIFY(std::find(methods.begin(), methods.end(), id) != methods.end());
+            QVERIFY2(ev.errorGraphStyle(i) == palette.style(id), id.c_str());
+        }
+    }
+
+    void refusingSomeTestGapsIsNeverBestOverFillingAll()
+    {
+        // Compare: the lowest mean over 3 of 10 test gaps does not beat a method that filled all 10.
+        CompareModel compare;
+        std::vector<CompareModel::Row> rows(3);
+        rows[0].id = QStringLiteral("partial");
+        rows[0].fills = rows[0].evaluated = true;
+        rows[0].meanMm = 0.2;
+        rows[0].gaps = 10;
+        rows[0].failures = 7;
+        rows[1].id = QStringLiteral("complete");
+        rows[1].fills = rows[1].evaluated = true;
+        rows[1].meanMm = 1.5;
+        rows[1].gaps = 10;
+        rows[2].id = QStringLiteral("worse");
+        rows[2].fills = rows[2].evaluated = true;
+        rows[2].meanMm = 2.5;
+        rows[2].gaps = 10;
+        compare.setRows(rows);
+        QCOMPARE(compare.bestRow(), 1);
+        rows[1].failures = rows[2].failures = 1; // nobody filled all: the lowest mean wins
+        compare.setRows(rows);
+        QCOMPARE(compare.bestRow(), 0);
+
+        // Evaluation table: the same rule, the refusals counted in the cell, the marks explained.
+        auto report = std::make_shared<EvalReport>();
+        report->config.gapLengths = { 10 };
+        report->config.methods = { EvalMethod { "linear", {}, {} }, EvalMethod { "cubic-spline", {}, {} },
+            EvalMethod { "pchip", {}, {} } };
+        for (std::size_t m = 0; m < 3; ++m) {
+            EvalStats s;
+            s.marker = 0;
+            s.markerLabel = "LANK";
+            s.methodIndex = m;
+            s.method = report->config.methods[m].id;
+            s.gapFrames = 10;
+            s.gaps = 20;
+            s.failures = m == 0 ? 4 : 0;
+            s.meanMm = m == 0 ? 0.3 : (m == 1 ? 1.2 : 0.9);
+            report->stats.push_back(s);
+        }
+        EvalTableModel model;
+        model.setReport(report);
+        QCOMPARE(model.bestColumn(0), 2); // pchip: the lowest of those that filled all 20
+        QVERIFY(model.index(0, 2).data(Qt::FontRole).value<QFont>().bold());
+        QVERIFY(!model.index(0, 0).data(Qt::FontRole).value<QFont>().bold());
+        QCOMPARE(model.index(0, 0).data().toString(), QStringLiteral("0.30 *4"));
+        QCOMPARE(model.index(0, 1).data().toString(), QStringLiteral("1.20"));
+        QVERIFY(EvalTableModel::legendText().contains(QStringLiteral("*N")));
+
+        Document doc;
+        doc.setTrial(walkLike(), QStringLiteral("walk.c3d"));
+        EvaluationWindow ev(&doc);
+        ev.resize(1500, 950);
+        ev.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&ev));
+        auto* legend = ev.findChild<QLabel*>(QStringLiteral("evalTableLegend"));
+        QVERIFY(legend);
+        QVERIFY(legend->isVisible()); // in plain sight, not only in a tooltip
+        QCOMPARE(legend->text(), EvalTableModel::legendText());
+    }
+
+    void evaluationSelectsNoDuplicateMethodByDefault()
+    {
+        Document doc;
+        doc.setTrial(walkLike(), QStringLiteral("walk.c3d"));
+        EvaluationWindow ev(&doc);
+        const std::vector<std::string> chosen = ev.selectedMethodIds();
+        QCOMPARE(chosen, EvaluationWindow::defaultMethodIds());
+        auto has = [&](const char* id) { return std::find(chosen.begin(), chosen.end(), id) != chosen.end(); };
+        QVERIFY(has("lagrange5"));
+        QVERIFY(!has("lagrange")); // at its default degree 5 it is "Lagrange, degree 5" again
+        QVERIFY(!has("auto")); // opt in: it re-runs every method
+        QVERIFY(has("linear") && has("lagrange2") && has("cubic-spline") && has("pca"));
+        // No two selected methods fill a gap identically.
+        Trial t = walkLike();
+        std::vector<std::vector<double>> fills;
+        for (const std::string& id : chosen) {
+            FillRequest req;
+            req.trial = &t;
+            req.marker = 0;
+            req.gap = { 240, 260 };
+            Result<FillOutcome> r = builtinFillMethods().find(id)->fill(req);
+            if (!r.ok())
+                continue;
+            std::vector<double> xyz = r->patch.x;
+            xyz.insert(xyz.end(), r->patch.y.begin(), r->patch.y.end());
+            xyz.insert(xyz.end(), r->patch.z.begin(), r->patch.z.end());
+            QVERIFY2(std::find(fills.begin(), fills.end(), xyz) == fills.end(), id.c_str());
+            fills.push_back(std::move(xyz));
+        }
+        // The table's column headers are all different.
+        std::set<std::string> labels;
+        for (const EvalMethod& m : ev.config().methods)
+            QVERIFY(labels.insert(m.displayLabel()).second);
+    }
+
+    void compareKeepsThePlotsReadableAt1024x700()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1024, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.document()->setTrial(walkLike(), QStringLiteral("synthetic"));
+        w.showCompare(true);
+        w.compareView()->setTestGapCount(5);
+        w.selectGap(0, { 240, 260 });
+        QVERIFY(!w.compareView()->overlays().empty());
+        TracePlotWidget* plot = w.tracePlot();
+        // Each of the x, y, z plots keeps a readable height, with room for its tick labels.
+        const int label = QFontMetrics(plot->font()).height();
+        QTRY_VERIFY(plot->plotRectOf(2).height() >= 80);
+        for (int c = 0; c < 3; ++c) {
+            QVERIFY2(plot->plotRectOf(c).height() >= 80,
+                qPrintable(QStringLiteral("plot %1: %2 px").arg(c).arg(plot->plotRectOf(c).height())));
+            QTRY_VERIFY(plot->yTickPixels(c).size() >= 2);
+            const std::vector<int> ticks = plot->yTickPixels(c);
+            for (std::size_t k = 1; k < ticks.size(); ++k)
+                QVERIFY2(ticks[k] - ticks[k - 1] >= label + 4,
+                    qPrintable(QStringLiteral("plot %1: ticks %2 px apart").arg(c).arg(ticks[k] - ticks[k - 1])));
+        }
+        // Every method's name in the legend is whole (no "cubic-splin").
+        QTRY_VERIFY(plot->legendEntriesFit());
+        // The comparison table shows a few rows at least; more scroll.
+        QTableView* table = w.compareView()->table();
+        QVERIFY(table->isVisible());
+        QVERIFY2(table->viewport()->height() >= 3 * table->verticalHeader()->defaultSectionSize(),
+            qPrintable(QStringLiteral("%1 px").arg(table->viewport()->height())));
+        // Its columns show their whole text.
+        for (int c = 0; c < table->model()->columnCount(); ++c) {
+            const QString head = table->model()->headerData(c, Qt::Horizontal).toString();
+            QVERIFY2(table->horizontalHeader()->sectionSize(c) >= QFontMetrics(table->font()).horizontalAdvance(head),
+                qPrintable(head));
+        }
     }
 
     void evaluationCancels()

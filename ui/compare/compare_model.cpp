@@ -3,6 +3,7 @@
 
 #include <QBrush>
 #include <QFont>
+#include <QPainter>
 #include <QPixmap>
 
 namespace trajfill::ui {
@@ -26,7 +27,14 @@ int CompareModel::bestRow() const
         const Row& r = m_rows[i];
         if (!r.fills || !r.evaluated || r.gaps == r.failures)
             continue;
-        if (best < 0 || r.meanMm < m_rows[static_cast<std::size_t>(best)].meanMm)
+        if (best < 0) {
+            best = static_cast<int>(i);
+            continue;
+        }
+        const Row& b = m_rows[static_cast<std::size_t>(best)];
+        // Filling every test gap ranks first: a low mean over the few gaps a method took is no win.
+        const bool allR = r.failures == 0, allB = b.failures == 0;
+        if (allR != allB ? allR : r.meanMm < b.meanMm)
             best = static_cast<int>(i);
     }
     return best;
@@ -73,8 +81,14 @@ QVariant CompareModel::data(const QModelIndex& index, int role) const
         }
     }
     if (role == Qt::DecorationRole && index.column() == Method && r.fills) {
-        QPixmap swatch(12, 12);
-        swatch.fill(r.color);
+        // The method's line as drawn over the traces: its colour and dash style.
+        QPixmap swatch(22, 12);
+        swatch.fill(Qt::transparent);
+        QPainter p(&swatch);
+        QPen pen(r.color, 2.0);
+        pen.setStyle(r.dash);
+        p.setPen(pen);
+        p.drawLine(QPointF(1, 6), QPointF(21, 6));
         return swatch;
     }
     if (role == Qt::ForegroundRole && index.column() == Status && !r.fills)

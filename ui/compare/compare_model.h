@@ -23,6 +23,7 @@ public:
         QString id;
         QString name;
         QColor color;
+        Qt::PenStyle dash = Qt::SolidLine; ///< with color: the method's look in every view (MethodPalette)
         bool fills = false; ///< fills the selected gap
         QString refusal; ///< why not, when !fills
         bool evaluated = false; ///< punched-gap numbers available
@@ -35,7 +36,8 @@ public:
 
     void setRows(std::vector<Row> rows);
     const Row& row(int r) const { return m_rows[static_cast<std::size_t>(r)]; }
-    /// The row with the lowest mean error among the methods that fill the gap, or -1.
+    /// The row with the lowest mean error among the methods that fill the gap; a method that
+    /// refused some test gaps is best only when no method filled them all. -1 if none.
     int bestRow() const;
 
     int rowCount(const QModelIndex& parent = {}) const override;

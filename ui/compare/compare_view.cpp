@@ -4,10 +4,12 @@
 #include "compare/compare_model.h"
 #include "document.h"
 #include "fill/fill_controller.h"
+#include "style/method_palette.h"
 
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/fill_method.h>
 
+#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -16,24 +18,11 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <memory>
 
 namespace trajfill::ui {
-
-namespace {
-
-QColor methodColor(std::size_t i)
-{
-    // Distinct from the measured green and the preview red.
-    static const QColor colors[] = { QColor(31, 119, 180), QColor(255, 127, 14), QColor(148, 103, 189),
-        QColor(140, 86, 75), QColor(227, 119, 194), QColor(23, 190, 207), QColor(188, 189, 34), QColor(127, 127, 127),
-        QColor(0, 0, 0) };
-    return colors[i % (sizeof(colors) / sizeof(colors[0]))];
-}
-
-} // namespace
 
 CompareView::CompareView(Document* document, FillController* fill, QWidget* parent)
     : QWidget(parent)
@@ -46,28 +35,40 @@ CompareView::CompareView(Document* document, FillController* fill, QWidget* pare
     , m_seed(new QSpinBox(this))
     , m_apply(new QPushButton(tr("Apply selected method"), this))
 {
-    auto* l = new QVBoxLayout(this);
+    // The table left, what it shows and its settings in a narrow column right: the panel stays
+    // short, so the trace plots above it keep their height (a small window scrolls the table).
+    auto* l = new QHBoxLayout(this);
     l->setContentsMargins(4, 4, 4, 4);
-    auto* top = new QHBoxLayout;
+    auto* side = new QVBoxLayout;
     m_info->setWordWrap(true);
-    top->addWidget(m_info, 1);
-    top->addWidget(new QLabel(tr("Test gaps"), this));
+    m_info->setObjectName(QStringLiteral("compareInfo"));
+    m_info->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    m_info->setMinimumWidth(220);
+    m_info->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::MinimumExpanding);
+    auto* settings = new QFormLayout;
     m_count->setRange(1, 500);
     m_count->setValue(20);
-    top->addWidget(m_count);
-    top->addWidget(new QLabel(tr("Seed"), this));
+    settings->addRow(tr("Test gaps"), m_count);
     m_seed->setRange(0, 1000000);
     m_seed->setValue(1);
-    top->addWidget(m_seed);
-    top->addWidget(m_apply);
-    l->addLayout(top);
+    settings->addRow(tr("Seed"), m_seed);
+    side->addWidget(m_info, 1);
+    side->addLayout(settings);
+    side->addWidget(m_apply);
+    auto* sideWidget = new QWidget(this);
+    sideWidget->setLayout(side);
+    side->setContentsMargins(0, 0, 0, 0);
+    sideWidget->setFixedWidth(std::max(260, m_apply->sizeHint().width() + 20));
     m_table->setModel(m_model);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->verticalHeader()->hide();
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    l->addWidget(m_table);
+    m_table->setMinimumHeight(
+        m_table->horizontalHeader()->sizeHint().height() + 3 * m_table->verticalHeader()->defaultSectionSize());
+    l->addWidget(m_table, 1);
+    l->addWidget(sideWidget);
     connect(m_apply, &QPushButton::clicked, this, [this] {
         const int r = selectedRow();
         if (r >= 0 && m_model->row(r).fills)
@@ -88,6 +89,17 @@ CompareView::CompareView(Document* document, FillController* fill, QWidget* pare
         refresh();
     });
     refresh();
+}
+
+CompareView::~CompareView() = default;
+
+QSize CompareView::sizeHint() const
+{
+    // Header and about six rows: enough to see the best methods, short enough to leave the
+    // trace plots readable at 1024 x 700; more rows scroll.
+    const int rows =
+        m_table->horizontalHeader()->sizeHint().height() + 6 * m_table->verticalHeader()->defaultSectionSize();
+    return { 700, std::max(rows + 2 * m_table->frameWidth() + 8, 170) };
 }
 
 void CompareView::setActive(bool active)
@@ -121,14 +133,17 @@ int CompareView::selectedRow() const
     return i.isValid() ? i.row() : -1;
 }
 
-namespace {
-
-struct Computed
+/// Every method's fill of a gap and its errors there: one comparison's result.
+struct CompareComputed
 {
     std::vector<CompareModel::Row> rows;
     std::vector<TracePlotWidget::Overlay> overlays;
     QString info;
 };
+
+namespace {
+
+using Computed = CompareComputed;
 
 /// Every method's fill of the gap plus its punched-gap error on the same marker (pure: runs on a
 /// worker for large trials).
@@ -147,7 +162,9 @@ Computed computeComparison(const Trial& t, std::size_t marker, FrameRange gap, i
         CompareModel::Row row;
         row.id = QString::fromStdString(fm.id());
         row.name = QString::fromStdString(fm.displayName());
-        row.color = methodColor(i);
+        const MethodStyle style = MethodPalette::builtin().style(fm.id());
+        row.color = style.color;
+        row.dash = style.dash;
         FillRequest req;
         req.trial = &t;
         req.marker = marker;
@@ -158,6 +175,7 @@ Computed computeComparison(const Trial& t, std::size_t marker, FrameRange gap, i
             TracePlotWidget::Overlay o;
             o.name = row.id; // short: the legend runs in one line under the plots
             o.color = row.color;
+            o.dash = row.dash;
             o.range = r->patch.range;
             o.x = r->patch.x;
             o.y = r->patch.y;
@@ -207,8 +225,7 @@ Computed computeComparison(const Trial& t, std::size_t marker, FrameRange gap, i
 
 void CompareView::refresh()
 {
-    ++m_generation;
-    m_computing = false;
+    m_job.abandon(); // a newer request makes a comparison under way stale
     m_overlays.clear();
     const Trial& t = m_document->trial();
     const bool ok = m_active && m_document->hasTrial() && m_marker >= 0
@@ -228,41 +245,37 @@ void CompareView::refresh()
     const FrameRange gap = m_gap;
     const int count = m_count->value();
     const auto seed = static_cast<std::uint64_t>(m_seed->value());
-    auto show = [this](Computed c) {
-        m_computing = false;
-        m_info->setText(c.info);
-        m_overlays = std::move(c.overlays);
-        m_model->setRows(std::move(c.rows));
-        m_table->resizeColumnsToContents();
-        const int best = m_model->bestRow();
-        if (best >= 0)
-            m_table->selectionModel()->setCurrentIndex(
-                m_model->index(best, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
-        m_apply->setEnabled(m_model->rowCount() > 0);
-        emit overlaysChanged();
-    };
     if (t.frameCount() * t.markers.size() <= m_asyncThreshold) {
-        show(computeComparison(t, marker, gap, count, seed));
+        showComparison(computeComparison(t, marker, gap, count, seed));
         return;
     }
-    // Large trial: compute on a worker from a snapshot; a newer request makes this one stale.
+    // Large trial: compute on a worker from a snapshot.
     m_info->setText(tr("Comparing every method on this gap..."));
     m_model->setRows({});
     m_apply->setEnabled(false);
     emit overlaysChanged();
-    m_computing = true;
-    const quint64 generation = m_generation;
     std::shared_ptr<const Trial> snap = m_document->snapshot();
-    auto* watcher = new QFutureWatcher<std::shared_ptr<Computed>>(this);
-    connect(watcher, &QFutureWatcher<std::shared_ptr<Computed>>::finished, this, [this, watcher, generation, show] {
-        auto result = watcher->result();
-        watcher->deleteLater();
-        if (generation == m_generation && result)
-            show(std::move(*result));
-    });
-    watcher->setFuture(QtConcurrent::run([snap, marker, gap, count, seed] {
-        return std::make_shared<Computed>(computeComparison(*snap, marker, gap, count, seed));
-    }));
+    m_job.start(
+        [snap, marker, gap, count, seed](
+            JobControl&) { return std::make_shared<Computed>(computeComparison(*snap, marker, gap, count, seed)); },
+        [this](std::shared_ptr<Computed> result) {
+            if (result)
+                showComparison(std::move(*result));
+        });
+}
+
+void CompareView::showComparison(CompareComputed c)
+{
+    m_info->setText(c.info);
+    m_overlays = std::move(c.overlays);
+    m_model->setRows(std::move(c.rows));
+    m_table->resizeColumnsToContents();
+    const int best = m_model->bestRow();
+    if (best >= 0)
+        m_table->selectionModel()->setCurrentIndex(
+            m_model->index(best, 0), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    m_apply->setEnabled(m_model->rowCount() > 0);
+    emit overlaysChanged();
 }
 
 } // namespace trajfill::ui

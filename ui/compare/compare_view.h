@@ -2,12 +2,13 @@
 #pragma once
 
 #include "plot/trace_plot_widget.h"
+#include "util/background_job.h"
 
 #include <trajfill/model/frame_range.h>
 
-#include <QFutureWatcher>
 #include <QWidget>
 
+#include <memory>
 #include <vector>
 
 class QLabel;
@@ -20,6 +21,7 @@ namespace trajfill::ui {
 class CompareModel;
 class Document;
 class FillController;
+struct CompareComputed;
 
 /// Compare every fill method on the selected gap: each method's fill as an overlay on the
 /// trace plots, and a table with the error each method makes on test gaps of the same length
@@ -30,6 +32,8 @@ class CompareView : public QWidget
     Q_OBJECT
 public:
     CompareView(Document* document, FillController* fill, QWidget* parent = nullptr);
+    ~CompareView() override;
+    QSize sizeHint() const override;
 
     void setActive(bool active);
     bool isActive() const { return m_active; }
@@ -46,7 +50,7 @@ public:
     /// Trials with more samples (frames x markers) than this compare on a worker thread.
     void setAsyncThreshold(std::size_t samples) { m_asyncThreshold = samples; }
     /// True while a comparison runs on a worker.
-    bool isComputing() const { return m_computing; }
+    bool isComputing() const { return m_job.isRunning(); }
 
 signals:
     void overlaysChanged();
@@ -54,6 +58,8 @@ signals:
     void applyRequested(const QString& methodId);
 
 private:
+    void showComparison(CompareComputed c);
+
     Document* m_document;
     FillController* m_fill;
     CompareModel* m_model;
@@ -63,12 +69,11 @@ private:
     QSpinBox* m_seed;
     QPushButton* m_apply;
     bool m_active = false;
-    quint64 m_generation = 0;
-    bool m_computing = false;
     std::size_t m_asyncThreshold = 250000;
     int m_marker = -1;
     FrameRange m_gap;
     std::vector<TracePlotWidget::Overlay> m_overlays;
+    BackgroundJob<std::shared_ptr<CompareComputed>> m_job { this };
 };
 
 } // namespace trajfill::ui

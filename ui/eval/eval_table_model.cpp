@@ -66,6 +66,33 @@ double EvalTableModel::value(const EvalStats& s, Statistic st)
     return s.meanMm;
 }
 
+int EvalTableModel::bestColumn(int row) const
+{
+    int best = -1;
+    bool bestAll = false;
+    double bestValue = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < columnCount(); ++c) {
+        const EvalStats* o = stats(row, c);
+        if (!o || o->gaps <= o->failures)
+            continue;
+        const bool all = o->failures == 0;
+        const double v = value(*o, m_statistic);
+        // Filling every test gap ranks first: a low error over the few gaps a method took is no win.
+        if (best < 0 || (all != bestAll ? all : v < bestValue)) {
+            best = c;
+            bestAll = all;
+            bestValue = v;
+        }
+    }
+    return best;
+}
+
+QString EvalTableModel::legendText()
+{
+    return tr("Bold: the best method of each marker among those that filled every test gap. "
+              "*N: the method refused N of the test gaps; its error is over the gaps it filled only.");
+}
+
 int EvalTableModel::rowCount(const QModelIndex& parent) const
 {
     return parent.isValid() ? 0 : static_cast<int>(m_markers.size());
@@ -86,7 +113,9 @@ QVariant EvalTableModel::data(const QModelIndex& index, int role) const
     case Qt::DisplayRole:
         if (!any)
             return s->gaps == 0 ? tr("n/a") : tr("refused");
-        return QString::number(value(*s, m_statistic), 'f', 2) + (s->failures ? QStringLiteral(" *") : QString());
+        // "*N": N test gaps refused, the number is over the others only (legendText()).
+        return QString::number(value(*s, m_statistic), 'f', 2)
+            + (s->failures ? QStringLiteral(" *%1").arg(s->failures) : QString());
     case Qt::UserRole: return any ? value(*s, m_statistic) : std::numeric_limits<double>::quiet_NaN();
     case Qt::TextAlignmentRole: return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
     case Qt::ToolTipRole:
@@ -104,16 +133,7 @@ QVariant EvalTableModel::data(const QModelIndex& index, int role) const
             .arg(s->firstRefusal.empty() ? QString() : QStringLiteral("\n") + QString::fromStdString(s->firstRefusal));
     case Qt::FontRole: {
         // The best method of the row in bold.
-        double best = std::numeric_limits<double>::infinity();
-        int bestCol = -1;
-        for (int c = 0; c < columnCount(); ++c) {
-            const EvalStats* o = stats(index.row(), c);
-            if (o && o->gaps > o->failures && value(*o, m_statistic) < best) {
-                best = value(*o, m_statistic);
-                bestCol = c;
-            }
-        }
-        if (bestCol == index.column()) {
+        if (bestColumn(index.row()) == index.column()) {
             QFont f;
             f.setBold(true);
             return f;

@@ -30,6 +30,12 @@ public:
     std::size_t markerOfRow(int row) const { return m_markers[static_cast<std::size_t>(row)]; }
     const EvalStats* stats(int row, int column) const;
     static double value(const EvalStats& s, Statistic st);
+    /// The best method (column) of a row for the current statistic, or -1: the lowest error
+    /// among the methods that filled every test gap; a method that refused some is best only
+    /// when none filled them all.
+    int bestColumn(int row) const;
+    /// The line under the table that explains its marks (bold, "*N").
+    static QString legendText();
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;

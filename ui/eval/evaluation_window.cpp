@@ -27,7 +27,6 @@
 #include <QTextStream>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 #include <qcustomplot.h>
 
 #include <cmath>
@@ -37,12 +36,26 @@ namespace trajfill::ui {
 
 namespace {
 
-QColor methodColor(std::size_t i)
+/// A small trial for telling methods apart: five markers on smooth, non-polynomial paths (enough
+/// donors for every inter-marker method), one gap in the first.
+Trial probeTrial()
 {
-    static const QColor colors[] = { QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
-        QColor(214, 39, 40), QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
-        QColor(188, 189, 34), QColor(23, 190, 207), QColor(0, 0, 0), QColor(120, 60, 0) };
-    return colors[i % (sizeof(colors) / sizeof(colors[0]))];
+    Trial t;
+    t.frameRate = 100.0;
+    for (int m = 0; m < 5; ++m) {
+        Marker mk;
+        mk.label = "probe" + std::to_string(m);
+        mk.traj.resize(160);
+        for (std::int64_t f = 0; f < 160; ++f) {
+            const double s = static_cast<double>(f) * 0.05 + m;
+            mk.traj.set(f, 100.0 * std::sin(s) + 7.0 * std::cos(3.1 * s), 40.0 * std::cos(1.7 * s) + m * 30.0,
+                900.0 + 25.0 * std::sin(2.3 * s + 0.4));
+        }
+        t.markers.push_back(std::move(mk));
+    }
+    for (std::int64_t f = 70; f < 82; ++f)
+        t.markers[0].traj.clear(f);
+    return t;
 }
 
 QString safeName(QString s)
@@ -96,10 +109,11 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     if (!anyWanted)
         for (int i = 0; i < std::min(3, m_markers->count()); ++i)
             m_markers->item(i)->setSelected(true);
+    const std::vector<std::string> defaults = defaultMethodIds();
     for (const auto& fm : builtinFillMethods().methods()) {
         auto* item = new QListWidgetItem(QString::fromStdString(fm->displayName()), m_methods);
         item->setData(Qt::UserRole, QString::fromStdString(fm->id()));
-        item->setSelected(fm->id() != "auto"); // auto re-runs every method per gap: opt in
+        item->setSelected(std::find(defaults.begin(), defaults.end(), fm->id()) != defaults.end());
     }
     m_gaps->setRange(1, 1000);
     m_gaps->setValue(20);
@@ -135,7 +149,11 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     left->addWidget(exportButton);
     auto* leftWidget = new QWidget(this);
     leftWidget->setLayout(left);
-    leftWidget->setMaximumWidth(330);
+    // The method names whole ("Woltring (quintic spline, GCVSPL)"), not clipped.
+    for (QListWidget* list : { m_methods, m_markers })
+        list->setMinimumWidth(
+            list->sizeHintForColumn(0) + 2 * list->frameWidth() + list->verticalScrollBar()->sizeHint().width() + 4);
+    leftWidget->setMaximumWidth(480);
 
     m_statistic->addItem(tr("mean mm"), static_cast<int>(EvalTableModel::Statistic::Mean));
     m_statistic->addItem(tr("RMSE mm"), static_cast<int>(EvalTableModel::Statistic::Rmse));
@@ -156,6 +174,11 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
     tl->setContentsMargins(0, 0, 0, 0);
     tl->addLayout(tableBar);
     tl->addWidget(m_table);
+    // What bold and "*N" mean, in plain sight (not only in a tooltip).
+    auto* tableLegend = new QLabel(EvalTableModel::legendText(), this);
+    tableLegend->setObjectName(QStringLiteral("evalTableLegend"));
+    tableLegend->setWordWrap(true);
+    tl->addWidget(tableLegend);
 
     auto* gapBox = new QWidget(this);
     auto* gl = new QVBoxLayout(gapBox);
@@ -224,9 +247,23 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
             rect->axis(QCPAxis::atBottom)->setLabel(tr("frame"));
     }
 
+    // Fewer y ticks on short plots, so their labels never overlap (as in the trace plots).
+    connect(m_gapPlot, &QCustomPlot::afterLayout, this, [this] {
+        bool changed = false;
+        for (int c = 0; c < m_gapPlot->axisRectCount(); ++c) {
+            QCPAxisRect* rect = m_gapPlot->axisRect(c);
+            const int count = std::clamp(rect->height() / 40, 2, 6);
+            if (rect->axis(QCPAxis::atLeft)->ticker()->tickCount() != count) {
+                rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(count);
+                changed = true;
+            }
+        }
+        if (changed)
+            m_gapPlot->replot(QCustomPlot::rpQueuedReplot);
+    });
+
     connect(m_run, &QPushButton::clicked, this, &EvaluationWindow::run);
     connect(m_cancel, &QPushButton::clicked, this, &EvaluationWindow::cancel);
-    connect(&m_watcher, &QFutureWatcher<void>::finished, this, &EvaluationWindow::onFinished);
     connect(m_length, &QComboBox::currentIndexChanged, this, [this] {
         m_model->setGapLength(m_length->currentData().toLongLong());
         onCellChanged();
@@ -243,19 +280,13 @@ EvaluationWindow::EvaluationWindow(Document* document, QWidget* parent)
         if (!dir.isEmpty())
             m_status->setText(tr("Wrote %1").arg(exportTo(dir).join(QStringLiteral(", "))));
     });
-    auto* poll = new QTimer(this);
-    poll->setInterval(100);
-    connect(poll, &QTimer::timeout, this, [this] {
-        if (m_job && isRunning())
-            m_progress->setValue(m_job->permille.load());
-    });
-    poll->start();
+    m_job.setProgressHandler([this](int permille) { m_progress->setValue(permille); });
 }
 
 EvaluationWindow::~EvaluationWindow()
 {
     cancel();
-    m_watcher.waitForFinished();
+    m_job.waitForFinished();
 }
 
 void EvaluationWindow::configure(const std::vector<std::string>& markers, const std::vector<std::int64_t>& lengths,
@@ -282,6 +313,48 @@ void EvaluationWindow::configure(const std::vector<std::string>& markers, const 
             m_methods->item(i)->setSelected(std::find(methods.begin(), methods.end(),
                                                 m_methods->item(i)->data(Qt::UserRole).toString().toStdString())
                 != methods.end());
+}
+
+std::vector<std::string> EvaluationWindow::defaultMethodIds()
+{
+    // Fill one probe gap with every method; a method whose fill is bit-identical to one already
+    // chosen adds only a duplicate column (and plot line), so it is left for the user to add.
+    static const std::vector<std::string> ids = [] {
+        const Trial probe = probeTrial();
+        std::vector<std::string> out;
+        std::vector<std::vector<double>> fills;
+        for (const auto& fm : builtinFillMethods().methods()) {
+            if (fm->id() == "auto") // re-runs every method per gap: opt in
+                continue;
+            FillRequest req;
+            req.trial = &probe;
+            req.marker = 0;
+            req.gap = { 70, 82 };
+            Result<FillOutcome> r = fm->fill(req);
+            std::vector<double> v;
+            if (r.ok()) {
+                v = r->patch.x;
+                v.insert(v.end(), r->patch.y.begin(), r->patch.y.end());
+                v.insert(v.end(), r->patch.z.begin(), r->patch.z.end());
+            }
+            if (!v.empty() && std::find(fills.begin(), fills.end(), v) != fills.end())
+                continue;
+            if (!v.empty())
+                fills.push_back(std::move(v));
+            out.push_back(fm->id());
+        }
+        return out;
+    }();
+    return ids;
+}
+
+std::vector<std::string> EvaluationWindow::selectedMethodIds() const
+{
+    std::vector<std::string> out;
+    for (int i = 0; i < m_methods->count(); ++i)
+        if (m_methods->item(i)->isSelected())
+            out.push_back(m_methods->item(i)->data(Qt::UserRole).toString().toStdString());
+    return out;
 }
 
 EvalConfig EvaluationWindow::config() const
@@ -313,10 +386,8 @@ void EvaluationWindow::run()
 {
     if (isRunning() || !m_document->hasTrial())
         return;
-    m_job = std::make_shared<Job>();
-    m_job->trial = m_document->snapshot();
-    m_job->config = config();
-    if (m_job->config.markers.empty() || m_job->config.gapLengths.empty() || m_job->config.methods.empty()) {
+    EvalConfig cfg = config();
+    if (cfg.markers.empty() || cfg.gapLengths.empty() || cfg.methods.empty()) {
         m_status->setText(tr("Choose at least one marker, one gap length and one method."));
         return;
     }
@@ -324,25 +395,20 @@ void EvaluationWindow::run()
     m_run->setEnabled(false);
     m_cancel->setEnabled(true);
     m_progress->setValue(0);
-    auto job = m_job;
-    m_watcher.setFuture(QtConcurrent::run([job] {
-        job->result = evaluateFillMethods(*job->trial, job->config, [job](double p) {
-            job->permille = static_cast<int>(p * 1000.0);
-            return !job->cancel.load();
-        });
-        job->trial.reset();
-    }));
+    // The worker reads a snapshot: the document may change (or close) meanwhile.
+    std::shared_ptr<const Trial> trial = m_document->snapshot();
+    m_job.start([trial, cfg](JobControl& control) { return evaluateFillMethods(*trial, cfg, control.callback()); },
+        [this](Result<EvalReport> r) { onFinished(std::move(r)); });
 }
 
 void EvaluationWindow::cancel()
 {
-    if (m_job)
-        m_job->cancel = true;
+    m_job.cancel();
 }
 
 bool EvaluationWindow::isRunning() const
 {
-    return m_watcher.isRunning();
+    return m_job.isRunning();
 }
 
 QString EvaluationWindow::status() const
@@ -350,15 +416,10 @@ QString EvaluationWindow::status() const
     return m_status->text();
 }
 
-void EvaluationWindow::onFinished()
+void EvaluationWindow::onFinished(Result<EvalReport> r)
 {
     m_run->setEnabled(true);
     m_cancel->setEnabled(false);
-    if (!m_job || !m_job->result) {
-        emit finished(false);
-        return;
-    }
-    Result<EvalReport>& r = *m_job->result;
     if (!r.ok()) {
         m_status->setText(r.error().code == ErrorCode::Cancelled
                 ? tr("Cancelled.")
@@ -368,7 +429,6 @@ void EvaluationWindow::onFinished()
     }
     m_progress->setValue(1000);
     m_report = std::make_shared<const EvalReport>(std::move(r).value());
-    m_job.reset();
     m_model->setReport(m_report);
     m_length->blockSignals(true);
     m_length->clear();
@@ -449,6 +509,14 @@ int EvaluationWindow::errorGraphCount() const
     return m_errorPlot->graphCount();
 }
 
+MethodStyle EvaluationWindow::errorGraphStyle(int i) const
+{
+    if (i < 0 || i >= m_errorPlot->graphCount())
+        return {};
+    const QPen pen = m_errorPlot->graph(i)->pen();
+    return { pen.color(), pen.style() };
+}
+
 void EvaluationWindow::refreshPlots()
 {
     m_errorPlot->clearGraphs();
@@ -459,11 +527,21 @@ void EvaluationWindow::refreshPlots()
     const std::size_t marker = m_model->markerOfRow(row);
     const auto stat = static_cast<EvalTableModel::Statistic>(m_statistic->currentData().toInt());
     double ymax = 0;
+    const MethodPalette& palette = MethodPalette::builtin();
     for (std::size_t mi = 0; mi < m_report->config.methods.size(); ++mi) {
+        const EvalMethod& em = m_report->config.methods[mi];
         QCPGraph* g = m_errorPlot->addGraph();
-        g->setName(QString::fromStdString(m_report->config.methods[mi].displayLabel()));
-        g->setPen(QPen(methodColor(mi), 1.8));
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 5));
+        g->setName(QString::fromStdString(em.displayLabel()));
+        // The method's own look (as in compare); a second entry of the same method (other
+        // parameters) gets the next free style.
+        bool again = false;
+        for (std::size_t k = 0; k < mi; ++k)
+            again = again || m_report->config.methods[k].id == em.id;
+        const MethodStyle style = again ? MethodPalette::styleAt(palette.entries().size() + mi) : palette.style(em.id);
+        QPen pen(style.color, 1.8);
+        pen.setStyle(style.dash);
+        g->setPen(pen);
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, style.color, 5));
         for (auto len : m_report->config.gapLengths) {
             const EvalStats* s = m_report->find(marker, mi, len);
             if (s && s->gaps > s->failures) {

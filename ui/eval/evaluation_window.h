@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "style/method_palette.h"
+#include "util/background_job.h"
+
 #include <trajfill/eval/evaluation.h>
 
 #include <QDialog>
-#include <QFutureWatcher>
 
-#include <atomic>
 #include <memory>
+#include <optional>
 
 class QComboBox;
 class QCustomPlot;
@@ -54,6 +56,8 @@ public:
     /// Show the table for this gap length (one of the evaluated lengths) and select a cell.
     void selectCell(std::int64_t gapLength, int row, int column);
     int errorGraphCount() const;
+    /// The colour and dash style of error graph `i` (method i of the report).
+    MethodStyle errorGraphStyle(int i) const;
     QTableView* table() const { return m_table; }
     QWidget* errorPlotWidget() const;
     QWidget* gapPlotWidget() const;
@@ -61,6 +65,12 @@ public:
     bool legendBesideData() const;
     /// Write <trial>_evaluation.csv and the figures (PNG and PDF) into a folder; the file names.
     QStringList exportTo(const QString& folder);
+    /// The methods selected when the window opens: every registered method but auto (it re-runs
+    /// all of them per gap: opt in), and none whose fill is identical to one already selected
+    /// (the Lagrange polynomial at its default degree 5 is "Lagrange, degree 5").
+    static std::vector<std::string> defaultMethodIds();
+    /// The ids of the methods selected in the form.
+    std::vector<std::string> selectedMethodIds() const;
 
 signals:
     void finished(bool ok);
@@ -69,7 +79,7 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
-    void onFinished();
+    void onFinished(Result<EvalReport> r);
     void refreshPlots();
     void fitTableHeight();
     void onCellChanged();
@@ -95,16 +105,7 @@ private:
     QSpinBox* m_gapIndex;
     QLabel* m_gapLabel;
 
-    struct Job
-    {
-        std::shared_ptr<const Trial> trial;
-        EvalConfig config;
-        std::atomic<bool> cancel { false };
-        std::atomic<int> permille { 0 };
-        std::optional<Result<EvalReport>> result;
-    };
-    std::shared_ptr<Job> m_job;
-    QFutureWatcher<void> m_watcher;
+    BackgroundJob<Result<EvalReport>> m_job { this };
     std::shared_ptr<const EvalReport> m_report;
 };
 

@@ -27,11 +27,12 @@ const QColor kErrorBand(220, 0, 0, 75);
 const QColor kGapBand(255, 120, 120, 55);
 const QColor kFilledBand(80, 130, 255, 40);
 const QColor kSelectedBand(255, 200, 0, 90);
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-const std::vector<double>& coord(const Trajectory& t, int c)
+QVector<QCPGraphData> graphData(const SeriesCurve& s)
 {
-    return c == 0 ? t.x : (c == 1 ? t.y : t.z);
+    QVector<QCPGraphData> d(static_cast<qsizetype>(s.size()));
+    for (std::size_t k = 0; k < s.size(); ++k)
+        d[static_cast<qsizetype>(k)] = QCPGraphData(s.keys[k], s.values[k]);
+    return d;
 }
 
 void setupPosition(QCPItemPosition* p, QCPAxisRect* rect)
@@ -52,13 +53,13 @@ TracePlotWidget::TracePlotWidget(Document* document, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot);
-    m_plot->setMinimumSize(300, 300);
+    // Each of the three plots keeps about 90 pixels at least (readable ticks and curves), so a
+    // panel below them (compare) cannot squash them.
+    m_plot->setMinimumSize(300, kMinimumPlotHeight);
     buildLayout();
     connect(document, &Document::markersReset, this, [this] {
         m_marker = -1;
-        m_hasPreview = false;
-        m_hasSelection = false;
-        m_overlays.clear();
+        m_series = TraceSeries();
         m_cursor = -1;
         rebuildAll();
         fitView();
@@ -68,9 +69,13 @@ TracePlotWidget::TracePlotWidget(Document* document, QWidget* parent)
         if (marker == m_marker) {
             rebuildTraces();
             rebuildBands();
+            rebuildPreview();
+            followY();
         }
         m_plot->replot(QCustomPlot::rpQueuedReplot);
     });
+    m_plot->installEventFilter(this);
+    connect(m_plot, &QCustomPlot::afterLayout, this, &TracePlotWidget::fitTicks);
     connect(m_plot, &QCustomPlot::mousePress, this, &TracePlotWidget::onMousePress);
     connect(m_plot, &QCustomPlot::mouseRelease, this, &TracePlotWidget::onMouseRelease);
     connect(m_plot, &QCustomPlot::mouseMove, this, &TracePlotWidget::onMouseMove);
@@ -89,6 +94,9 @@ void TracePlotWidget::buildLayout()
     m_stripRect = new QCPAxisRect(m_plot, true);
     m_plot->plotLayout()->addElement(0, 0, m_stripRect);
     m_stripRect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    // A thin strip: the height goes to the three plots.
+    m_stripRect->setMinimumSize(0, 14);
+    m_stripRect->setMaximumSize(QWIDGETSIZE_MAX, 26);
     m_stripRect->axis(QCPAxis::atBottom)->setVisible(false);
     QCPAxis* seconds = m_stripRect->axis(QCPAxis::atTop);
     seconds->setVisible(true);
@@ -123,6 +131,8 @@ void TracePlotWidget::buildLayout()
         rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
         rect->setRangeDrag(Qt::Horizontal);
         rect->setRangeZoom(Qt::Horizontal);
+        // The data area keeps 80 px (the z plot's tick labels and label come on top of that).
+        rect->setMinimumSize(0, 80);
         QCPAxis* bottom = rect->axis(QCPAxis::atBottom);
         QCPAxis* left = rect->axis(QCPAxis::atLeft);
         bottom->setTickLabels(c == 2);
@@ -196,9 +206,14 @@ void TracePlotWidget::buildLayout()
     m_plot->plotLayout()->setRowStretchFactor(4, 0.001);
     legend->setLayer(QStringLiteral("legend"));
     legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-    legend->setWrap(5); // wide enough for method names when the compare view adds its fills
+    legend->setWrap(5); // then as many columns as fit (fitLegend)
     legend->setBorderPen(Qt::NoPen);
     legend->setMargins(QMargins(0, 0, 0, 0));
+    // Compact entries, so the legend takes one row in most windows.
+    legend->setIconSize(24, 12);
+    QFont legendFont = font();
+    legendFont.setPointSizeF(std::max(7.0, legendFont.pointSizeF() - 1.0));
+    legend->setFont(legendFont);
     m_plot->legend = legend;
     m_real[0]->addToLegend(legend);
     m_filled[0]->addToLegend(legend);
@@ -221,9 +236,10 @@ void TracePlotWidget::setMarker(int marker)
     if (marker == m_marker)
         return;
     m_marker = marker;
-    m_hasPreview = false;
-    m_hasSelection = false;
-    m_overlays.clear();
+    m_series.setPreview(nullptr);
+    m_series.setOverlays({});
+    m_series.setSelection(std::nullopt);
+    m_yManual = false; // another marker's values: the user's y zoom means nothing there
     rebuildTraces();
     rebuildBands();
     rebuildPreview();
@@ -243,64 +259,17 @@ void TracePlotWidget::rebuildAll()
 
 void TracePlotWidget::rebuildTraces()
 {
-    const Trial& t = m_document->trial();
-    const bool ok = m_document->hasTrial() && m_marker >= 0 && static_cast<std::size_t>(m_marker) < t.markers.size();
+    m_series.setTrace(m_document->hasTrial() ? &m_document->trial() : nullptr, m_marker);
+    // Long trials: thin, aliased lines (wide antialiased strokes of dense curves are slow).
+    const bool big = m_series.measured(0).size() > 50000;
     for (int c = 0; c < 3; ++c) {
         const auto i = static_cast<std::size_t>(c);
-        if (!ok) {
-            m_real[i]->data()->clear();
-            m_filled[i]->data()->clear();
-            m_isolated[i]->data()->clear();
-            continue;
-        }
-        const Marker& mk = t.markers[static_cast<std::size_t>(m_marker)];
-        const Trajectory& tr = mk.traj;
-        const std::size_t n = tr.frameCount();
-        std::vector<std::uint8_t> filled(n, 0);
-        for (const FillRecord& rec : t.fills) {
-            if (rec.marker != mk.label)
-                continue;
-            for (std::int64_t f = std::max<std::int64_t>(0, rec.range.begin);
-                 f < std::min<std::int64_t>(static_cast<std::int64_t>(n), rec.range.end); ++f)
-                filled[static_cast<std::size_t>(f)] = 1;
-        }
-        const auto& v = coord(tr, c);
-        QVector<QCPGraphData> real(static_cast<qsizetype>(n));
-        QVector<QCPGraphData> fill;
-        bool anyFilled = false;
-        for (std::size_t f = 0; f < n; ++f) {
-            const double key = keyOf(static_cast<std::int64_t>(f));
-            const bool valid = tr.valid[f] != 0;
-            real[static_cast<qsizetype>(f)] = QCPGraphData(key, valid && !filled[f] ? v[f] : kNaN);
-            anyFilled = anyFilled || filled[f];
-        }
-        if (anyFilled) {
-            // Each filled stretch joins the measured samples either side, so the dashes connect.
-            fill.resize(static_cast<qsizetype>(n));
-            for (std::size_t f = 0; f < n; ++f) {
-                const bool near = filled[f] || (f > 0 && filled[f - 1]) || (f + 1 < n && filled[f + 1]);
-                fill[static_cast<qsizetype>(f)] =
-                    QCPGraphData(keyOf(static_cast<std::int64_t>(f)), near && tr.valid[f] ? v[f] : kNaN);
-            }
-        }
-        // Long trials: thin, aliased lines (wide antialiased strokes of dense curves are slow).
-        const bool big = n > 50000;
         m_real[i]->setPen(QPen(kMeasured, big ? 1.0 : 1.6));
         m_real[i]->setAntialiased(!big);
         m_filled[i]->setAntialiased(!big);
-        QVector<QCPGraphData> isolated;
-        for (std::size_t f = 0; f < n; ++f) {
-            const auto k = static_cast<qsizetype>(f);
-            if (std::isnan(real[k].value))
-                continue;
-            const bool before = f > 0 && !std::isnan(real[k - 1].value);
-            const bool after = f + 1 < n && !std::isnan(real[k + 1].value);
-            if (!before && !after)
-                isolated.append(real[k]);
-        }
-        m_isolated[i]->data()->set(isolated, true);
-        m_real[i]->data()->set(real, true);
-        m_filled[i]->data()->set(fill, true);
+        m_real[i]->data()->set(graphData(m_series.measured(c)), true);
+        m_filled[i]->data()->set(graphData(m_series.filled(c)), true);
+        m_isolated[i]->data()->set(graphData(m_series.isolated(c)), true);
     }
 }
 
@@ -324,48 +293,29 @@ void TracePlotWidget::rebuildBands()
     for (auto* b : m_bands)
         m_plot->removeItem(b);
     m_bands.clear();
-    for (auto* b : m_selectionBands)
-        m_plot->removeItem(b);
-    m_selectionBands.clear();
-    const Trial& t = m_document->trial();
-    if (!m_document->hasTrial() || m_marker < 0 || static_cast<std::size_t>(m_marker) >= t.markers.size())
+    if (!m_series.hasMarker())
         return;
-    const Marker& mk = t.markers[static_cast<std::size_t>(m_marker)];
-    const auto gaps = findGaps(mk.traj, static_cast<std::size_t>(m_marker));
     for (QCPAxisRect* rect : m_rects) {
-        for (const Gap& g : gaps)
-            m_bands.push_back(addBand(rect, g.range, kGapBand));
-        for (const FillRecord& rec : t.fills)
-            if (rec.marker == mk.label)
-                m_bands.push_back(addBand(rect, rec.range, kFilledBand));
-        if (m_hasSelection)
-            m_selectionBands.push_back(addBand(rect, m_selected, kSelectedBand));
+        for (const FrameRange& g : m_series.gapBands())
+            m_bands.push_back(addBand(rect, g, kGapBand));
+        for (const FrameRange& f : m_series.fillBands())
+            m_bands.push_back(addBand(rect, f, kFilledBand));
+        if (m_series.selection())
+            m_bands.push_back(addBand(rect, *m_series.selection(), kSelectedBand));
     }
 }
 
 void TracePlotWidget::rebuildStrip()
 {
     const Trial& t = m_document->trial();
-    const std::size_t n = m_document->hasTrial() ? t.frameCount() : 0;
-    if (n == 0 || t.markers.empty()) {
+    m_stripValues = m_document->hasTrial() ? TraceSeries::missingStrip(t) : std::vector<double> {};
+    if (m_stripValues.empty()) {
         m_strip->data()->setSize(1, 1);
         m_strip->data()->setCell(0, 0, 0);
-        m_stripValues.assign(1, 0.0);
         return;
     }
-    const std::size_t bins = std::min<std::size_t>(n, 2000);
-    std::vector<double> missing(n, 0.0);
-    for (const Marker& mk : t.markers) {
-        const auto& valid = mk.traj.valid;
-        for (std::size_t f = 0; f < n && f < valid.size(); ++f)
-            missing[f] += valid[f] ? 0.0 : 1.0;
-    }
-    m_stripValues.assign(bins, 0.0);
-    const double markers = static_cast<double>(t.markers.size());
-    for (std::size_t f = 0; f < n; ++f) {
-        const std::size_t b = f * bins / n;
-        m_stripValues[b] = std::max(m_stripValues[b], missing[f] / markers);
-    }
+    const std::size_t n = t.frameCount();
+    const std::size_t bins = m_stripValues.size();
     const double worst = *std::max_element(m_stripValues.begin(), m_stripValues.end());
     m_strip->data()->setSize(static_cast<int>(bins), 1);
     m_strip->data()->setRange(QCPRange(keyOf(0), keyOf(static_cast<std::int64_t>(n) - 1)), QCPRange(0.0, 1.0));
@@ -379,46 +329,28 @@ void TracePlotWidget::rebuildStrip()
 double TracePlotWidget::stripValueAt(std::int64_t index) const
 {
     const std::size_t n = m_document->hasTrial() ? m_document->trial().frameCount() : 0;
-    if (n == 0 || index < 0 || static_cast<std::size_t>(index) >= n || m_stripValues.empty())
-        return 0.0;
-    return m_stripValues[static_cast<std::size_t>(index) * m_stripValues.size() / n];
+    return TraceSeries::stripValueAt(m_stripValues, n, index);
 }
 
 double TracePlotWidget::mmToUnits(double mm, const std::string& units)
 {
-    if (units == "m")
-        return mm / 1000.0;
-    if (units == "cm")
-        return mm / 10.0;
-    return mm;
+    return TraceSeries::mmToUnits(mm, units);
 }
 
 void TracePlotWidget::setPreview(const FillOutcome* outcome)
 {
-    m_hasPreview = outcome != nullptr;
-    m_contextFrames.clear();
-    m_bandMm = outcome && outcome->estimate && std::isfinite(outcome->estimate->meanMm)
-        ? std::max(0.0, outcome->estimate->meanMm)
-        : 0.0;
-    if (outcome) {
-        m_previewMarker = outcome->patch.marker;
-        m_previewRange = outcome->patch.range;
-        m_px = outcome->patch.x;
-        m_py = outcome->patch.y;
-        m_pz = outcome->patch.z;
-        m_contextFrames = outcome->contextFrames;
-    }
+    m_series.setPreview(outcome);
     rebuildPreview();
     // A preview that arrives after the zoom (auto, from its worker) must not leave the plots.
-    if (outcome)
-        rescaleY();
+    followY();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TracePlotWidget::setOverlays(const std::vector<Overlay>& overlays)
 {
-    m_overlays = overlays;
+    m_series.setOverlays(overlays);
     rebuildPreview();
+    followY(); // every method's fill in view, however far it strays
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -427,68 +359,31 @@ void TracePlotWidget::rebuildPreview()
     for (auto* g : m_overlayGraphs)
         m_plot->removeGraph(g);
     m_overlayGraphs.clear();
-    const Trial& t = m_document->trial();
-    const bool markerOk =
-        m_document->hasTrial() && m_marker >= 0 && static_cast<std::size_t>(m_marker) < t.markers.size();
-    // A fill curve joined to the measured samples just before and after it.
-    auto curve = [&](FrameRange r, const std::vector<double>& v, int c) {
-        QVector<QCPGraphData> d;
-        if (!markerOk)
-            return d;
-        const Trajectory& tr = t.markers[static_cast<std::size_t>(m_marker)].traj;
-        const auto& orig = coord(tr, c);
-        d.reserve(static_cast<qsizetype>(v.size() + 2));
-        if (r.begin > 0 && tr.isValid(r.begin - 1))
-            d.append(QCPGraphData(keyOf(r.begin - 1), orig[static_cast<std::size_t>(r.begin - 1)]));
-        for (std::size_t k = 0; k < v.size(); ++k)
-            d.append(QCPGraphData(keyOf(r.begin + static_cast<std::int64_t>(k)), v[k]));
-        if (r.end < static_cast<std::int64_t>(tr.frameCount()) && tr.isValid(r.end))
-            d.append(QCPGraphData(keyOf(r.end), orig[static_cast<std::size_t>(r.end)]));
-        return d;
-    };
-    const bool show = m_hasPreview && markerOk && m_previewMarker == static_cast<std::size_t>(m_marker);
-    // The band: +- the estimated mean error around the filled frames (not the frames it joins).
-    const double half = errorBandHalfWidth();
-    if (half > 0.0)
+    if (errorBandHalfWidth() > 0.0)
         m_bandUpper[0]->addToLegend(m_plot->legend);
     else
         m_bandUpper[0]->removeFromLegend(m_plot->legend);
     for (int c = 0; c < 3; ++c) {
         const auto i = static_cast<std::size_t>(c);
-        const std::vector<double>& v = c == 0 ? m_px : (c == 1 ? m_py : m_pz);
-        m_preview[i]->data()->set(show ? curve(m_previewRange, v, c) : QVector<QCPGraphData>(), true);
-        QVector<QCPGraphData> upper, lower;
-        if (half > 0.0) {
-            upper.reserve(static_cast<qsizetype>(v.size()));
-            lower.reserve(static_cast<qsizetype>(v.size()));
-            for (std::size_t k = 0; k < v.size(); ++k) {
-                const double key = keyOf(m_previewRange.begin + static_cast<std::int64_t>(k));
-                upper.append(QCPGraphData(key, v[k] + half));
-                lower.append(QCPGraphData(key, v[k] - half));
-            }
-        }
-        m_bandUpper[i]->data()->set(upper, true);
-        m_bandLower[i]->data()->set(lower, true);
-        QVector<QCPGraphData> ctx;
-        if (show) {
-            const Trajectory& tr = t.markers[static_cast<std::size_t>(m_marker)].traj;
-            for (std::int64_t f : m_contextFrames)
-                if (f >= 0 && f < static_cast<std::int64_t>(tr.frameCount()) && tr.isValid(f))
-                    ctx.append(QCPGraphData(keyOf(f), coord(tr, c)[static_cast<std::size_t>(f)]));
-            std::sort(
-                ctx.begin(), ctx.end(), [](const QCPGraphData& a, const QCPGraphData& b) { return a.key < b.key; });
-        }
-        m_context[i]->data()->set(ctx, true);
-        for (const Overlay& o : m_overlays) {
+        m_preview[i]->data()->set(graphData(m_series.preview(c)), true);
+        m_bandUpper[i]->data()->set(graphData(m_series.bandUpper(c)), true);
+        m_bandLower[i]->data()->set(graphData(m_series.bandLower(c)), true);
+        m_context[i]->data()->set(graphData(m_series.context(c)), true);
+        const auto& overlays = m_series.overlays();
+        for (std::size_t k = 0; k < overlays.size(); ++k) {
+            const Overlay& o = overlays[k];
             auto* g = m_plot->addGraph(m_rects[i]->axis(QCPAxis::atBottom), m_rects[i]->axis(QCPAxis::atLeft));
-            g->setPen(QPen(o.color, 1.8));
+            QPen pen(o.color, 1.8);
+            pen.setStyle(o.dash);
+            g->setPen(pen);
             g->setName(o.name);
-            g->data()->set(curve(o.range, c == 0 ? o.x : (c == 1 ? o.y : o.z), c), true);
-            if (c == 0)
-                g->addToLegend(m_plot->legend);
+            g->data()->set(graphData(m_series.overlay(k, c)), true);
+            // No legend entry: the compare table beside the plots shows each method's line
+            // (colour and dash) by its name, and a dozen entries would take the plots' height.
             m_overlayGraphs.push_back(g);
         }
     }
+    fitLegend();
 }
 
 double TracePlotWidget::measureReplotMs(int count)
@@ -512,6 +407,17 @@ QPoint TracePlotWidget::pixelOf(std::int64_t index, int axis) const
     return QPoint(static_cast<int>(std::lround(x)), rect->rect().center().y());
 }
 
+QRect TracePlotWidget::plotRectOf(int axis) const
+{
+    return m_rects[static_cast<std::size_t>(std::clamp(axis, 0, 2))]->rect();
+}
+
+std::pair<double, double> TracePlotWidget::valueRange(int axis) const
+{
+    const QCPRange r = m_rects[static_cast<std::size_t>(std::clamp(axis, 0, 2))]->axis(QCPAxis::atLeft)->range();
+    return { r.lower, r.upper };
+}
+
 void TracePlotWidget::rebuildEvents()
 {
     for (auto* item : m_eventItems)
@@ -519,17 +425,8 @@ void TracePlotWidget::rebuildEvents()
     m_eventItems.clear();
     if (!m_document->hasTrial())
         return;
-    const Trial& t = m_document->trial();
-    if (t.frameRate <= 0)
-        return;
-    for (const Event& e : t.events) {
-        // C3D event times count from the file's frame 1.
-        const double key = e.time * t.frameRate + 1.0;
-        if (key < static_cast<double>(t.firstFrame)
-            || key > static_cast<double>(t.firstFrame + static_cast<std::int64_t>(t.frameCount())))
-            continue;
-        const bool left = !e.context.empty() && (e.context[0] == 'L' || e.context[0] == 'l');
-        const QColor color = left ? QColor(150, 40, 150) : QColor(40, 110, 150);
+    for (const EventMark& e : TraceSeries::eventMarks(m_document->trial())) {
+        const QColor color = e.left ? QColor(150, 40, 150) : QColor(40, 110, 150);
         for (QCPAxisRect* rect : m_rects) {
             auto* line = new QCPItemStraightLine(m_plot);
             line->setClipAxisRect(rect);
@@ -538,25 +435,22 @@ void TracePlotWidget::rebuildEvents()
                 p->setAxisRect(rect);
                 p->setTypeY(QCPItemPosition::ptAxisRectRatio);
             }
-            line->point1->setCoords(key, 0.0);
-            line->point2->setCoords(key, 1.0);
+            line->point1->setCoords(e.key, 0.0);
+            line->point2->setCoords(e.key, 1.0);
             line->setPen(QPen(color, 1, Qt::DashDotLine));
             line->setLayer(QStringLiteral("background"));
             line->setSelectable(false);
             m_eventItems.push_back(line);
         }
-        // A short tag on the top plot: "L Foot Strike" -> "LFS".
-        QString tag = QString::fromStdString(e.context.substr(0, 1));
-        for (const QString& word : QString::fromStdString(e.label).split(QLatin1Char(' '), Qt::SkipEmptyParts))
-            tag += word.at(0).toUpper();
+        // The short tag on the top plot.
         auto* text = new QCPItemText(m_plot);
         text->setClipAxisRect(m_rects[0]);
         text->position->setAxes(m_rects[0]->axis(QCPAxis::atBottom), m_rects[0]->axis(QCPAxis::atLeft));
         text->position->setAxisRect(m_rects[0]);
         text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-        text->position->setCoords(key, 0.0);
+        text->position->setCoords(e.key, 0.0);
         text->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
-        text->setText(tag);
+        text->setText(e.tag);
         text->setColor(color);
         text->setFont(QFont(font().family(), 7));
         m_eventItems.push_back(text);
@@ -579,57 +473,44 @@ void TracePlotWidget::updateSampleDots(double visibleFrames)
 
 int TracePlotWidget::isolatedSampleCount() const
 {
-    return m_isolated[0]->dataCount();
+    return static_cast<int>(m_series.isolated(0).size());
 }
 
 int TracePlotWidget::eventLineCount() const
 {
-    int n = 0;
-    for (auto* item : m_eventItems)
-        n += qobject_cast<QCPItemStraightLine*>(item) ? 1 : 0;
-    return n;
-}
-
-int TracePlotWidget::gapBandCount() const
-{
-    return static_cast<int>(m_bands.size());
+    return m_document->hasTrial() ? 3 * static_cast<int>(TraceSeries::eventMarks(m_document->trial()).size()) : 0;
 }
 
 int TracePlotWidget::previewPointCount() const
 {
-    return m_preview[0]->dataCount();
+    return static_cast<int>(m_series.preview(0).size());
 }
 
 int TracePlotWidget::errorBandPointCount() const
 {
-    return m_bandUpper[0]->dataCount();
+    return static_cast<int>(m_series.bandUpper(0).size());
 }
 
 double TracePlotWidget::errorBandHalfWidth() const
 {
-    const Trial& t = m_document->trial();
-    const bool show = m_hasPreview && m_bandMm > 0.0 && m_document->hasTrial() && m_marker >= 0
-        && static_cast<std::size_t>(m_marker) < t.markers.size()
-        && m_previewMarker == static_cast<std::size_t>(m_marker);
-    return show ? mmToUnits(m_bandMm, t.units) : 0.0;
+    return m_series.bandHalfWidth();
 }
 
 int TracePlotWidget::contextPointCount() const
 {
-    return m_context[0]->dataCount();
+    return static_cast<int>(m_series.context(0).size());
 }
 
 void TracePlotWidget::setSelectedGap(FrameRange gap)
 {
-    m_selected = gap;
-    m_hasSelection = true;
+    m_series.setSelection(gap);
     rebuildBands();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TracePlotWidget::clearSelectedGap()
 {
-    m_hasSelection = false;
+    m_series.setSelection(std::nullopt);
     rebuildBands();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -673,30 +554,23 @@ void TracePlotWidget::onRangeChanged(const QCPRange& range)
     const double first = static_cast<double>(t.firstFrame);
     m_stripRect->axis(QCPAxis::atTop)->setRange((range.lower - first) / rate, (range.upper - first) / rate);
     updateSampleDots(range.size());
+    // Wheel-zoom and pan of the time axis: the y axes follow what is now in view.
+    followY();
     m_syncing = false;
 }
 
 std::pair<double, double> TracePlotWidget::gapZoomRange(FrameRange range) const
 {
-    // The gap plus at least max(3 x its length, 1 s of frames) each side, so the shape of the
-    // trajectory around it shows; clamped to the trial.
+    // TODO(issue 12, friction 2): TraceSeries::kMinGapContext once main_window_test expects it.
     const Trial& t = m_document->trial();
-    const double len = std::max<double>(1.0, static_cast<double>(range.size()));
-    const double second = t.frameRate > 0 ? t.frameRate : 100.0;
-    const double margin = std::max(3.0 * len, second);
-    double lo = keyOf(range.begin) - 0.5 - margin;
-    double hi = keyOf(range.end) - 0.5 + margin;
-    const std::size_t n = m_document->hasTrial() ? t.frameCount() : 0;
-    if (n > 0) {
-        lo = std::max(lo, keyOf(0) - 0.5);
-        hi = std::min(hi, keyOf(static_cast<std::int64_t>(n) - 1) + 0.5);
-    }
-    return { lo, hi };
+    const auto second = static_cast<std::int64_t>(std::llround(t.frameRate > 0 ? t.frameRate : 100.0));
+    return TraceSeries::gapZoomRange(t, range, second);
 }
 
 void TracePlotWidget::zoomToFrames(FrameRange range)
 {
     const auto [lo, hi] = gapZoomRange(range);
+    m_yManual = false;
     m_rects[0]->axis(QCPAxis::atBottom)->setRange(lo, hi);
     rescaleY();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
@@ -705,6 +579,7 @@ void TracePlotWidget::zoomToFrames(FrameRange range)
 void TracePlotWidget::fitView()
 {
     const std::size_t n = m_document->hasTrial() ? m_document->trial().frameCount() : 0;
+    m_yManual = false;
     if (n == 0)
         m_rects[0]->axis(QCPAxis::atBottom)->setRange(0, 100);
     else
@@ -720,43 +595,135 @@ std::pair<double, double> TracePlotWidget::visibleFrames() const
     return { r.lower - first, r.upper - first };
 }
 
+void TracePlotWidget::followY()
+{
+    if (!m_yManual)
+        rescaleY();
+}
+
 void TracePlotWidget::rescaleY()
 {
-    const Trial& t = m_document->trial();
-    if (!m_document->hasTrial() || m_marker < 0 || static_cast<std::size_t>(m_marker) >= t.markers.size())
-        return;
-    const Trajectory& tr = t.markers[static_cast<std::size_t>(m_marker)].traj;
     const auto [lo, hi] = visibleFrames();
-    const auto n = static_cast<std::int64_t>(tr.frameCount());
-    const std::int64_t a = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(lo)), 0, n);
-    const std::int64_t b = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(hi)) + 1, 0, n);
-    for (int c = 0; c < 3; ++c) {
-        double mn = std::numeric_limits<double>::infinity(), mx = -mn;
-        const auto& v = coord(tr, c);
-        for (std::int64_t f = a; f < b; ++f) {
-            if (tr.isValid(f)) {
-                mn = std::min(mn, v[static_cast<std::size_t>(f)]);
-                mx = std::max(mx, v[static_cast<std::size_t>(f)]);
-            }
-        }
-        auto include = [&](FrameRange r, const std::vector<double>& p, double margin) {
-            for (std::size_t k = 0; k < p.size(); ++k) {
-                const std::int64_t f = r.begin + static_cast<std::int64_t>(k);
-                if (f >= a && f < b) {
-                    mn = std::min(mn, p[k] - margin);
-                    mx = std::max(mx, p[k] + margin);
-                }
-            }
-        };
-        if (m_hasPreview && m_previewMarker == static_cast<std::size_t>(m_marker))
-            include(m_previewRange, c == 0 ? m_px : (c == 1 ? m_py : m_pz), errorBandHalfWidth());
-        for (const Overlay& o : m_overlays)
-            include(o.range, c == 0 ? o.x : (c == 1 ? o.y : o.z), 0.0);
-        if (!std::isfinite(mn))
+    for (int c = 0; c < 3; ++c)
+        if (const auto r = m_series.yRange(c, lo, hi))
+            m_rects[static_cast<std::size_t>(c)]->axis(QCPAxis::atLeft)->setRange(r->first, r->second);
+}
+
+bool TracePlotWidget::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == m_plot && event->type() == QEvent::Wheel && wheelOverYAxis(static_cast<QWheelEvent*>(event)))
+        return true;
+    return QWidget::eventFilter(watched, event);
+}
+
+bool TracePlotWidget::wheelOverYAxis(QWheelEvent* event)
+{
+    // Left of a plot's data area, level with it: its y axis and tick labels. The wheel zooms
+    // that axis about the value under the pointer (the time axis stays), and from then on the
+    // y ranges are the user's.
+    const QPointF pos = event->position();
+    for (QCPAxisRect* rect : m_rects) {
+        const QRect inner = rect->rect();
+        if (pos.y() < inner.top() || pos.y() > inner.bottom() || pos.x() >= inner.left()
+            || pos.x() < rect->outerRect().left())
             continue;
-        const double pad = std::max(1.0, (mx - mn) * 0.08);
-        m_rects[static_cast<std::size_t>(c)]->axis(QCPAxis::atLeft)->setRange(mn - pad, mx + pad);
+        const double steps = event->angleDelta().y() / 120.0;
+        if (steps == 0.0)
+            return true;
+        QCPAxis* axis = rect->axis(QCPAxis::atLeft);
+        axis->scaleRange(std::pow(rect->rangeZoomFactor(Qt::Vertical), steps), axis->pixelToCoord(pos.y()));
+        m_yManual = true;
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+        event->accept();
+        return true;
     }
+    return false;
+}
+
+void TracePlotWidget::fitTicks()
+{
+    bool changed = false;
+    for (QCPAxisRect* rect : m_rects) {
+        // One label per ~40 px at most (a label is ~15 px high): 2 ticks on a short plot.
+        const int count = std::clamp(rect->height() / 40, 2, 6);
+        const QSharedPointer<QCPAxisTicker> ticker = rect->axis(QCPAxis::atLeft)->ticker();
+        if (ticker->tickCount() != count) {
+            ticker->setTickCount(count);
+            changed = true;
+        }
+    }
+    if (changed)
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TracePlotWidget::fitLegend()
+{
+    QCPLegend* legend = m_plot->legend;
+    const QFontMetrics fm(legend->font());
+    std::vector<int> widths;
+    for (int i = 0; i < legend->itemCount(); ++i) {
+        auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i));
+        if (!item)
+            continue;
+        const QMargins m = item->margins();
+        widths.push_back(fm.horizontalAdvance(item->plottable()->name()) + legend->iconSize().width()
+            + legend->iconTextPadding() + m.left() + m.right());
+    }
+    // The most columns whose widest entries still fit side by side (filled row by row).
+    const int spacing = legend->columnSpacing();
+    const int available = std::max(1, m_plot->width() - 20);
+    const int n = static_cast<int>(widths.size());
+    int columns = 1;
+    for (int cols = std::max(1, n); cols > 1; --cols) {
+        int total = (cols - 1) * spacing;
+        for (int c = 0; c < cols; ++c) {
+            int widest = 0;
+            for (int i = c; i < n; i += cols)
+                widest = std::max(widest, widths[static_cast<std::size_t>(i)]);
+            total += widest;
+        }
+        if (total <= available) {
+            columns = cols;
+            break;
+        }
+    }
+    if (columns != legend->wrap()) {
+        legend->setWrap(columns);
+        legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    }
+}
+
+bool TracePlotWidget::legendEntriesFit() const
+{
+    QCPLegend* legend = m_plot->legend;
+    for (int i = 0; i < legend->itemCount(); ++i) {
+        QCPAbstractLegendItem* item = legend->item(i);
+        if (item && item->outerRect().width() < item->minimumOuterSizeHint().width())
+            return false;
+    }
+    return true;
+}
+
+int TracePlotWidget::legendColumns() const
+{
+    return m_plot->legend->wrap();
+}
+
+std::vector<int> TracePlotWidget::yTickPixels(int axis) const
+{
+    QCPAxis* a = m_rects[static_cast<std::size_t>(std::clamp(axis, 0, 2))]->axis(QCPAxis::atLeft);
+    std::vector<int> out;
+    for (double v : a->tickVector())
+        if (a->range().contains(v))
+            out.push_back(static_cast<int>(std::lround(a->coordToPixel(v))));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+void TracePlotWidget::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    fitLegend();
 }
 
 void TracePlotWidget::onMousePress(QMouseEvent* event)
@@ -780,10 +747,9 @@ void TracePlotWidget::onMouseRelease(QMouseEvent* event)
             return;
         setCursorFrame(f);
         if (m_marker >= 0) {
-            for (const Gap& g : findGaps(m_document->trial().markers[static_cast<std::size_t>(m_marker)].traj,
-                     static_cast<std::size_t>(m_marker))) {
-                if (g.range.contains(f)) {
-                    emit gapClicked(m_marker, g.range.begin, g.range.end);
+            for (const FrameRange& g : m_series.gapBands()) {
+                if (g.contains(f)) {
+                    emit gapClicked(m_marker, g.begin, g.end);
                     return;
                 }
             }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "plot/trace_series.h"
+
 #include <trajfill/model/frame_range.h>
 
 #include <QColor>
@@ -23,6 +25,8 @@ class QCPItemText;
 class QCPAbstractItem;
 class QCPRange;
 class QMouseEvent;
+class QResizeEvent;
+class QWheelEvent;
 
 namespace trajfill {
 struct FillOutcome;
@@ -37,18 +41,17 @@ class Document;
 /// Gaps are shaded bands, filled stretches dashed, the preview red over the measured green,
 /// context frames circled, and a translucent red band of +- the estimated error around a
 /// preview that carries one (auto). The widget never edits the document; clicks go out as signals.
+///
+/// What is drawn is computed by TraceSeries (no widget); this class only draws it. The y range
+/// of each plot follows the visible frames (measured, fill, preview and overlays, with a margin)
+/// as the user zooms or pans the time axis, until the user wheels over a y axis: then the y
+/// ranges stay where the user put them until fitView() or zoomToFrames() (F, Z).
 class TracePlotWidget : public QWidget
 {
     Q_OBJECT
 public:
     /// A fill drawn over the traces (the compare view): samples for frames [range).
-    struct Overlay
-    {
-        QString name;
-        QColor color;
-        FrameRange range;
-        std::vector<double> x, y, z;
-    };
+    using Overlay = TraceOverlay;
 
     explicit TracePlotWidget(Document* document, QWidget* parent = nullptr);
     ~TracePlotWidget() override;
@@ -68,21 +71,31 @@ public:
     void setCursorFrame(std::int64_t index);
     std::int64_t cursorFrame() const { return m_cursor; }
 
-    /// Show frames [range) with context each side: max(3 x its length, 1 s of frames),
-    /// clamped to the trial.
+    /// Show frames [range) with context each side (TraceSeries::gapZoomRange), the y ranges
+    /// following the data again.
     void zoomToFrames(FrameRange range);
     /// The key range (file frame numbers) zoomToFrames(range) shows.
     std::pair<double, double> gapZoomRange(FrameRange range) const;
     /// Below this many visible frames (and with at least 3 pixels per frame), every measured
     /// sample is also drawn as a dot.
     static constexpr double kDotsBelowFrames = 400.0;
+    /// The plots' minimum height in pixels (the strip, three plots of ~90 px, axes and legend).
+    static constexpr int kMinimumPlotHeight = 470;
     /// True while measured samples are drawn as dots (zoomed in below kDotsBelowFrames).
     bool sampleDotsShown() const { return m_sampleDots; }
     /// Measured samples of the x trace with no measured neighbour (always drawn as dots).
     int isolatedSampleCount() const;
+    /// The whole trial, the y ranges following the data again.
     void fitView();
     /// The visible range as 0-based frame indexes.
     std::pair<double, double> visibleFrames() const;
+    /// The y range shown by plot `axis` (0 x, 1 y, 2 z).
+    std::pair<double, double> valueRange(int axis) const;
+    /// True after the user zoomed a y axis (wheel over it): the y ranges no longer follow the
+    /// visible frames until fitView() or zoomToFrames().
+    bool yZoomedByUser() const { return m_yManual; }
+    /// What the plots draw.
+    const TraceSeries& series() const { return m_series; }
 
     QCustomPlot* plot() const { return m_plot; }
     /// The plot as a plain widget (for code that does not include qcustomplot.h).
@@ -92,7 +105,10 @@ public:
     /// Where frame `index` (0-based) of coordinate `axis` (0 x, 1 y, 2 z) is drawn, in the
     /// plot widget's pixels, at mid height of that plot (for tests that click).
     QPoint pixelOf(std::int64_t index, int axis) const;
-    int gapBandCount() const;
+    /// The data area of plot `axis` (0 x, 1 y, 2 z) in the plot widget's pixels; its y axis
+    /// and tick labels are just left of it.
+    QRect plotRectOf(int axis) const;
+    // Counts of what is drawn, read from series() (older tests use them).
     int eventLineCount() const;
     int previewPointCount() const;
     /// Samples of the error band drawn on the x plot (0 when no band is shown).
@@ -101,10 +117,20 @@ public:
     double errorBandHalfWidth() const;
     /// The estimated error in mm converted to the trial's units ("m", "cm", else mm).
     static double mmToUnits(double mm, const std::string& units);
-    int overlayGraphCount() const { return static_cast<int>(m_overlayGraphs.size()); }
     int contextPointCount() const;
     /// Fraction of markers missing in the strip's cell holding this frame (0..1).
     double stripValueAt(std::int64_t index) const;
+
+    /// Pixel rows of the y tick labels of plot `axis` as last drawn (top to bottom).
+    std::vector<int> yTickPixels(int axis) const;
+    /// Columns the legend is laid out in (as many as fit the plot's width).
+    int legendColumns() const;
+    /// True when every legend entry got at least the width its name needs (as last drawn).
+    bool legendEntriesFit() const;
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 signals:
     void gapClicked(int marker, qint64 begin, qint64 end);
@@ -123,7 +149,14 @@ private:
     void onMousePress(QMouseEvent* event);
     void onMouseRelease(QMouseEvent* event);
     void onMouseMove(QMouseEvent* event);
+    /// Fit each y axis to the visible frames, unless the user zoomed y.
+    void followY();
     void rescaleY();
+    bool wheelOverYAxis(QWheelEvent* event);
+    /// Fewer y ticks on short plots, so their labels never overlap.
+    void fitTicks();
+    /// As many legend columns as the widest entry allows, so no name is clipped.
+    void fitLegend();
     void updateSampleDots(double visibleFrames);
     double keyOf(std::int64_t index) const;
     std::int64_t indexAt(double key) const;
@@ -143,28 +176,18 @@ private:
     std::array<QCPItemStraightLine*, 3> m_cursorLines {};
     std::vector<QCPGraph*> m_overlayGraphs;
     std::vector<QCPItemRect*> m_bands;
-    std::vector<QCPItemRect*> m_selectionBands;
     std::vector<QCPAbstractItem*> m_eventItems;
     QCPColorMap* m_strip = nullptr;
     QCPItemText* m_message = nullptr;
     std::vector<double> m_stripValues;
 
+    TraceSeries m_series;
     int m_marker = -1;
     std::int64_t m_cursor = -1;
-    FrameRange m_selected;
-    bool m_hasSelection = false;
     bool m_syncing = false;
     bool m_sampleDots = false;
+    bool m_yManual = false;
     QPoint m_pressPos;
-
-    // The preview as drawn (a copy: the controller may drop its outcome at any time).
-    bool m_hasPreview = false;
-    std::size_t m_previewMarker = 0;
-    FrameRange m_previewRange;
-    std::vector<double> m_px, m_py, m_pz;
-    double m_bandMm = 0.0; ///< the preview's estimated error (mean, mm); 0 = no band
-    std::vector<std::int64_t> m_contextFrames;
-    std::vector<Overlay> m_overlays;
 };
 
 } // namespace trajfill::ui
