@@ -19,7 +19,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     app.footer("Exit status: 0 success, 1 bad usage, 2 unreadable input, 3 the operation failed.\n"
                "Run 'trajfill-cli COMMAND --help' for a command's options.");
     addInfoCommands(app, ctx);
-    addFillCommands(app, ctx);
+    addMethodsCommand(app, ctx);
+    addFillCommand(app, ctx);
+    addEvaluateCommand(app, ctx);
+    addPaperCommand(app, ctx);
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     if (!reversed.empty())

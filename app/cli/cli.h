@@ -25,8 +25,11 @@ struct Context
 /// Run the tool with these arguments (argv[0] included); output goes to out/err.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-// Each command group adds its subcommands; the callbacks set ctx.exitCode.
+// Each file cmd_<name>.cpp adds its subcommands; the callbacks set ctx.exitCode.
 void addInfoCommands(CLI::App& app, Context& ctx); // info, gaps, convert
-void addFillCommands(CLI::App& app, Context& ctx); // fill, evaluate, paper
+void addMethodsCommand(CLI::App& app, Context& ctx); // methods
+void addFillCommand(CLI::App& app, Context& ctx); // fill
+void addEvaluateCommand(CLI::App& app, Context& ctx); // evaluate
+void addPaperCommand(CLI::App& app, Context& ctx); // paper
 
 } // namespace trajfill::cli

@@ -12,7 +12,6 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cstdio>
 #include <iomanip>
 #include <map>
 #include <memory>
@@ -21,28 +20,6 @@
 namespace trajfill::cli {
 
 namespace {
-
-std::string fmt(double v, int decimals)
-{
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
-
-/// Read a file for a command; on failure prints the error and sets exit status 2.
-std::optional<ReadOutcome> load(const std::string& path, Context& ctx, bool quietWarnings = false)
-{
-    auto r = readTrialFile(path);
-    if (!r) {
-        *ctx.err << "trajfill-cli: " << r.error().describe() << "\n";
-        ctx.exitCode = kBadInput;
-        return std::nullopt;
-    }
-    if (!quietWarnings)
-        for (const auto& w : r->warnings)
-            *ctx.err << "warning: " << path << ": " << w << "\n";
-    return std::move(r).value();
-}
 
 std::string storageText(const Trial& t)
 {
@@ -169,8 +146,7 @@ void printGaps(const Trial& t, const std::string& marker, bool json, Context& ct
     } else {
         const int m = t.findMarker(marker);
         if (m < 0) {
-            *ctx.err << "trajfill-cli: " << t.source.path << ": no marker named '" << marker << "'\n";
-            ctx.exitCode = kUsage;
+            usageError(ctx, t.source.path + ": no marker named '" + marker + "'");
             return;
         }
         gaps = findGaps(t.markers[static_cast<std::size_t>(m)].traj, static_cast<std::size_t>(m));
@@ -262,7 +238,7 @@ void addInfoCommands(CLI::App& app, Context& ctx)
         cmd->add_option("FILE", *file, "C3D, TRC, Mokka text or CSV file")->required();
         cmd->add_flag("--json", *json, "machine-readable output (see README)");
         cmd->callback([file, json, &ctx] {
-            if (auto ro = load(*file, ctx, *json))
+            if (auto ro = loadTrial(*file, ctx, *json))
                 printInfo(*ro, *json, ctx);
         });
     }
@@ -275,7 +251,7 @@ void addInfoCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--marker", *marker, "only this marker");
         cmd->add_flag("--json", *json, "machine-readable output (see README)");
         cmd->callback([file, marker, json, &ctx] {
-            if (auto ro = load(*file, ctx, *json))
+            if (auto ro = loadTrial(*file, ctx, *json))
                 printGaps(ro->trial, *marker, *json, ctx);
         });
     }
@@ -294,18 +270,15 @@ void addInfoCommands(CLI::App& app, Context& ctx)
         cmd->add_option("--missing", *missing, "missing samples in text: empty cells or 0,0,0")
             ->check(CLI::IsMember({ "empty", "zero" }));
         cmd->callback([in, outPath, to, sep, missing, &ctx] {
-            auto ro = load(*in, ctx);
+            auto ro = loadTrial(*in, ctx);
             if (!ro)
                 return;
             WriteOptions opt = cliWriteOptions(*outPath, *to);
             if (auto s = separatorFromName(*sep))
                 opt.separator = *s;
             opt.missing = *missing == "zero" ? MissingStyle::Zero : MissingStyle::Empty;
-            if (auto st = writeTrialFile(ro->trial, *outPath, *to, opt); !st) {
-                *ctx.err << "trajfill-cli: " << st.error().describe() << "\n";
-                ctx.exitCode = st.error().code == ErrorCode::InvalidArgument ? kUsage : kFailed;
+            if (!writeTrial(ro->trial, *outPath, *to, opt, ctx))
                 return;
-            }
             *ctx.out << "wrote " << *outPath << " (" << ro->trial.markers.size() << " markers, "
                      << ro->trial.frameCount() << " frames)\n";
         });
