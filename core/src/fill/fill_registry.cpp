@@ -124,6 +124,7 @@ Status validateParam(const FillMethod& method, const std::string& key, const std
     const auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.key == key; });
     if (it == specs.end()) {
         std::vector<std::string> keys;
+        keys.reserve(specs.size());
         for (const auto& p : specs)
             keys.push_back(p.key);
         return makeError(ErrorCode::InvalidArgument,

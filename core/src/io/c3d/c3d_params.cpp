@@ -91,7 +91,7 @@ std::size_t elementCount(const Item& p)
 std::vector<double> numbers(const Item& p, bool asUnsigned)
 {
     std::vector<double> out;
-    const std::size_t w = static_cast<std::size_t>(std::abs(p.type));
+    const auto w = static_cast<std::size_t>(std::abs(p.type));
     if (p.type == -1 || w == 0)
         return out;
     const std::size_t n = std::min(elementCount(p), p.data.size() / w);
@@ -207,8 +207,9 @@ std::vector<Event> decodeEvents(const Items& items, const std::vector<std::uint8
         if (count > 0 && count <= 18) {
             for (int i = 0; i < count; ++i) {
                 Event e;
-                e.time = static_cast<double>(intelF32(header.data() + 304 + 4 * i));
-                e.label = trimRight(std::string(reinterpret_cast<const char*>(header.data() + 396 + 4 * i), 4));
+                const auto slot = 4 * static_cast<std::size_t>(i);
+                e.time = static_cast<double>(intelF32(header.data() + 304 + slot));
+                e.label = trimRight(std::string(reinterpret_cast<const char*>(header.data() + 396 + slot), 4));
                 if (!std::isfinite(e.time))
                     continue;
                 out.push_back(std::move(e));

@@ -176,11 +176,10 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
                 "the header names " + std::to_string(nc) + " coordinate columns; a marker needs three (x, y, z)");
         for (std::size_t k = 0; k < nc / 3; ++k) {
             const std::size_t c = L.firstCoord + 3 * k;
-            const auto sx = axisStem(cells[c], 'X'), sy = axisStem(cells[c + 1], 'Y'), sz = axisStem(cells[c + 2], 'Z');
+            const auto sx = axisStem(cells[c], 'X');
             std::string nm;
-            if (sx && sy && sz && *sx == *sy && *sy == *sz)
-                nm = std::string(*sx);
-            else if (sx)
+            // The X column's stem names the marker (whether or not Y and Z agree), else the cell itself.
+            if (sx)
                 nm = std::string(*sx);
             else
                 nm = std::string(trim(cells[c]));
@@ -271,7 +270,7 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     else if (timeRate > 0 && std::fabs(firstTime * timeRate) < 1e15)
         trial.firstFrame = static_cast<std::int64_t>(std::llround(firstTime * timeRate)) + 1;
     if (rows == 0)
-        warnings.push_back("CSV: no data rows");
+        warnings.emplace_back("CSV: no data rows");
     trial.setFrameCountHint(rows);
     trial.source.format = "csv";
     trial.source.detail = std::string(sep == ',' ? "comma"
@@ -305,7 +304,7 @@ Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     }
     s += '\n';
     const char* missing = options.missing == MissingStyle::Zero ? "NaN" : "";
-    const Status rows = writeRows(s, frames, options, [&](std::size_t i) {
+    Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         const std::int64_t frame = trial.firstFrame + static_cast<std::int64_t>(i);
         appendInteger(s, frame);
         s += S;

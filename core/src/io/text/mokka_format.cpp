@@ -388,7 +388,7 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         warnings.push_back("header Frame number says " + formatRate(*hdrFrames) + " frames but the point block has "
             + std::to_string(rows) + " rows; using the rows");
     if (rows == 0)
-        warnings.push_back("the point block has no data rows");
+        warnings.emplace_back("the point block has no data rows");
 
     // Events.
     for (const auto& el : eventLines) {
@@ -575,7 +575,7 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
     for (std::size_t m = 0; m < nm; ++m)
         s += S + "X" + S + "Y" + S + "Z";
     s += '\n';
-    const Status rows = writeRows(s, frames, options, [&](std::size_t i) {
+    Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         num(static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / rate);
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;

@@ -202,7 +202,7 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
             warnings.push_back("Nexus CSV: section '" + std::string(sec) + "' (line " + std::to_string(lr.lineNumber())
                 + ") skipped; only Trajectories are read");
     if (rows == 0)
-        warnings.push_back("Nexus CSV: the Trajectories section has no data rows");
+        warnings.emplace_back("Nexus CSV: the Trajectories section has no data rows");
 
     trial.frameRate = *rate;
     trial.firstFrame = firstFrame;

@@ -138,7 +138,7 @@ void splitOn(std::string_view line, std::string_view sep, std::vector<std::strin
                 out.push_back(line.substr(start));
                 return;
             }
-            const std::size_t p = static_cast<std::size_t>(static_cast<const char*>(hit) - line.data());
+            const auto p = static_cast<std::size_t>(static_cast<const char*>(hit) - line.data());
             out.push_back(line.substr(start, p - start));
             start = p + 1;
         }

@@ -322,7 +322,7 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     s += "\n\n";
 
     const bool floatOrigin = trial.c3d.has_value();
-    const Status rows = writeRows(s, frames, options, [&](std::size_t i) {
+    Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         appendInteger(s, trial.firstFrame + static_cast<std::int64_t>(i));
         s += '\t';
         appendFixedShortest(
