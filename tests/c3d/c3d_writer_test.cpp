@@ -411,3 +411,58 @@ TEST(C3dWriter, PointFramesStoredAsFloatIsKeptAndRead)
     ASSERT_NE(back, nullptr);
     EXPECT_EQ(back->type, 4);
 }
+
+TEST(C3dWriter, StreamsALongTrialInBlocksIdenticalToTheWholeFile)
+{
+    // 60,000 frames of 30 markers: about 29 MB, so several blocks of frames.
+    const Trial t = makeHelix(60000, 30);
+    std::vector<std::byte> whole;
+    ASSERT_TRUE(c3d().write(t, whole, {}).ok());
+    std::vector<std::byte> streamed;
+    std::size_t pieces = 0, largest = 0;
+    const auto st = c3d().writeTo(t,
+        [&](std::span<const std::byte> piece) -> Status {
+            ++pieces;
+            largest = std::max(largest, piece.size());
+            streamed.insert(streamed.end(), piece.begin(), piece.end());
+            return Ok {};
+        },
+        {});
+    ASSERT_TRUE(st.ok()) << st.error().describe();
+    EXPECT_EQ(streamed, whole);
+    EXPECT_GE(pieces, 5u);
+    EXPECT_LE(largest, std::size_t { 9 } << 20); // never the whole file at once
+    // A sink that fails stops the write with its error.
+    std::size_t calls = 0;
+    const auto failed = c3d().writeTo(t,
+        [&](std::span<const std::byte>) -> Status {
+            return ++calls < 3 ? Status { Ok {} } : Status { makeError(ErrorCode::Io, "disk full") };
+        },
+        {});
+    ASSERT_FALSE(failed.ok());
+    EXPECT_EQ(failed.error().message, "disk full");
+    EXPECT_EQ(calls, 3u);
+}
+
+TEST(C3dReader, HandsBackTheFramesItHasDecodedSoAMappedFileCanDropThem)
+{
+    const Trial t = makeHelix(60000, 30); // about 29 MB of frames
+    std::vector<std::byte> bytes;
+    ASSERT_TRUE(c3d().write(t, bytes, {}).ok());
+    const auto plain = readTrialBytes(bytes, "helix.c3d");
+    ASSERT_TRUE(plain.ok());
+    std::vector<std::pair<std::size_t, std::size_t>> done;
+    ReadOptions o;
+    o.inputDone = [&](std::size_t offset, std::size_t length) { done.emplace_back(offset, length); };
+    const auto r = readTrialBytes(bytes, "helix.c3d", o);
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(compareTrials(plain->trial, r->trial).same());
+    // Consecutive ranges, in order, that together cover every frame's bytes exactly once.
+    ASSERT_FALSE(done.empty());
+    const std::size_t frameBytes = 30 * 16;
+    EXPECT_GE(done.front().first, 512u * 2);
+    for (std::size_t i = 1; i < done.size(); ++i)
+        EXPECT_EQ(done[i].first, done[i - 1].first + done[i - 1].second);
+    EXPECT_EQ(done.back().first + done.back().second - done.front().first, 60000 * frameBytes);
+    EXPECT_LE(done.back().first + done.back().second, bytes.size());
+}

@@ -30,6 +30,9 @@ std::string lowerExtension(const std::string& name)
 }
 
 /// A read-only memory map of a whole file (empty files map to an empty span).
+/// Files from this size on are mapped without reading them in first (see MappedFile::release).
+constexpr std::size_t kStreamedMapping = std::size_t { 64 } << 20;
+
 class MappedFile
 {
 public:
@@ -56,7 +59,10 @@ public:
         m_size = static_cast<std::size_t>(st.st_size);
         if (m_size == 0)
             return Ok {};
-        void* p = ::mmap(nullptr, m_size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, m_fd, 0);
+        // Small files are read in at once; a large one faults in as it is decoded, so that the
+        // reader can drop the pages behind it (release) and the file never sits whole beside the trial.
+        const int populate = m_size < kStreamedMapping ? MAP_POPULATE : 0;
+        void* p = ::mmap(nullptr, m_size, PROT_READ, MAP_PRIVATE | populate, m_fd, 0);
         if (p == MAP_FAILED) {
             m_size = 0;
             return makeError(ErrorCode::Io, path + ": cannot map into memory: " + std::strerror(errno));
@@ -67,6 +73,21 @@ public:
     }
 
     std::span<const std::byte> bytes() const { return { static_cast<const std::byte*>(m_data), m_size }; }
+
+    bool streamed() const { return m_size >= kStreamedMapping; }
+
+    /// Drop the pages wholly inside [offset, offset + length); reading them again faults them back in
+    /// from the file (a private read-only mapping, never written).
+    void release(std::size_t offset, std::size_t length) const
+    {
+        constexpr std::size_t kPage = 4096;
+        if (!m_data || offset >= m_size)
+            return;
+        const std::size_t end = std::min(m_size, offset + length) & ~(kPage - 1);
+        const std::size_t begin = (offset + kPage - 1) & ~(kPage - 1);
+        if (end > begin)
+            ::madvise(static_cast<std::byte*>(m_data) + begin, end - begin, MADV_DONTNEED);
+    }
 
 private:
     int m_fd = -1;
@@ -166,13 +187,21 @@ Result<ReadOutcome> readTrialFile(const std::string& path, const ReadOptions& op
     MappedFile file;
     if (auto st = file.open(path); !st)
         return st.error();
-    auto r = readTrialBytes(file.bytes(), path, options);
+    ReadOptions o = options;
+    if (file.streamed() && !o.inputDone)
+        o.inputDone = [&file](std::size_t offset, std::size_t length) { file.release(offset, length); };
+    auto r = readTrialBytes(file.bytes(), path, o);
     if (r)
         r->trial.source.path = path;
     return r;
 }
 
 Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes)
+{
+    return writeFileAtomic(path, [bytes](const TrialFormat::ByteSink& sink) { return sink(bytes); });
+}
+
+Status writeFileAtomic(const std::string& path, const std::function<Status(const TrialFormat::ByteSink&)>& produce)
 {
     namespace fs = std::filesystem;
     const fs::path target(path);
@@ -195,20 +224,26 @@ Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes
     };
     if (::stat(path.c_str(), &st) == 0)
         ::fchmod(fd, st.st_mode & 07777);
-    const std::byte* p = bytes.data();
-    std::size_t left = bytes.size();
-    while (left > 0) {
-        const ssize_t w = ::write(fd, p, left);
-        if (w < 0) {
-            if (errno == EINTR)
-                continue;
-            const std::string why = std::strerror(errno);
-            ::close(fd);
-            ::unlink(tmp.c_str());
-            return makeError(ErrorCode::Io, path + ": writing failed (" + why + "); the existing file was not touched");
+    auto sink = [&](std::span<const std::byte> piece) -> Status {
+        const std::byte* p = piece.data();
+        std::size_t left = piece.size();
+        while (left > 0) {
+            const ssize_t w = ::write(fd, p, left);
+            if (w < 0) {
+                if (errno == EINTR)
+                    continue;
+                return makeError(ErrorCode::Io,
+                    path + ": writing failed (" + std::strerror(errno) + "); the existing file was not touched");
+            }
+            p += w;
+            left -= static_cast<std::size_t>(w);
         }
-        p += w;
-        left -= static_cast<std::size_t>(w);
+        return Ok {};
+    };
+    if (auto produced = produce(sink); !produced) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        return produced;
     }
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
         const std::string why = std::strerror(errno);
@@ -237,13 +272,25 @@ Status writeTrialFile(
     WriteOptions named = options;
     if (named.fileName.empty())
         named.fileName = std::filesystem::path(path).filename().string();
-    std::vector<std::byte> out;
-    if (auto st = format->write(trial, out, named); !st) {
-        Error e = st.error();
-        e.message = path + ": " + e.message;
-        return e;
-    }
-    return writeFileAtomic(path, out);
+    // The file is streamed into the temporary file as it is encoded, so a long trial is not held
+    // in memory a second time as its file's bytes.
+    return writeFileAtomic(path, [&](const TrialFormat::ByteSink& sink) -> Status {
+        bool sinkFailed = false;
+        auto st = format->writeTo(
+            trial,
+            [&](std::span<const std::byte> piece) {
+                auto r = sink(piece);
+                sinkFailed = sinkFailed || !r;
+                return r;
+            },
+            named);
+        if (!st && !sinkFailed) {
+            Error e = st.error();
+            e.message = path + ": " + e.message;
+            return e;
+        }
+        return st;
+    });
 }
 
 } // namespace trajfill

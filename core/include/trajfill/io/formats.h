@@ -17,6 +17,10 @@ struct ReadOptions
 {
     /// Called with progress in [0,1]; return false to cancel (the reader then fails with Cancelled).
     std::function<bool(double)> progress;
+    /// Called with byte ranges [offset, offset + length) of the input the reader is done with, so
+    /// the pages of a mapped file can be dropped while a long trial is decoded (readTrialFile does).
+    /// Only for input that can be read again after being dropped, such as a file mapping.
+    std::function<void(std::size_t offset, std::size_t length)> inputDone;
 };
 
 /// A trial plus the warnings a reader had (recoveries it made, disagreements it resolved).
@@ -70,6 +74,17 @@ public:
         (void)options;
         return makeError(ErrorCode::Unsupported, displayName() + " cannot be written");
     }
+    /// Consecutive pieces of a file being written; an error stops the write.
+    using ByteSink = std::function<Status(std::span<const std::byte>)>;
+    /// Serialise a trial in pieces, so a long trial is never held twice in memory. The default
+    /// hands write()'s whole output over at once; C3D streams its frames in blocks of a few MB.
+    virtual Status writeTo(const Trial& trial, const ByteSink& sink, const WriteOptions& options) const
+    {
+        std::vector<std::byte> out;
+        if (auto st = write(trial, out, options); !st)
+            return st;
+        return sink(out);
+    }
 };
 
 class FormatRegistry
@@ -104,5 +119,9 @@ Status writeTrialFile(
 
 /// Atomic write of raw bytes (temp file + fsync + rename). Used by writeTrialFile.
 Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes);
+
+/// The same, with the content produced in pieces: `produce` hands each piece to the sink it is
+/// given. The target is replaced only when `produce` and every piece succeeded.
+Status writeFileAtomic(const std::string& path, const std::function<Status(const TrialFormat::ByteSink&)>& produce);
 
 } // namespace trajfill

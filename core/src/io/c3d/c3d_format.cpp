@@ -23,6 +23,10 @@ public:
     {
         return io::c3d::writeC3d(trial, out, options);
     }
+    Status writeTo(const Trial& trial, const ByteSink& sink, const WriteOptions& options) const override
+    {
+        return io::c3d::writeC3d(trial, sink, options);
+    }
 };
 
 } // namespace

@@ -15,6 +15,8 @@ namespace trajfill::io::c3d {
 int sniffC3d(std::span<const std::byte> head);
 Result<ReadOutcome> readC3d(std::span<const std::byte> bytes, const std::string& name, const ReadOptions& options);
 Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options);
+/// The same file handed to `sink` in pieces: header, parameters, then blocks of about 8 MB of frames.
+Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const WriteOptions& options);
 
 /// Name of the TrajFill provenance group and the escape used in its CHAR values.
 inline constexpr const char* kFillGroup = "TRAJFILL";

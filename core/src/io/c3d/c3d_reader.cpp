@@ -470,7 +470,15 @@ ReadOutcome Reader::run()
         mk.description = mi < descriptions.size() ? descriptions[mi] : std::string();
     }
     std::atomic<bool> cancelled { false };
+    const auto nMarkers = static_cast<std::size_t>(nPoints);
+    const int workers = decodeWorkers(nMarkers * nFrames);
+    const bool twoThreads = workers > 1 && nMarkers >= 2;
     const bool intelFloat = isFloat && proc == Processor::Intel && std::endian::native == std::endian::little;
+    // Frames each decoding thread has finished; the reporting thread hands the bytes of the frames
+    // both have passed to options->inputDone (points only: the analog pass reads the frames again).
+    std::atomic<std::size_t> framesDone[2] = { 0, 0 };
+    std::size_t framesReleased = 0;
+    const bool release = options->inputDone && channels == 0;
     auto decodeMarkers = [&](std::size_t mBegin, std::size_t mEnd, bool reportProgress) {
         for (std::size_t m = mBegin; m < mEnd; ++m) {
             Trajectory& t = trial.markers[m].traj;
@@ -550,6 +558,15 @@ ReadOutcome Reader::run()
                     }
                 }
             }
+            framesDone[reportProgress ? 0 : 1].store(f1, std::memory_order_release);
+            if (release && reportProgress) {
+                const std::size_t both = std::min(framesDone[0].load(std::memory_order_acquire),
+                    twoThreads ? framesDone[1].load(std::memory_order_acquire) : f1);
+                if ((both - framesReleased) * frameBytes >= (std::size_t { 8 } << 20)) {
+                    options->inputDone(dataOffset + framesReleased * frameBytes, (both - framesReleased) * frameBytes);
+                    framesReleased = both;
+                }
+            }
             sinceReport += f1 - f0;
             if (reportProgress && options->progress && sinceReport >= 8192) {
                 sinceReport = 0;
@@ -560,9 +577,7 @@ ReadOutcome Reader::run()
             }
         }
     };
-    const auto nMarkers = static_cast<std::size_t>(nPoints);
-    const int workers = decodeWorkers(nMarkers * nFrames);
-    if (workers > 1 && nMarkers >= 2) {
+    if (twoThreads) {
         const std::size_t half = nMarkers / 2;
         std::thread other([&] { decodeMarkers(half, nMarkers, false); });
         decodeMarkers(0, half, true);
@@ -570,6 +585,8 @@ ReadOutcome Reader::run()
     } else {
         decodeMarkers(0, nMarkers, true);
     }
+    if (release && !cancelled && haveData && framesReleased < nFrames)
+        options->inputDone(dataOffset + framesReleased * frameBytes, (nFrames - framesReleased) * frameBytes);
     if (cancelled)
         fail(ErrorCode::Cancelled, name + ": reading cancelled");
     if (nPoints == 0)

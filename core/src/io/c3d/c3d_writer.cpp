@@ -103,6 +103,22 @@ std::vector<std::uint8_t> serializeParameters(const Items& items, Error* error)
 
 Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOptions& options)
 {
+    out.clear();
+    return writeC3d(
+        trial,
+        [&out](std::span<const std::byte> piece) -> Status {
+            try {
+                out.insert(out.end(), piece.begin(), piece.end());
+            } catch (const std::bad_alloc&) {
+                return makeError(ErrorCode::Io, "not enough memory for the C3D's bytes");
+            }
+            return Ok {};
+        },
+        options);
+}
+
+Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const WriteOptions& options)
+{
     const C3dMeta* meta = trial.c3d ? &*trial.c3d : nullptr;
     Items items = meta ? meta->items : Items {};
     ParamEditor ed(items);
@@ -330,31 +346,36 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
     const std::size_t frameBytes = (pointWords + nc * spf) * 4;
     const std::size_t dataBytes = nFrames * frameBytes;
     const std::size_t total = kBlock + params.size() + ((dataBytes + kBlock - 1) / kBlock) * kBlock;
+    auto give = [&](const std::uint8_t* p, std::size_t n) {
+        return sink(std::span<const std::byte>(reinterpret_cast<const std::byte*>(p), n));
+    };
+    if (auto st = give(header.data(), kBlock); !st)
+        return st;
+    if (auto st = give(params.data(), params.size()); !st)
+        return st;
+    // Frames are encoded into a block of about 8 MB at a time and handed on, so the file's bytes
+    // never sit in memory beside the trial.
+    const std::size_t blockFrames =
+        std::max<std::size_t>(1, (std::size_t { 8 } << 20) / std::max<std::size_t>(1, frameBytes));
+    std::vector<std::uint8_t> block;
     try {
-        out.clear();
-        resizeLarge(out, total);
+        block.resize(std::min(nFrames, blockFrames) * frameBytes);
     } catch (const std::bad_alloc&) {
         return makeError(ErrorCode::Io, "not enough memory for a C3D of " + std::to_string(total) + " bytes");
     }
-    auto* o = reinterpret_cast<std::uint8_t*>(out.data());
-    std::memcpy(o, header.data(), kBlock);
-    std::memcpy(o + kBlock, params.data(), params.size());
-    std::uint8_t* dataOut = o + kBlock + params.size();
+    std::uint8_t* dataOut = block.data();
+    std::size_t blockStart = 0; // first frame of `block`
 
-    std::atomic<bool> cancelled { false };
     const double invScale = 1.0 / static_cast<double>(absScale);
-    auto encodeFrames = [&](std::size_t f0, std::size_t f1, bool report) {
+    auto encodeFrames = [&](std::size_t f0, std::size_t f1) {
         constexpr std::size_t kChunk = 256;
-        std::size_t sinceReport = 0;
         for (std::size_t c0 = f0; c0 < f1; c0 += kChunk) {
-            if (cancelled.load(std::memory_order_relaxed))
-                return;
             const std::size_t c1 = std::min(f1, c0 + kChunk);
             for (std::size_t m = 0; m < nMarkers; ++m) {
                 const Trajectory& t = trial.markers[m].traj;
                 const bool hasRes = t.residual.size() == nFrames;
                 const bool hasMask = t.cameraMask.size() == nFrames;
-                std::uint8_t* p = dataOut + c0 * frameBytes + m * 16;
+                std::uint8_t* p = dataOut + (c0 - blockStart) * frameBytes + m * 16;
                 for (std::size_t f = c0; f < c1; ++f, p += frameBytes) {
                     if (t.valid[f]) {
                         storeF32(p, static_cast<float>(t.x[f]));
@@ -376,7 +397,7 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
             if (nc > 0) {
                 const std::size_t per = nc * spf;
                 for (std::size_t f = c0; f < c1; ++f) {
-                    std::uint8_t* p = dataOut + f * frameBytes + pointWords * 4;
+                    std::uint8_t* p = dataOut + (f - blockStart) * frameBytes + pointWords * 4;
                     if (analogMode == AnalogMode::Raw) {
                         const std::uint8_t* r =
                             meta->analogRaw.data() + f * per * static_cast<std::size_t>(meta->analogWordSize);
@@ -397,25 +418,31 @@ Status writeC3d(const Trial& trial, std::vector<std::byte>& out, const WriteOpti
                     }
                 }
             }
-            sinceReport += c1 - c0;
-            if (report && options.progress && sinceReport >= 8192) {
-                sinceReport = 0;
-                if (!options.progress(
-                        static_cast<double>(c1 - f0) / static_cast<double>(std::max<std::size_t>(1, f1 - f0))))
-                    cancelled = true;
-            }
         }
     };
-    if (nFrames * (nMarkers + 1) >= (1u << 20) && std::thread::hardware_concurrency() >= 2) {
-        const std::size_t half = nFrames / 2;
-        std::thread other([&] { encodeFrames(half, nFrames, false); });
-        encodeFrames(0, half, true);
-        other.join();
-    } else {
-        encodeFrames(0, nFrames, true);
+    for (blockStart = 0; blockStart < nFrames; blockStart += blockFrames) {
+        const std::size_t blockEnd = std::min(nFrames, blockStart + blockFrames);
+        const std::size_t n = blockEnd - blockStart;
+        if (options.progress && !options.progress(static_cast<double>(blockStart) / static_cast<double>(nFrames)))
+            return makeError(ErrorCode::Cancelled, "writing cancelled");
+        if (n * (nMarkers + 1) >= (1u << 18) && std::thread::hardware_concurrency() >= 2) {
+            const std::size_t half = blockStart + n / 2;
+            std::thread other([&] { encodeFrames(half, blockEnd); });
+            encodeFrames(blockStart, half);
+            other.join();
+        } else {
+            encodeFrames(blockStart, blockEnd);
+        }
+        if (auto st = give(block.data(), n * frameBytes); !st)
+            return st;
     }
-    if (cancelled)
-        return makeError(ErrorCode::Cancelled, "writing cancelled");
+    // The data section ends on a 512-byte block boundary.
+    const std::size_t pad = total - kBlock - params.size() - dataBytes;
+    if (pad > 0) {
+        const std::vector<std::uint8_t> zeros(pad, 0);
+        if (auto st = give(zeros.data(), pad); !st)
+            return st;
+    }
     if (options.progress)
         (void)options.progress(1.0);
     return Ok {};
