@@ -50,6 +50,23 @@ QAction* redoAction(Document* document, QWidget* window)
     return a;
 }
 
+/// The tool bar's stand-in for the undo stack's Undo or Redo action: a short, fixed text
+/// ("Undo"), so the buttons after it do not move as the step's name grows ("Undo Fill 270 gaps
+/// (auto)"); that full text is the tool tip, and the Edit menu keeps the full action.
+QAction* shortToolBarAction(QAction* full, const QString& text, QObject* parent)
+{
+    auto* a = new QAction(text, parent);
+    a->setObjectName(full->objectName() + QStringLiteral("ToolBar"));
+    auto sync = [a, full] {
+        a->setEnabled(full->isEnabled());
+        a->setToolTip(full->text().remove(QLatin1Char('&')));
+    };
+    QObject::connect(full, &QAction::changed, a, sync);
+    QObject::connect(a, &QAction::triggered, full, &QAction::trigger);
+    sync();
+    return a;
+}
+
 } // namespace
 
 DocumentActions::DocumentActions(Document* document, FillController* fill, QWidget* w)
@@ -134,7 +151,7 @@ void DocumentActions::addMenusAndToolBar(QMainWindow* window, QMenu* recent, con
     bar->setObjectName(QStringLiteral("mainToolBar"));
     bar->addActions({ open, save });
     bar->addSeparator();
-    bar->addActions({ undo, redo });
+    bar->addActions({ shortToolBarAction(undo, tr("Undo"), bar), shortToolBarAction(redo, tr("Redo"), bar) });
     bar->addSeparator();
     bar->addActions({ previousGap, nextGap, apply, fit, compare });
 }

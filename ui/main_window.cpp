@@ -20,10 +20,12 @@
 #include <trajfill/gaps/gaps.h>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -43,6 +45,10 @@ QString frames(const Trial& t, FrameRange r)
 {
     return QString::fromStdString(describeFrames(t, r, true));
 }
+
+/// Settings: ask before applying a fill the batch fill would refuse; N and P skip end gaps.
+const QString kAskRiskyApply = QStringLiteral("fill/askBeforeRiskyApply");
+const QString kSkipEndGaps = QStringLiteral("navigation/skipEndGaps");
 
 QDockWidget* addDock(
     QMainWindow* window, const QString& title, const char* name, QWidget* content, Qt::DockWidgetArea area)
@@ -372,7 +378,8 @@ void MainWindow::nextGap(int direction)
     here.marker = m_fill->hasGap() ? m_fill->gapMarker() : static_cast<std::size_t>(std::max(0, m_currentMarker));
     here.frame = m_fill->hasGap() ? m_fill->gap().begin : std::max<std::int64_t>(-1, m_plot->cursorFrame());
     GapNavigationOptions options;
-    options.skipEndGaps = false; // N and P visit every gap for now
+    // End gaps can only be extrapolated: N and P pass them by unless the user asked otherwise.
+    options.skipEndGaps = QSettings().value(kSkipEndGaps, true).toBool();
     const auto pick = neighbourGap(gaps, here, direction > 0 ? GapDirection::Next : GapDirection::Previous, options);
     if (!pick)
         return;
@@ -399,6 +406,8 @@ bool MainWindow::applyPreview()
         return false;
     const std::size_t marker = m_fill->gapMarker();
     const FrameRange gap = m_fill->gap();
+    if (!confirmRiskyApply(marker, gap))
+        return false;
     if (!m_fill->applyPreview())
         return false;
     // Applied at once: onPreviewApplied has reported it. Deferred (auto still measuring): say so.
@@ -407,6 +416,47 @@ bool MainWindow::applyPreview()
                    .arg(QString::fromStdString(m_document->trial().markers[marker].label),
                        frames(m_document->trial(), gap)));
     return true;
+}
+
+bool MainWindow::confirmRiskyApply(std::size_t marker, FrameRange gap)
+{
+    const Trial& t = m_document->trial();
+    const int maxGap = m_fillPanel->maxGap(); // 0 = no limit
+    const bool tooLong = maxGap > 0 && gap.size() > maxGap;
+    const bool atStart = gap.begin <= 0;
+    const bool atEnd = gap.end >= static_cast<std::int64_t>(t.frameCount());
+    if (!tooLong && !atStart && !atEnd)
+        return true;
+    QSettings settings;
+    if (!settings.value(kAskRiskyApply, true).toBool())
+        return true;
+    if (!m_interactive)
+        return m_riskyApplyAnswer();
+
+    QStringList why;
+    if (tooLong)
+        why << tr("it is %1 frames long, longer than Max gap (%2)").arg(gap.size()).arg(m_fillPanel->maxGapText());
+    if (atStart && atEnd)
+        why << tr("the marker is never measured");
+    else if (atStart || atEnd)
+        why << tr("it touches the trial's %1, so %2 can only extrapolate it")
+                   .arg(atStart ? tr("start") : tr("end"), m_fillPanel->methodText());
+    QMessageBox box(QMessageBox::Question, tr("Apply this fill?"),
+        tr("The gap of %1 %2: %3.\nThe batch fill refuses such a gap. Apply the fill anyway?")
+            .arg(QString::fromStdString(t.markers[marker].label), frames(t, gap), why.join(tr("; "))),
+        QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("riskyApplyBox"));
+    QPushButton* applyButton = box.addButton(tr("Apply"), QMessageBox::AcceptRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(applyButton);
+    auto* dontAsk = new QCheckBox(tr("Don't ask again"), &box);
+    dontAsk->setObjectName(QStringLiteral("dontAskAgain"));
+    box.setCheckBox(dontAsk);
+    box.exec();
+    const bool apply = box.clickedButton() == applyButton;
+    if (apply && dontAsk->isChecked())
+        settings.setValue(kAskRiskyApply, false); // remembered for the next Apply and session
+    return apply;
 }
 
 void MainWindow::onPreviewApplied(std::size_t marker, FrameRange gap)

@@ -46,6 +46,9 @@ public:
     void setInteractive(bool interactive);
     /// Answer for "save changes?" when not interactive (default Discard).
     void setUnsavedAnswer(std::function<int()> answer) { m_files->setUnsavedAnswer(std::move(answer)); }
+    /// Answer for "apply a fill longer than Max gap or touching an end?" when not interactive
+    /// (default: apply). Called once per such Apply unless "Don't ask again" was chosen.
+    void setRiskyApplyAnswer(std::function<bool()> answer) { m_riskyApplyAnswer = std::move(answer); }
 
     /// Start loading a file off the GUI thread; emits loadFinished(). False if refused now
     /// (unsaved changes kept by the user, or a load already running).
@@ -123,6 +126,9 @@ private:
     /// A fill was applied (at once, or when auto's deferred answer arrived): say so, keep it selected.
     void onPreviewApplied(std::size_t marker, trajfill::FrameRange gap);
     void selectMarker(int marker);
+    /// Before applying a gap longer than Max gap or touching the trial's start or end (the
+    /// batch fill refuses it): ask, unless the user said "Don't ask again". True = apply.
+    bool confirmRiskyApply(std::size_t marker, FrameRange gap);
 
     Document* m_document;
     FillController* m_fill;
@@ -141,6 +147,7 @@ private:
     QLabel* m_cursorLabel = nullptr;
 
     QString m_lastMessage;
+    std::function<bool()> m_riskyApplyAnswer = [] { return true; };
     bool m_interactive = true;
     int m_currentMarker = -1;
     int m_historyIndex = 0;

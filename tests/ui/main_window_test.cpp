@@ -16,12 +16,14 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QDialog>
 #include <QElapsedTimer>
 #include <QFontMetrics>
 #include <QHeaderView>
 #include <QImage>
 #include <QLabel>
+#include <QLayout>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QMimeData>
@@ -29,11 +31,14 @@
 #include <QPointer>
 #include <QProgressDialog>
 #include <QScrollBar>
+#include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -719,6 +724,150 @@ private slots:
         QVERIFY2(w.batchSummary().isEmpty(), qPrintable(w.batchSummary()));
         QVERIFY(w.document()->refusal(0, { 100, 160 }).isEmpty());
         QVERIFY(!w.document()->trial().markers[0].traj.isValid(55));
+    }
+    void riskyApplyAsksOnceAndNavigationSkipsEndGaps()
+    {
+        // Issue 12, friction 1: Space on a gap the batch fill would refuse (longer than Max gap,
+        // or touching an end) asks first, with "Don't ask again"; N and P pass end gaps by.
+        QSettings().remove(QStringLiteral("fill/askBeforeRiskyApply"));
+        QSettings().remove(QStringLiteral("navigation/skipEndGaps"));
+        MainWindow w;
+        w.setMethod(QStringLiteral("linear"));
+        w.setMaxGap(25);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        Trial t = test::makeHelix(400, 3);
+        test::punch(t, 0, 100, 160); // 60 frames: longer than Max gap
+        test::punch(t, 1, 50, 90);
+        test::punch(t, 1, 200, 210);
+        test::punch(t, 2, 0, 30); // touches the start
+        test::punch(t, 2, 300, 340);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+
+        // Answer the box the way a user would, from inside its event loop.
+        int boxes = 0;
+        bool answerApply = false;
+        bool answerDontAsk = false;
+        QString boxText;
+        QTimer poll;
+        poll.setInterval(20);
+        connect(&poll, &QTimer::timeout, this, [&] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (!box || !box->isVisible())
+                return;
+            ++boxes;
+            boxText = box->text();
+            if (answerDontAsk && box->checkBox())
+                QTest::mouseClick(box->checkBox(), Qt::LeftButton);
+            const auto role = answerApply ? QMessageBox::AcceptRole : QMessageBox::RejectRole;
+            for (QAbstractButton* b : box->buttons())
+                if (box->buttonRole(b) == role) {
+                    QTest::mouseClick(b, Qt::LeftButton);
+                    return;
+                }
+            box->reject();
+        });
+        poll.start();
+        QUndoStack* undo = w.document()->undoStack();
+
+        w.selectGap(0, { 100, 160 });
+        QTRY_VERIFY(w.fillController()->preview());
+        press(w, Qt::Key_Space); // Cancel: nothing filled
+        QCOMPARE(boxes, 1);
+        QVERIFY2(boxText.contains(QStringLiteral("Max gap")), qPrintable(boxText));
+        QCOMPARE(undo->count(), 0);
+        answerApply = true;
+        answerDontAsk = true;
+        w.activateWindow(); // the offscreen platform does not give the focus back after a box
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        press(w, Qt::Key_Space); // Apply, and don't ask again
+        QCOMPARE(boxes, 2);
+        QCOMPARE(undo->count(), 1);
+        QCOMPARE(QSettings().value(QStringLiteral("fill/askBeforeRiskyApply")).toBool(), false);
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        w.selectGap(2, { 300, 340 });
+        QTRY_VERIFY(w.fillController()->preview());
+        press(w, Qt::Key_Space); // remembered: applied without a box
+        QCOMPARE(boxes, 2);
+        QCOMPARE(undo->count(), 2);
+        poll.stop();
+
+        // Not interactive: the settable answer decides, and is asked once per Apply.
+        QSettings().remove(QStringLiteral("fill/askBeforeRiskyApply"));
+        w.setInteractive(false);
+        int asked = 0;
+        w.setRiskyApplyAnswer([&] {
+            ++asked;
+            return false;
+        });
+        w.selectGap(1, { 50, 90 });
+        QTRY_VERIFY(w.fillController()->preview());
+        press(w, Qt::Key_Space);
+        QCOMPARE(asked, 1);
+        QCOMPARE(undo->count(), 2);
+        w.selectGap(1, { 200, 210 }); // a short interior gap: no question
+        QTRY_VERIFY(w.fillController()->preview());
+        press(w, Qt::Key_Space);
+        QCOMPARE(asked, 1);
+        QCOMPARE(undo->count(), 3);
+
+        // N passes the start gap of marker 2 by; P comes back.
+        while (undo->canUndo())
+            undo->undo();
+        w.selectGap(1, { 50, 90 });
+        press(w, Qt::Key_N);
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(1));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 200, 210 }));
+        press(w, Qt::Key_N);
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(2));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 300, 340 }));
+        press(w, Qt::Key_P);
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 200, 210 }));
+        // The setting lets N visit end gaps again.
+        QSettings().setValue(QStringLiteral("navigation/skipEndGaps"), false);
+        press(w, Qt::Key_N);
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(2));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 0, 30 }));
+        QSettings().remove(QStringLiteral("navigation/skipEndGaps"));
+    }
+    void toolBarButtonsStayPutAsUndoTextGrows()
+    {
+        // Issue 12, friction 5: the tool bar's buttons keep their place when the Undo text grows.
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.document()->setTrial(test::makeHelix(200, 2), QStringLiteral("synthetic"));
+        auto* bar = w.findChild<QToolBar*>(QStringLiteral("mainToolBar"));
+        QVERIFY(bar);
+        auto positions = [bar] {
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+            bar->layout()->activate();
+            QList<int> xs;
+            for (QAction* a : bar->actions())
+                if (QWidget* b = bar->widgetForAction(a); b && b->isVisible())
+                    xs << b->x() + b->width();
+            return xs;
+        };
+        const QList<int> before = positions();
+        QVERIFY(before.size() >= 8);
+        w.document()->undoStack()->push(new QUndoCommand(QStringLiteral("Fill 270 gaps (auto) of 41 markers")));
+        QVERIFY(w.action(QStringLiteral("actionUndo"))->text().contains(QStringLiteral("270 gaps")));
+        QCOMPARE(positions(), before);
+        // The full text is still there: the Edit menu's action and the button's tool tip.
+        QToolButton* undoButton = nullptr;
+        for (QAction* a : bar->actions())
+            if (a->text() == QStringLiteral("Undo") || a->text().contains(QStringLiteral("270")))
+                undoButton = qobject_cast<QToolButton*>(bar->widgetForAction(a));
+        QVERIFY(undoButton);
+        QVERIFY(undoButton->isEnabled());
+        QVERIFY2(undoButton->toolTip().contains(QStringLiteral("270 gaps")), qPrintable(undoButton->toolTip()));
+        QTest::mouseClick(undoButton, Qt::LeftButton); // the short button still undoes
+        QCOMPARE(w.document()->undoStack()->index(), 0);
+        QCOMPARE(positions(), before);
     }
 };
 
