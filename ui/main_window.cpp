@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <utility>
+#include <vector>
 
 namespace trajfill::ui {
 
@@ -269,9 +270,19 @@ void MainWindow::onTrialReset()
         return;
     m_markerDock->leaveFilter(); // a new trial starts with the shortcuts working
     markerView()->resizeColumnsToContents();
-    // Start on the first marker with a gap (or the first marker).
-    const auto gaps = findGaps(m_document->trial());
-    selectMarker(gaps.empty() ? 0 : static_cast<int>(gaps.front().marker));
+    // Start on the physical marker with the most missing frames that can be filled (in
+    // interior gaps); else the first marker with a gap, else the first marker.
+    const Trial& t = m_document->trial();
+    const auto gaps = findGaps(t);
+    std::vector<std::int64_t> fillable(t.markers.size(), 0);
+    for (const Gap& g : gaps)
+        if (g.interior() && t.markers[g.marker].role == PointRole::Marker)
+            fillable[g.marker] += g.length();
+    const auto most = std::max_element(fillable.begin(), fillable.end());
+    int start = gaps.empty() ? 0 : static_cast<int>(gaps.front().marker);
+    if (most != fillable.end() && *most > 0)
+        start = static_cast<int>(most - fillable.begin());
+    selectMarker(start);
     fitListDocks();
     m_plot->fitView();
     m_fillPanel->updateMaxGapLabel();

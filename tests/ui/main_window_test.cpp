@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "docks/gap_dock.h"
 #include "docks/marker_dock.h"
 #include "document.h"
 #include "fill/fill_controller.h"
@@ -302,9 +303,9 @@ private slots:
         test::punch(t, 2, 10, 20);
         test::punch(t, 2, 100, 104);
         w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
-        w.nextGap(1); // nothing selected yet: the first gap of the trial
-        QCOMPARE(w.fillController()->gapMarker(), std::size_t(0));
-        QCOMPARE(w.fillController()->gap(), (FrameRange { 50, 60 }));
+        w.nextGap(1); // no gap selected yet: the first gap of the marker shown (2, the most to fill)
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(2));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 10, 20 }));
         w.selectGap(0, { 50, 60 });
         w.action(QStringLiteral("actionNextGap"))->trigger();
         QCOMPARE(w.fillController()->gapMarker(), std::size_t(2));
@@ -868,6 +869,60 @@ private slots:
         QTest::mouseClick(undoButton, Qt::LeftButton); // the short button still undoes
         QCOMPARE(w.document()->undoStack()->index(), 0);
         QCOMPARE(positions(), before);
+    }
+    void openSelectsTheMarkerMostWorthFilling()
+    {
+        // Issue 12, friction 4: a new trial starts on the physical marker with the most
+        // fillable missing frames; never-seen points and model outputs are hidden behind a
+        // toggle; the list sorts by any column; the all-gaps list leaves never-seen points out.
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Trial t = test::makeHelix(300, 5);
+        test::punch(t, 0, 0, 120); // the first in file order, but an end gap
+        test::punch(t, 1, 40, 50);
+        test::punch(t, 2, 100, 160); // the most fillable frames
+        test::punch(t, 3, 0, 300); // never seen
+        test::punch(t, 4, 50, 250); // a model output
+        t.markers[4].role = PointRole::ModelOutput;
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        QCOMPARE(w.currentMarker(), 2);
+
+        QSortFilterProxyModel* proxy = w.markerDock()->proxy();
+        auto listed = [proxy] {
+            QList<int> rows;
+            for (int r = 0; r < proxy->rowCount(); ++r)
+                rows << proxy->mapToSource(proxy->index(r, 0)).row();
+            return rows;
+        };
+        QCOMPARE(listed(), (QList<int> { 0, 1, 2 }));
+        auto* toggle = w.markerDock()->findChild<QCheckBox*>(QStringLiteral("showAllPoints"));
+        QVERIFY(toggle);
+        QVERIFY(!toggle->isChecked());
+        QTest::mouseClick(toggle, Qt::LeftButton);
+        QCOMPARE(listed().size(), 5);
+        QCOMPARE(w.currentMarker(), 2); // the selection stays
+        QTest::mouseClick(toggle, Qt::LeftButton);
+        QCOMPARE(listed().size(), 3);
+
+        // A click on the Missing header sorts by it (twice: the other way round).
+        QHeaderView* header = w.markerView()->horizontalHeader();
+        const int x = header->sectionViewportPosition(MarkerListModel::Missing) + 5;
+        QTest::mouseClick(header->viewport(), Qt::LeftButton, {}, QPoint(x, header->height() / 2));
+        const QList<int> once = listed();
+        QTest::mouseClick(header->viewport(), Qt::LeftButton, {}, QPoint(x, header->height() / 2));
+        const QList<int> twice = listed();
+        QCOMPARE(once.size(), 3);
+        QVERIFY(once == (QList<int> { 1, 2, 0 }) || once == (QList<int> { 0, 2, 1 }));
+        QCOMPARE(twice, (QList<int>(once.rbegin(), once.rend())));
+
+        // Gaps of all markers: none of the never-seen point.
+        w.gapDock()->setShowAllGaps(true);
+        for (int r = 0; r < w.gapModel()->rowCount(); ++r)
+            QVERIFY(w.gapModel()->row(r).marker != 3);
+        QVERIFY(w.gapModel()->rowCount() >= 4);
     }
 };
 

@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QCheckBox>
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QLineEdit>
@@ -34,11 +35,51 @@ int tableContentWidth(const QTableView* v)
     return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
 }
 
+namespace {
+
+/// The marker table's proxy: the label filter, and (unless shown) no never-seen point and no
+/// model output (angles, forces ... stored as points), which have nothing to fill.
+class MarkerFilterProxy : public QSortFilterProxyModel
+{
+public:
+    using QSortFilterProxyModel::QSortFilterProxyModel;
+
+    void setShowAll(bool all)
+    {
+        if (all == m_showAll)
+            return;
+        m_showAll = all;
+        invalidateFilter();
+    }
+
+protected:
+    bool filterAcceptsRow(int row, const QModelIndex& parent) const override
+    {
+        if (!m_showAll) {
+            const auto* model = static_cast<const MarkerListModel*>(sourceModel());
+            if (MarkerDock::hiddenByDefault(*model, row))
+                return false;
+        }
+        return QSortFilterProxyModel::filterAcceptsRow(row, parent);
+    }
+
+private:
+    bool m_showAll = false;
+};
+
+} // namespace
+
+bool MarkerDock::hiddenByDefault(const MarkerListModel& model, int row)
+{
+    const GapSummary& s = model.summary(row);
+    return model.role(row) == PointRole::ModelOutput || (s.frames > 0 && s.missing >= s.frames);
+}
+
 MarkerDock::MarkerDock(Document* document, MarkerListModel* model, QWidget* parent)
     : QDockWidget(tr("Markers"), parent)
     , m_document(document)
     , m_model(model)
-    , m_proxy(new QSortFilterProxyModel(this))
+    , m_proxy(new MarkerFilterProxy(this))
 {
     setObjectName(QStringLiteral("markersDock"));
     m_proxy->setSourceModel(model);
@@ -58,6 +99,11 @@ MarkerDock::MarkerDock(Document* document, MarkerListModel* model, QWidget* pare
     m_filter->setFocusPolicy(Qt::ClickFocus);
     m_filter->installEventFilter(this);
     l->addWidget(m_filter);
+    m_showAll = new QCheckBox(tr("Show never-seen points and model outputs"), panel);
+    m_showAll->setObjectName(QStringLiteral("showAllPoints"));
+    m_showAll->setToolTip(tr("Points never measured in this trial and model outputs (angles, forces, "
+                             "moments, powers) have nothing to fill; they are hidden unless this is on."));
+    l->addWidget(m_showAll);
     m_view = new QTableView(panel);
     m_view->setObjectName(QStringLiteral("markerView"));
     m_view->setModel(m_proxy);
@@ -79,6 +125,22 @@ MarkerDock::MarkerDock(Document* document, MarkerListModel* model, QWidget* pare
     connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
         [this] { emit currentMarkerChanged(currentMarker()); });
     connect(m_view, &QWidget::customContextMenuRequested, this, &MarkerDock::showContextMenu);
+    connect(m_showAll, &QCheckBox::toggled, this, [this](bool all) {
+        const int current = currentMarker();
+        static_cast<MarkerFilterProxy*>(m_proxy)->setShowAll(all);
+        if (current >= 0)
+            selectMarker(current);
+    });
+}
+
+bool MarkerDock::showsAllPoints() const
+{
+    return m_showAll->isChecked();
+}
+
+void MarkerDock::setShowAllPoints(bool all)
+{
+    m_showAll->setChecked(all);
 }
 
 int MarkerDock::currentMarker() const
@@ -93,6 +155,8 @@ void MarkerDock::selectMarker(int marker)
         return;
     if (!m_proxy->mapFromSource(m_model->index(marker, 0)).isValid())
         m_filter->clear();
+    if (!m_proxy->mapFromSource(m_model->index(marker, 0)).isValid())
+        m_showAll->setChecked(true); // a hidden point was asked for: show them
     const QModelIndex pi = m_proxy->mapFromSource(m_model->index(marker, 0));
     m_view->selectionModel()->setCurrentIndex(pi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     m_view->scrollTo(pi);

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+class QCheckBox;
 class QLineEdit;
 class QSortFilterProxyModel;
 class QTableView;
@@ -36,6 +37,11 @@ public:
     std::vector<std::size_t> selectedMarkers() const;
     /// Width the table needs to show every column, frame and scroll bar included.
     int contentWidth() const;
+    /// Whether never-seen points and model outputs are listed (off by default).
+    bool showsAllPoints() const;
+    void setShowAllPoints(bool all);
+    /// A never-seen point or a model output: not listed unless showsAllPoints().
+    static bool hiddenByDefault(const MarkerListModel& model, int row);
     /// Leave the filter box (focus to the table) if it has the focus.
     void leaveFilter();
 
@@ -52,6 +58,7 @@ private:
     MarkerListModel* m_model;
     QSortFilterProxyModel* m_proxy;
     QLineEdit* m_filter = nullptr;
+    QCheckBox* m_showAll = nullptr;
     QTableView* m_view = nullptr;
 };
 

@@ -77,7 +77,8 @@ void GapTableModel::rebuild()
             addMarker(static_cast<std::size_t>(m_marker));
         else if (m_marker < 0)
             for (std::size_t m = 0; m < n; ++m)
-                addMarker(m);
+                if (t.markers[m].traj.validCount() > 0) // a never-seen point has nothing to fill from
+                    addMarker(m);
         std::stable_sort(m_rows.begin(), m_rows.end(), [](const Row& a, const Row& b) {
             return a.marker != b.marker ? a.marker < b.marker : a.range.begin < b.range.begin;
         });
