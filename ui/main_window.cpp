@@ -26,11 +26,13 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableView>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 
@@ -243,6 +245,15 @@ void MainWindow::fitListDocks()
     const int target = std::min(need, std::max(250, width() * 2 / 5));
     if (m_markerDock->width() < target)
         resizeDocks({ m_markerDock }, { target }, Qt::Horizontal);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event)
+{
+    QMainWindow::resizeEvent(event);
+    // A window that grew gives the left docks their share back (they keep the width they had
+    // when it was small otherwise); after the layout has settled.
+    if (event->size().width() > event->oldSize().width())
+        QTimer::singleShot(0, this, &MainWindow::fitListDocks);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -924,6 +924,31 @@ private slots:
             QVERIFY(w.gapModel()->row(r).marker != 3);
         QVERIFY(w.gapModel()->rowCount() >= 4);
     }
+    void sidePanelsWidenAgainWhenTheWindowGrows()
+    {
+        // Issue 12, defect 6: shrink to 1024x700, grow to 1600x1000: the left docks widen again.
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QString msg;
+        QVERIFY2(load(w, samplePath("walkingOptiTrack.c3d"), &msg), qPrintable(msg));
+        QTRY_VERIFY(w.markerDock()->width() > 250);
+        const int wide = w.markerDock()->width();
+        w.resize(1024, 700);
+        QTRY_VERIFY(w.markerDock()->width() < wide);
+        const int small = w.markerDock()->width();
+        w.resize(1600, 1000);
+        // Every column of the marker list shows again (the dock is not left at its small width).
+        QTableView* v = w.markerView();
+        QTRY_VERIFY2(w.markerDock()->width() > small + 100 && v->horizontalHeader()->length() <= v->viewport()->width(),
+            qPrintable(QStringLiteral("dock %1 (small %2), header %3 > %4")
+                           .arg(w.markerDock()->width())
+                           .arg(small)
+                           .arg(v->horizontalHeader()->length())
+                           .arg(v->viewport()->width())));
+    }
 };
 
 QTEST_MAIN(MainWindowTest)
