@@ -154,8 +154,10 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow()
 {
-    // The document dies with the window; no signal of it may reach half-destroyed views.
+    // The document dies with the window; no signal of it (nor of its undo stack, which clear()s
+    // itself and says so) may reach half-destroyed views.
     m_document->blockSignals(true);
+    m_document->undoStack()->blockSignals(true);
 }
 
 void MainWindow::connectActions()

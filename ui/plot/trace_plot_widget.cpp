@@ -339,6 +339,12 @@ double TracePlotWidget::mmToUnits(double mm, const std::string& units)
 
 void TracePlotWidget::setPreview(const FillOutcome* outcome)
 {
+    // A preview change can arrive while the document swaps its trial, before this plot hears of it
+    // (markersReset reaches the fill controller first): never look at the trial that is gone.
+    if (m_series.trial() && m_series.trial() != (m_document->hasTrial() ? &m_document->trial() : nullptr)) {
+        m_marker = -1;
+        m_series = TraceSeries();
+    }
     m_series.setPreview(outcome);
     rebuildPreview();
     // A preview that arrives after the zoom (auto, from its worker) must not leave the plots.
