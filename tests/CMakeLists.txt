@@ -10,8 +10,8 @@ target_compile_definitions(trajfill_test_support INTERFACE
   TRAJFILL_SHARED_DATA_DIR="${TRAJFILL_SHARED_DATA_DIR}"
   TRAJFILL_SAMPLES_DIR="${TRAJFILL_SAMPLES_DIR}")
 
-foreach(area model c3d text fill cli corpus ui bench fuzz)
-  if(area STREQUAL "ui" AND NOT TRAJFILL_BUILD_UI)
+foreach(area model c3d text fill scene cli corpus ui view3d bench fuzz)
+  if((area STREQUAL "ui" OR area STREQUAL "view3d") AND NOT TRAJFILL_BUILD_UI)
     continue()
   endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
