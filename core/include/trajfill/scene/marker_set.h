@@ -23,7 +23,7 @@ struct MarkerSet
     std::string id; ///< stable key, e.g. "plug-in-gait-full-body" (the file name without ".markerset")
     std::string name; ///< for display, e.g. "Plug-in Gait full body"
     std::string description; ///< one line, may be empty
-    std::vector<std::string> markers; ///< every label the set uses (declared ones, then those only in links)
+    std::vector<std::string> markers; ///< the `marker:` labels in file order (without such lines: the links' labels)
     std::vector<LabelPair> links; ///< sticks, in file order
     std::vector<std::string> top; ///< markers highest on a standing body (head), for the vertical axis
     std::vector<std::string> bottom; ///< markers lowest on a standing body (feet)
@@ -50,9 +50,13 @@ struct MarkerSetMatch
     double fraction() const { return setMarkers > 0 ? static_cast<double>(matchedMarkers) / setMarkers : 0.0; }
 };
 
-/// A set matches a trial when at least this share of its markers is found...
+/// A set matches a trial when at least this share of its markers is found... (Real trials lack a
+/// protocol's static-only markers, such as medial knees and ankles: OpenSim walks carry 41 of 49.
+/// Other protocols share only a few names: a Plug-in Gait set finds 1-7 of its markers in
+/// Motion Analysis, Codamotion or OpenSim files, and Helen Hayes files 10-12 of the 16 lower-body ones,
+/// whose sticks then still fit.)
 inline constexpr double kMarkerSetMinFraction = 0.6;
-/// ...and at least this many of them.
+/// ...and at least this many of them (so a set of a few markers does not match by chance).
 inline constexpr int kMarkerSetMinMarkers = 4;
 
 /// Index of the trial's marker for `name`: Trial::findMarkerByName (exact label, or the one label
