@@ -165,4 +165,5 @@ TEST(VerticalAxis, LongTrialCostsABoundedNumberOfFrames)
     EXPECT_LE(v.sampledFrames, 256);
     EXPECT_GT(v.sampledFrames, 200);
     EXPECT_LT(ms, 200.0) << "sampling must not depend on the trial's length";
+    RecordProperty("detect_ms", std::to_string(ms));
 }
