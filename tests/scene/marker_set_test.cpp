@@ -279,6 +279,25 @@ TEST(MatchMarkerSet, TooFewMarkersOfASetGiveNoMatch)
     EXPECT_EQ(m->matchedMarkers, 10);
 }
 
+TEST(MatchMarkerSet, AHandPickedSetIsResolvedBelowTheThreshold)
+{
+    // The lower-body set on the OptiTrack walk: no name fits, no sticks; on a PiG trial with only the
+    // pelvis named, the pelvis sticks.
+    const Trial opti = load(kSamples / "walkingOptiTrack.c3d");
+    const MarkerSetMatch none = resolveMarkerSet(builtin("plug-in-gait-lower-body"), opti);
+    EXPECT_EQ(none.matchedMarkers, 0);
+    EXPECT_TRUE(none.links.empty());
+    Trial t = load(kSamples / "PiG_Motion-FlatFoot-Hole.c3d");
+    for (auto& mk : t.markers)
+        if (mk.label != "LASI" && mk.label != "RASI" && mk.label != "LPSI" && mk.label != "RPSI")
+            mk.label += "_";
+    EXPECT_FALSE(matchMarkerSet(builtinMarkerSets(), t).has_value());
+    const MarkerSetMatch pelvis = resolveMarkerSet(builtin("plug-in-gait-lower-body"), t);
+    EXPECT_EQ(pelvis.matchedMarkers, 4);
+    EXPECT_EQ(pelvis.setId, "plug-in-gait-lower-body");
+    EXPECT_EQ(linkLabels(t, pelvis.links).size(), 4u); // LASI-RASI, LPSI-RPSI, LASI-LPSI, RASI-RPSI
+}
+
 TEST(MatchMarkerSet, OptiTrackSampleIsItsOwnSet)
 {
     const Trial t = load(kSamples / "walkingOptiTrack.c3d");

@@ -226,36 +226,40 @@ int findSceneMarker(const Trial& trial, const std::string& name)
     return -1;
 }
 
+MarkerSetMatch resolveMarkerSet(const MarkerSet& set, const Trial& trial)
+{
+    MarkerSetMatch m;
+    m.setId = set.id;
+    m.setName = set.name;
+    m.setMarkers = static_cast<int>(set.markers.size());
+    std::unordered_set<int> used;
+    for (const auto& name : set.markers) {
+        const int idx = findSceneMarker(trial, name);
+        if (idx >= 0 && used.insert(idx).second)
+            ++m.matchedMarkers;
+    }
+    std::set<std::pair<int, int>> links;
+    for (const auto& [a, b] : set.links) {
+        const int ia = findSceneMarker(trial, a), ib = findSceneMarker(trial, b);
+        if (ia >= 0 && ib >= 0 && ia != ib)
+            links.insert(ordered(ia, ib));
+    }
+    m.links.assign(links.begin(), links.end());
+    return m;
+}
+
 std::optional<MarkerSetMatch> matchMarkerSet(const std::vector<MarkerSet>& sets, const Trial& trial)
 {
     std::optional<MarkerSetMatch> best;
     for (std::size_t s = 0; s < sets.size(); ++s) {
-        const MarkerSet& set = sets[s];
-        MarkerSetMatch m;
+        MarkerSetMatch m = resolveMarkerSet(sets[s], trial);
         m.setIndex = s;
-        m.setId = set.id;
-        m.setName = set.name;
-        m.setMarkers = static_cast<int>(set.markers.size());
-        std::unordered_set<int> used;
-        for (const auto& name : set.markers) {
-            const int idx = findSceneMarker(trial, name);
-            if (idx >= 0 && used.insert(idx).second)
-                ++m.matchedMarkers;
-        }
         if (m.matchedMarkers < kMarkerSetMinMarkers || m.fraction() < kMarkerSetMinFraction)
             continue;
         const bool better = !best || m.matchedMarkers > best->matchedMarkers
             || (m.matchedMarkers == best->matchedMarkers && m.fraction() > best->fraction());
-        if (!better)
-            continue;
-        std::set<std::pair<int, int>> links;
-        for (const auto& [a, b] : set.links) {
-            const int ia = findSceneMarker(trial, a), ib = findSceneMarker(trial, b);
-            if (ia >= 0 && ib >= 0 && ia != ib)
-                links.insert(ordered(ia, ib));
-        }
-        m.links.assign(links.begin(), links.end());
-        best = std::move(m);
+        if (better)
+            best = std::move(m);
     }
     return best;
 }

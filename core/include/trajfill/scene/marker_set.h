@@ -63,6 +63,10 @@ inline constexpr int kMarkerSetMinMarkers = 4;
 /// whose part after a "subject:" prefix equals it), else the same rules ignoring ASCII case; -1 if none.
 int findSceneMarker(const Trial& trial, const std::string& name);
 
+/// `set` resolved against `trial` whatever share of it is found (for a set the user picks by hand);
+/// setIndex is 0.
+MarkerSetMatch resolveMarkerSet(const MarkerSet& set, const Trial& trial);
+
 /// The set that fits the trial best: among the sets that match (kMarkerSetMinFraction and
 /// kMarkerSetMinMarkers), the one with the most markers found, then the highest share found,
 /// then the earliest in `sets`. Nothing when no set matches: the view then shows points only.
