@@ -62,7 +62,7 @@ int main(int argc, char** argv)
     dock.setCurrentFrame((g.range.begin + g.range.end) / 2);
     dock.show();
     QApplication::processEvents();
-    dock.view()->fitAll();
+    dock.view()->fitFrame();
     QApplication::processEvents();
     if (!dock.grab().save(QString::fromLocal8Bit(argv[1]))) {
         std::fprintf(stderr, "cannot write %s\n", argv[1]);

@@ -78,12 +78,23 @@ void OrbitCamera::setPreset(PresetView view)
 void OrbitCamera::fitBox(const QVector3D& lo, const QVector3D& hi)
 {
     m_target = 0.5F * (lo + hi);
-    const float radius = std::max(0.5F * (hi - lo).length(), 1e-3F);
     const float halfV = 0.5F * m_fov * kDegToRad;
     const double aspect = m_viewport.height() > 0 ? m_viewport.width() / m_viewport.height() : 1.0;
-    const float halfH = std::atan(std::tan(halfV) * static_cast<float>(aspect));
-    const float half = std::min(halfV, halfH);
-    setDistance(kFitMargin * radius / std::sin(half));
+    const float tanV = std::tan(halfV);
+    const float tanH = tanV * static_cast<float>(aspect);
+    // The nearest distance at which every corner of the box projects inside the viewport:
+    // a corner at (x, y, z) from the target in camera axes needs |x| <= (d + z) tanH and
+    // |y| <= (d + z) tanV.
+    const QVector3D r = right(), u = screenUp(), f = forward();
+    float d = 1e-3F;
+    for (int k = 0; k < 8; ++k) {
+        const QVector3D c((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(), (k & 4) ? hi.z() : lo.z());
+        const QVector3D v = c - m_target;
+        const float x = std::abs(QVector3D::dotProduct(v, r)), y = std::abs(QVector3D::dotProduct(v, u));
+        const float z = QVector3D::dotProduct(v, f);
+        d = std::max({ d, x / tanH - z, y / tanV - z, 1e-3F - z });
+    }
+    setDistance(kFitMargin * d);
 }
 
 QVector3D OrbitCamera::eye() const

@@ -64,8 +64,8 @@ public:
     void zoom(float factor);
 
     void setPreset(PresetView view);
-    /// Aim at the box's centre from the current direction, at the distance where the box's
-    /// bounding sphere fits the viewport (both directions) with a small margin.
+    /// Aim at the box's centre from the current direction, at the nearest distance where every
+    /// corner of the box projects inside the viewport, plus a small margin.
     void fitBox(const QVector3D& lo, const QVector3D& hi);
     /// Keep the direction and distance, move the target (follow a marker).
     void follow(const QVector3D& point) { m_target = point; }

@@ -109,6 +109,8 @@ void SceneRenderer::render(QPainter& p, QSize size, const SceneInput& in)
             drawLabel(p, in, in.hover, false);
         if (in.selected >= 0)
             drawLabel(p, in, in.selected, true);
+        if (in.selected >= 0 && in.trailHalfWindow > 0)
+            drawLegend(p, size);
         const Trial& t = *in.trial;
         p.setPen(QColor(70, 70, 70));
         p.drawText(QPointF(8, 4 + p.fontMetrics().ascent()),
@@ -159,6 +161,33 @@ void SceneRenderer::drawTriad(QPainter& p, QSize size) const
         const QPointF d = tip - origin;
         const double n = std::max(1.0, std::hypot(d.x(), d.y()));
         p.drawText(tip + QPointF(8 * d.x() / n - 4, 8 * d.y() / n + 4), a.name);
+    }
+}
+
+void SceneRenderer::drawLegend(QPainter& p, QSize size) const
+{
+    // What the trail's colours mean, in the bottom-right corner.
+    const QFontMetrics fm = p.fontMetrics();
+    struct Entry
+    {
+        SampleState state;
+        QString text;
+    };
+    const Entry entries[3] = { { SampleState::Measured, QCoreApplication::translate("SceneRenderer", "measured") },
+        { SampleState::Preview, QCoreApplication::translate("SceneRenderer", "preview") },
+        { SampleState::Filled, QCoreApplication::translate("SceneRenderer", "filled") } };
+    int textWidth = 0;
+    for (const Entry& e : entries)
+        textWidth = std::max(textWidth, fm.horizontalAdvance(e.text));
+    const int line = 22, rowH = fm.height() + 2;
+    const double x0 = size.width() - 12 - textWidth - line - 6;
+    double y = size.height() - 12 - 3 * rowH + 0.5 * rowH;
+    for (const Entry& e : entries) {
+        p.setPen(trailPen(e.state));
+        p.drawLine(QPointF(x0, y), QPointF(x0 + line, y));
+        p.setPen(QColor(70, 70, 70));
+        p.drawText(QPointF(x0 + line + 6, y + 0.5 * (fm.ascent() - fm.descent())), e.text);
+        y += rowH;
     }
 }
 

@@ -79,6 +79,7 @@ public:
 private:
     void drawGrid(QPainter& p, const Projector& proj) const;
     void drawTriad(QPainter& p, QSize size) const;
+    void drawLegend(QPainter& p, QSize size) const;
     void drawSticks(QPainter& p, const Projector& proj, const SceneInput& in);
     void drawTrail(QPainter& p, const Projector& proj, const SceneInput& in);
     void drawPoints(QPainter& p, const Projector& proj, const SceneInput& in);

@@ -193,6 +193,16 @@ void View3DWidget::fitFrame()
         Bounds b;
         for (const ScenePoint& p : pts)
             b.add(p.pos);
+        // And the selected marker's trail, as drawn.
+        if (m_selected >= 0 && m_trailHalfWindow > 0) {
+            std::vector<TrailSegment> trail;
+            collectTrail(m_document->trial(), static_cast<std::size_t>(m_selected), m_frame, m_trailHalfWindow, m_fills,
+                preview(), trail);
+            for (const TrailSegment& s : trail) {
+                b.add(s.a);
+                b.add(s.b);
+            }
+        }
         if (!b.empty)
             cam().fitBox(b.lo, b.hi);
     }

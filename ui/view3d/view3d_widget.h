@@ -53,7 +53,9 @@ public:
     void setFollowSelected(bool follow);
     bool followSelected() const { return m_follow; }
 
+    /// Fit every shown point of the whole trial (F).
     void fitAll();
+    /// Fit what the current frame draws: its points and the selected marker's trail (Shift+F).
     void fitFrame();
     void setPreset(view3d::PresetView view);
     /// The camera; its viewport is the widget's size (also before the widget is shown).
