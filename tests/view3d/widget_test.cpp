@@ -564,6 +564,80 @@ private slots:
         QCOMPARE(w->links().size(), before);
     }
 
+    void followTrailAndSpeedFromTheToolBar()
+    {
+        Document doc;
+        doc.setTrial(sample("walkingOptiTrack.c3d"), QStringLiteral("walk.c3d"));
+        View3DDock dock(&doc, nullptr);
+        dock.resize(900, 700);
+        dock.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dock));
+        View3DWidget* w = dock.view();
+        const qint64 f = completeFrame(doc.trial());
+        dock.setCurrentFrame(f);
+        const int m = doc.trial().findMarker("Leg_Marker1");
+        dock.setSelectedMarker(m);
+        const QPointF centre(0.5 * w->width(), 0.5 * w->height());
+        QVERIFY(std::hypot(w->projectedPosition(m)->x() - centre.x(), w->projectedPosition(m)->y() - centre.y()) > 5);
+        // Follow: the selected marker stays at the centre while the frame changes.
+        QTest::mouseClick(buttonOf(dock, "view3dFollow"), Qt::LeftButton);
+        QVERIFY(w->followSelected());
+        for (qint64 step : { 0, 200, 400 }) {
+            dock.setCurrentFrame(f + step);
+            const auto at = w->projectedPosition(m);
+            QVERIFY(at);
+            QVERIFY2(std::hypot(at->x() - centre.x(), at->y() - centre.y()) < 0.5,
+                qPrintable(QStringLiteral("%1 %2").arg(at->x()).arg(at->y())));
+        }
+        QTest::mouseClick(buttonOf(dock, "view3dFollow"), Qt::LeftButton);
+        QVERIFY(!w->followSelected());
+        dock.setCurrentFrame(f);
+        QVERIFY(std::hypot(w->projectedPosition(m)->x() - centre.x(), w->projectedPosition(m)->y() - centre.y()) > 5);
+
+        auto* trail = dock.findChild<QSpinBox*>(QStringLiteral("view3dTrail"));
+        QVERIFY(trail);
+        trail->setValue(0);
+        QCOMPARE(w->trailHalfWindow(), qint64(0));
+        trail->setValue(250);
+        QCOMPARE(w->trailHalfWindow(), qint64(250));
+
+        auto* speed = dock.findChild<QComboBox*>(QStringLiteral("view3dSpeed"));
+        QVERIFY(speed);
+        speed->setCurrentIndex(speed->findText(QStringLiteral("0.25x")));
+        QCOMPARE(dock.speed(), 0.25);
+        speed->setCurrentIndex(speed->findText(QStringLiteral("1x")));
+        QCOMPARE(dock.speed(), 1.0);
+
+        // Virtual points: the Plug-in Gait centre of mass appears with the toggle.
+        doc.setTrial(sample("PiG_Motion-FlatFoot-Hole.c3d"), QStringLiteral("PiG.c3d"));
+        const int com = doc.trial().findMarker("CentreOfMass");
+        QVERIFY(!w->projectedPosition(com));
+        QTest::mouseClick(buttonOf(dock, "view3dShowComputed"), Qt::LeftButton);
+        QVERIFY(w->showComputed());
+        QVERIFY(w->projectedPosition(com));
+        QTest::mouseClick(buttonOf(dock, "view3dShowComputed"), Qt::LeftButton);
+        QVERIFY(!w->projectedPosition(com));
+    }
+
+    void viewOutlivingItsDocumentDrawsNothing()
+    {
+        auto doc = std::make_unique<Document>();
+        doc->setTrial(sample("walkingOptiTrack.c3d"), QStringLiteral("walk.c3d"));
+        auto fill = std::make_unique<FillController>(doc.get());
+        View3DWidget w(doc.get(), fill.get());
+        w.resize(400, 300);
+        w.setCurrentFrame(20);
+        QVERIFY(w.projectedPosition(0) || w.projectedPosition(1));
+        fill.reset();
+        doc.reset();
+        const QImage img = w.renderImage(QSize(400, 300));
+        QVERIFY(!img.isNull());
+        QVERIFY(!w.projectedPosition(0));
+        QCOMPARE(w.markerAt(QPointF(200, 150)), -1);
+        w.setCurrentFrame(30);
+        QCOMPARE(w.currentFrame(), qint64(0));
+    }
+
     void longTrialIsNotCopied()
     {
         // 360,000 frames: the view reads the document's trial, holds no snapshot and no copy.

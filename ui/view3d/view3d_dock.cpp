@@ -2,6 +2,7 @@
 #include "view3d/view3d_dock.h"
 
 #include "document.h"
+#include "fill/fill_controller.h"
 #include "view3d/view3d_widget.h"
 
 #include <trajfill/model/trial.h>
@@ -410,7 +411,6 @@ void View3DDock::updateTimeControls()
         m_timeLabel->clear();
     }
     m_syncing = false;
-    setEnabled(true);
     m_slider->setEnabled(has);
     m_frameBox->setEnabled(has);
     m_playAction->setEnabled(has);

@@ -10,6 +10,7 @@
 
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QPointer>
 #include <QTimer>
 
 #include <cstddef>
@@ -103,8 +104,9 @@ private:
     void refreshLinks();
     double nowMs() const;
 
-    Document* m_document;
-    FillController* m_fill;
+    // Guarded: a view outliving its document (window teardown order) draws nothing.
+    QPointer<Document> m_document;
+    QPointer<FillController> m_fill;
     View3DWidget* m_view = nullptr;
     QToolBar* m_toolBar = nullptr;
     QAction* m_playAction = nullptr;

@@ -7,6 +7,7 @@
 
 #include <QImage>
 #include <QPoint>
+#include <QPointer>
 #include <QWidget>
 
 #include <optional>
@@ -109,8 +110,9 @@ private:
     void setHover(int marker);
     view3d::OrbitCamera& cam() const;
 
-    Document* m_document;
-    FillController* m_fill;
+    // Guarded: a view outliving its document (window teardown order) draws nothing.
+    QPointer<Document> m_document;
+    QPointer<FillController> m_fill;
     mutable view3d::SceneRenderer m_renderer; ///< mutable: the camera follows the widget's size
     view3d::FillIndex m_fills;
     std::vector<view3d::Link> m_links;
