@@ -65,8 +65,10 @@ View3DDock::View3DDock(Document* document, FillController* fill, QWidget* parent
     m_timer.setTimerType(Qt::PreciseTimer);
     connect(&m_timer, &QTimer::timeout, this, &View3DDock::onTick);
     buildUi();
-    if (m_document)
+    if (m_document) {
         connect(m_document, &Document::markersReset, this, &View3DDock::onMarkersReset);
+        connectPropertiesChanged(m_document, this);
+    }
     onMarkersReset();
 }
 
@@ -388,6 +390,17 @@ void View3DDock::onMarkersReset()
         m_upBox->setCurrentIndex(std::max(0, m_upBox->findData(saved)));
     }
     applyUpAxis();
+    updateTimeControls();
+}
+
+void View3DDock::onPropertiesChanged()
+{
+    if (!m_document || !m_document->hasTrial())
+        return;
+    const bool playing = m_clock.isRunning();
+    m_clock.setFrameRate(m_document->trial().frameRate);
+    if (playing)
+        m_clock.start(m_view->currentFrame(), nowMs());
     updateTimeControls();
 }
 

@@ -91,6 +91,10 @@ signals:
     void markerClicked(int marker);
     void playingChanged(bool playing);
 
+private slots:
+    /// The trial's frame rate or first frame changed: the clock and the frame box follow.
+    void onPropertiesChanged();
+
 private:
     void buildUi();
     void onMarkersReset();

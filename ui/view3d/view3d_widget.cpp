@@ -8,6 +8,7 @@
 #include <trajfill/model/trial.h>
 
 #include <QKeyEvent>
+#include <QMetaMethod>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -29,6 +30,17 @@ constexpr float kGridSpacingMm = 500.0F;
 
 } // namespace
 
+void connectPropertiesChanged(QObject* document, QObject* receiver)
+{
+    // By name: Document::propertiesChanged is newer than this view; without it, nothing to do.
+    const QMetaObject* from = document->metaObject();
+    const QMetaObject* to = receiver->metaObject();
+    const int signal = from->indexOfSignal("propertiesChanged()");
+    const int slot = to->indexOfSlot("onPropertiesChanged()");
+    if (signal >= 0 && slot >= 0)
+        QObject::connect(document, from->method(signal), receiver, to->method(slot));
+}
+
 View3DWidget::View3DWidget(Document* document, FillController* fill, QWidget* parent)
     : QWidget(parent)
     , m_document(document)
@@ -41,6 +53,7 @@ View3DWidget::View3DWidget(Document* document, FillController* fill, QWidget* pa
     if (m_document) {
         connect(m_document, &Document::markersReset, this, &View3DWidget::onMarkersReset);
         connect(m_document, &Document::trajectoryChanged, this, &View3DWidget::onTrajectoryChanged);
+        connectPropertiesChanged(m_document, this);
     }
     if (m_fill)
         connect(m_fill, &FillController::previewChanged, this, qOverload<>(&QWidget::update));
@@ -58,6 +71,7 @@ OrbitCamera& View3DWidget::cam() const
 void View3DWidget::onMarkersReset()
 {
     m_hover = -1;
+    const bool moved = m_frame != 0;
     m_frame = 0;
     if (!m_document || !m_document->hasTrial()) {
         m_fills.clear();
@@ -77,7 +91,17 @@ void View3DWidget::onMarkersReset()
     updateFloor();
     fitAll();
     m_autoFit = true;
-    emit currentFrameChanged(m_frame);
+    if (moved)
+        emit currentFrameChanged(m_frame);
+}
+
+void View3DWidget::onPropertiesChanged()
+{
+    if (!m_document || !m_document->hasTrial())
+        return;
+    m_renderer.setMarkerRadius(static_cast<float>(TraceSeries::mmToUnits(kMarkerRadiusMm, m_document->trial().units)));
+    updateFloor();
+    update();
 }
 
 void View3DWidget::onTrajectoryChanged()
