@@ -335,6 +335,15 @@ TEST(C3dReader, TruncatedFiles)
         EXPECT_GT(r->trial.frameCount(), 0u);
         EXPECT_LT(r->trial.frameCount(), 89u);
         EXPECT_TRUE(anyWarning(*r, "89")) << allWarnings(*r);
+        // One warning says what the header and parameters claim and what is read; none calls a
+        // count the data contradict "confirmed" (it read "POINT:FRAMES says 89 frames; using 44
+        // (the header, which the data confirm)" after "the header says 89 frames but ...").
+        int mentions = 0;
+        for (const auto& w : r->warnings)
+            mentions += w.find("89") != std::string::npos ? 1 : 0;
+        EXPECT_EQ(mentions, 1) << allWarnings(*r);
+        EXPECT_FALSE(anyWarning(*r, "confirm")) << allWarnings(*r);
+        EXPECT_TRUE(anyWarning(*r, "reading " + std::to_string(r->trial.frameCount()))) << allWarnings(*r);
     }
     // Every shorter length: a trial or a clear error, never a crash.
     for (std::size_t n = 0; n < 6000 && n < full.size(); n += 7) {

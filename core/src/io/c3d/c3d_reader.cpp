@@ -397,22 +397,42 @@ ReadOutcome Reader::run()
     if (!candidates.empty()) {
         frames = candidates.front().second;
         chosenFrom = candidates.front().first;
-        if (static_cast<std::uint64_t>(frames) > avail) {
+        const bool truncated = static_cast<std::uint64_t>(frames) > avail;
+        if (truncated) {
+            // Every count the file's data cannot hold goes into one warning ("the header and
+            // POINT:FRAMES say 263 frames but the file holds only 137 ..."), never into a second
+            // one that would name one of them as confirmed.
             std::int64_t best = -1;
             for (const auto& [who, n] : candidates)
                 if (static_cast<std::uint64_t>(n) <= avail && n > best) {
                     best = n;
                     chosenFrom = who;
                 }
-            const std::int64_t said = frames;
             frames = best >= 0 ? best : static_cast<std::int64_t>(avail);
-            warn(candidates.front().first + " says " + std::to_string(said) + " frames but the file holds only "
-                + std::to_string(avail) + " complete frames; reading " + std::to_string(frames)
-                + (best >= 0 ? " (as " + chosenFrom + " says)" : ""));
+            if (best < 0)
+                chosenFrom = "the frames the file holds";
+            std::vector<std::pair<std::int64_t, std::string>> claims; // count -> who, in order of trust
+            for (const auto& [who, n] : candidates) {
+                if (static_cast<std::uint64_t>(n) <= avail)
+                    continue;
+                auto it = std::find_if(claims.begin(), claims.end(), [n = n](const auto& c) { return c.first == n; });
+                if (it == claims.end())
+                    claims.emplace_back(n, who);
+                else if (it->second.find(who) == std::string::npos)
+                    it->second += " and " + who;
+            }
+            std::string said;
+            for (const auto& [n, who] : claims)
+                said += (said.empty() ? "" : ", ") + who + (who.find(" and ") != std::string::npos ? " say " : " says ")
+                    + std::to_string(n);
+            warn(said + " frames but the file holds only " + std::to_string(avail) + " complete frames; reading "
+                + std::to_string(frames) + (best >= 0 ? " (as " + chosenFrom + " says)" : ""));
         }
         for (const auto& [who, n] : candidates) {
             if (n == frames || who == chosenFrom)
                 continue;
+            if (truncated && static_cast<std::uint64_t>(n) > avail)
+                continue; // said in the truncation warning
             if (n == 65535 || (who == "the header" && headerSaturated))
                 continue; // a 16-bit field at its limit: the longer count lives elsewhere
             warn(who + " says " + std::to_string(n) + " frames; using " + std::to_string(frames) + " (" + chosenFrom
