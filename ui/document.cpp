@@ -72,6 +72,16 @@ void Document::swapPatch(TrajectoryPatch& patch)
     emit trajectoryChanged(static_cast<int>(patch.marker), patch.range.begin, patch.range.end);
 }
 
+void Document::setProperties(const TrialProperties& properties)
+{
+    if (propertiesOf(*m_trial) == properties)
+        return;
+    if (m_trial.use_count() > 1)
+        m_trial = std::make_shared<Trial>(*m_trial);
+    applyProperties(*m_trial, properties);
+    emit propertiesChanged();
+}
+
 QString Document::refusal(std::size_t marker, FrameRange range) const
 {
     const auto it = m_refusals.find({ marker, { range.begin, range.end } });

@@ -4,6 +4,7 @@
 #include <trajfill/model/frame_range.h>
 #include <trajfill/model/patch.h>
 #include <trajfill/model/trial.h>
+#include <trajfill/model/trial_properties.h>
 
 #include <QObject>
 #include <QString>
@@ -52,6 +53,10 @@ public:
     /// Forget every refusal note (the batch fill that made them was undone).
     void clearRefusals();
 
+    /// Set the trial's frame rate, units and first frame (TrialPropertiesCommand does it, so
+    /// it is an undo step). Emits propertiesChanged().
+    void setProperties(const TrialProperties& properties);
+
     /// The fill record covering this frame range of the marker, or nullptr.
     const FillRecord* fillRecordFor(std::size_t marker, FrameRange range) const;
 
@@ -66,6 +71,8 @@ signals:
     void markersReset();
     void donorUseChanged(int marker);
     void notesChanged();
+    /// The frame rate, units or first frame changed: times, frame numbers and ms change.
+    void propertiesChanged();
     void modifiedChanged(bool modified);
     void pathChanged(const QString& path);
 

@@ -96,6 +96,8 @@ DocumentActions::DocumentActions(Document* document, FillController* fill, QWidg
     , allGaps(checkable(makeAction(w, "actionAllGaps", tr("Gaps of &All Markers"), { QKeySequence(Qt::Key_A) })))
     , compare(checkable(makeAction(w, "actionCompare", tr("&Compare Methods"), { QKeySequence(Qt::Key_C) })))
     , readerWarnings(makeAction(w, "actionReaderWarnings", tr("Reader &Warnings...")))
+    , trialProperties(
+          makeAction(w, "actionTrialProperties", tr("&Properties..."), { QKeySequence(QStringLiteral("Alt+Return")) }))
     , m_document(document)
     , m_fill(fill)
 {
@@ -110,7 +112,7 @@ DocumentActions::DocumentActions(Document* document, FillController* fill, QWidg
 QList<QAction*> DocumentActions::all() const
 {
     return { open, openSample, save, saveAs, exportText, quit, undo, redo, apply, nextGap, previousGap, fillMarker,
-        fillSelected, fillTrial, evaluate, fit, zoomGap, allGaps, compare, readerWarnings };
+        fillSelected, fillTrial, evaluate, fit, zoomGap, allGaps, compare, readerWarnings, trialProperties };
 }
 
 QAction* DocumentActions::find(const QString& objectName) const
@@ -135,6 +137,9 @@ void DocumentActions::addMenusAndToolBar(QMainWindow* window, QMenu* recent, con
     QMenu* edit = window->menuBar()->addMenu(tr("&Edit"));
     edit->addActions({ undo, redo });
 
+    QMenu* trial = window->menuBar()->addMenu(tr("&Trial"));
+    trial->addActions({ trialProperties, readerWarnings });
+
     QMenu* fill = window->menuBar()->addMenu(tr("F&ill"));
     fill->addActions({ apply, nextGap, previousGap });
     fill->addSeparator();
@@ -143,7 +148,7 @@ void DocumentActions::addMenusAndToolBar(QMainWindow* window, QMenu* recent, con
     fill->addAction(evaluate);
 
     QMenu* view = window->menuBar()->addMenu(tr("&View"));
-    view->addActions({ fit, zoomGap, allGaps, compare, readerWarnings });
+    view->addActions({ fit, zoomGap, allGaps, compare });
     view->addSeparator();
     view->addActions(toggles);
 
@@ -164,7 +169,7 @@ void DocumentActions::setHasReaderWarnings(bool has)
 void DocumentActions::updateFromDocument()
 {
     const bool has = m_document->hasTrial();
-    for (QAction* a : { save, saveAs, exportText, fillMarker, fillSelected, fillTrial })
+    for (QAction* a : { save, saveAs, exportText, fillMarker, fillSelected, fillTrial, trialProperties })
         a->setEnabled(has);
 }
 

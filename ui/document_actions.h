@@ -45,12 +45,13 @@ public:
     QAction* const allGaps;
     QAction* const compare;
     QAction* const readerWarnings;
+    QAction* const trialProperties;
 
     QList<QAction*> all() const;
     /// The action of this object name, or nullptr.
     QAction* find(const QString& objectName) const;
 
-    /// The window's menus (File, Edit, Fill, View) and its main tool bar, in the editor's order.
+    /// The window's menus (File, Edit, Trial, Fill, View) and its main tool bar, in the editor's order.
     /// `recent` goes under File > Open; the View menu ends with `toggles` (the docks').
     void addMenusAndToolBar(QMainWindow* window, QMenu* recent, const QList<QAction*>& toggles) const;
 

@@ -2,7 +2,9 @@
 #include "main_window.h"
 
 #include "commands/command_ids.h"
+#include "commands/trial_properties_command.h"
 #include "compare/compare_view.h"
+#include "dialogs/trial_properties_dialog.h"
 #include "docks/gap_dock.h"
 #include "docks/marker_dock.h"
 #include "document.h"
@@ -14,18 +16,16 @@
 #include "models/marker_list_model.h"
 #include "plot/trace_plot_widget.h"
 #include "welcome_page.h"
+#include "widgets/notice_banner.h"
 
 #include <trajfill/fill/batch.h>
-#include <trajfill/gaps/gap_navigation.h>
 #include <trajfill/gaps/gaps.h>
 
 #include <QAction>
-#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
 #include <QMessageBox>
-#include <QPushButton>
 #include <QResizeEvent>
 #include <QSettings>
 #include <QStackedWidget>
@@ -35,6 +35,7 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <utility>
@@ -48,10 +49,6 @@ QString frames(const Trial& t, FrameRange r)
 {
     return QString::fromStdString(describeFrames(t, r, true));
 }
-
-/// Settings: ask before applying a fill the batch fill would refuse; N and P skip end gaps.
-const QString kAskRiskyApply = QStringLiteral("fill/askBeforeRiskyApply");
-const QString kSkipEndGaps = QStringLiteral("navigation/skipEndGaps");
 
 QDockWidget* addDock(
     QMainWindow* window, const QString& title, const char* name, QWidget* content, Qt::DockWidgetArea area)
@@ -77,9 +74,16 @@ MainWindow::MainWindow(QWidget* parent)
     setObjectName(QStringLiteral("MainWindow"));
     m_stack = new QStackedWidget(this);
     auto* welcome = new WelcomePage(FileController::findSampleTrial(), m_stack);
-    m_plot = new TracePlotWidget(m_document, m_stack);
+    auto* tracePage = new QWidget(m_stack);
+    auto* traceLayout = new QVBoxLayout(tracePage);
+    traceLayout->setContentsMargins(0, 0, 0, 0);
+    traceLayout->setSpacing(2);
+    m_banner = new NoticeBanner(tracePage);
+    traceLayout->addWidget(m_banner);
+    m_plot = new TracePlotWidget(m_document, tracePage);
+    traceLayout->addWidget(m_plot, 1);
     m_stack->addWidget(welcome);
-    m_stack->addWidget(m_plot);
+    m_stack->addWidget(tracePage);
     setCentralWidget(m_stack);
 
     m_markerDock = new MarkerDock(m_document, m_markerModel, this);
@@ -92,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_compare = new CompareView(m_document, m_fill, this);
     m_compareDock = addDock(this, tr("Compare methods"), "compareDock", m_compare, Qt::BottomDockWidgetArea);
     m_compareDock->hide();
+    m_selection = new SelectionSync(m_document, m_fill, m_markerDock, m_gapDock, m_gapModel, m_plot, m_compare, this);
 
     m_actions->addMenusAndToolBar(this, m_files->recentMenu(),
         { m_markerDock->toggleViewAction(), m_gapDock->toggleViewAction(), fillDock->toggleViewAction(),
@@ -108,8 +113,12 @@ MainWindow::MainWindow(QWidget* parent)
     connect(welcome, &WelcomePage::openSampleRequested, m_files, &FileController::openSample);
     connect(m_files, &FileController::reported, this, [this](const QString& m, bool error) { report(m, error); });
     connect(m_files, &FileController::busy, this, [this](const QString& m) { statusBar()->showMessage(m); });
-    connect(m_files, &FileController::readerWarningsChanged, m_actions,
-        [this](const QStringList& w) { m_actions->setHasReaderWarnings(!w.isEmpty()); });
+    connect(m_files, &FileController::readerWarningsChanged, this, &MainWindow::onReaderWarnings);
+    connect(m_banner, &NoticeBanner::detailsRequested, m_files, &FileController::showReaderWarnings);
+    connect(m_document, &Document::propertiesChanged, this, [this] {
+        m_fillPanel->updateMaxGapLabel();
+        m_cursorLabel->clear();
+    });
     connect(m_files, &FileController::loadFinished, this, &MainWindow::loadFinished);
     connect(m_files, &FileController::saveFinished, this, &MainWindow::saveFinished);
 
@@ -117,11 +126,8 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_document->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::onHistoryIndexChanged);
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::pathChanged, this, &MainWindow::updateTitle);
-    connect(m_markerDock, &MarkerDock::currentMarkerChanged, this, &MainWindow::onMarkerSelected);
-    connect(m_gapDock, &GapDock::gapSelected, this, &MainWindow::onGapSelected);
-    connect(m_gapDock, &GapDock::gapActivated, this,
-        [this](std::size_t, FrameRange range) { m_plot->zoomToFrames(range); });
-    connect(m_gapModel, &GapTableModel::rebuilt, this, &MainWindow::onGapTableRebuilt);
+    connect(m_selection, &SelectionSync::markerChanged, this, &MainWindow::fitListDocks);
+    connect(m_selection, &SelectionSync::reported, this, [this](const QString& m) { report(m); });
     connect(m_fill, &FillController::previewChanged, this, &MainWindow::onPreviewChanged);
     connect(m_fill, &FillController::previewApplied, this, &MainWindow::onPreviewApplied);
     connect(m_fillPanel, &FillPanel::applyRequested, this, &MainWindow::applyPreview);
@@ -134,9 +140,6 @@ MainWindow::MainWindow(QWidget* parent)
         if (!m_fill->hasGap())
             m_fill->setGap(marker, gap);
         applyPreview();
-    });
-    connect(m_plot, &TracePlotWidget::gapClicked, this, [this](int marker, qint64 b, qint64 e) {
-        selectGap(static_cast<std::size_t>(marker), FrameRange { b, e });
     });
     connect(m_plot, &TracePlotWidget::hoverFrame, this, [this](qint64 f) {
         const Trial& t = m_document->trial();
@@ -185,12 +188,61 @@ void MainWindow::connectActions()
     connect(m_gapDock, &GapDock::showAllGapsChanged, a->allGaps, &QAction::setChecked);
     connect(a->compare, &QAction::triggered, this, &MainWindow::showCompare);
     connect(a->readerWarnings, &QAction::triggered, m_files, &FileController::showReaderWarnings);
+    connect(a->trialProperties, &QAction::triggered, this, [this] { editTrialProperties(); });
+}
+
+void MainWindow::onReaderWarnings(const QStringList& warnings)
+{
+    m_actions->setHasReaderWarnings(!warnings.isEmpty());
+    if (warnings.isEmpty()) {
+        m_banner->showNotice({});
+        return;
+    }
+    // Truncated, repaired or read with assumptions: said where the user looks, not only in
+    // the status bar.
+    const QString first = warnings.front().simplified();
+    m_banner->showNotice(warnings.size() == 1
+            ? tr("%1 was read with a warning: %2").arg(m_document->displayName(), first)
+            : tr("%1 was read with %2 warnings. The first: %3")
+                  .arg(m_document->displayName())
+                  .arg(warnings.size())
+                  .arg(first));
+}
+
+bool MainWindow::editTrialProperties(const std::optional<TrialProperties>& answer)
+{
+    if (!m_document->hasTrial())
+        return false;
+    const TrialProperties before = propertiesOf(m_document->trial());
+    TrialProperties after = before;
+    if (answer) {
+        after = *answer;
+    } else {
+        TrialPropertiesDialog dialog(before, m_document->trial().frameCount(), this);
+        if (dialog.exec() != QDialog::Accepted)
+            return false;
+        after = dialog.properties();
+    }
+    const std::string error = validateProperties(after);
+    if (!error.empty()) {
+        report(tr("Trial properties not changed: %1.").arg(QString::fromStdString(error)), true);
+        return false;
+    }
+    if (after == before)
+        return false;
+    m_document->undoStack()->push(new TrialPropertiesCommand(m_document, before, after));
+    report(tr("Trial properties: %1 Hz, %2, first frame %3 (saved with the file; Undo reverts)")
+               .arg(after.frameRate)
+               .arg(QString::fromStdString(after.units))
+               .arg(after.firstFrame));
+    return true;
 }
 
 void MainWindow::setInteractive(bool interactive)
 {
     m_interactive = interactive;
     m_files->setInteractive(interactive);
+    m_fillPanel->setInteractive(interactive);
 }
 
 void MainWindow::readSettings()
@@ -274,7 +326,6 @@ void MainWindow::onTrialReset()
 {
     const bool has = m_document->hasTrial();
     m_stack->setCurrentIndex(has ? 1 : 0);
-    m_currentMarker = -1;
     m_fillPanel->clearSummary();
     m_cursorLabel->clear(); // no frame of the previous trial
     m_plot->setMessage({});
@@ -283,32 +334,11 @@ void MainWindow::onTrialReset()
         return;
     m_markerDock->leaveFilter(); // a new trial starts with the shortcuts working
     markerView()->resizeColumnsToContents();
-    // Start on the physical marker with the most missing frames that can be filled (in
-    // interior gaps); else the first marker with a gap, else the first marker.
-    const Trial& t = m_document->trial();
-    const auto gaps = findGaps(t);
-    std::vector<std::int64_t> fillable(t.markers.size(), 0);
-    for (const Gap& g : gaps)
-        if (g.interior() && t.markers[g.marker].role == PointRole::Marker)
-            fillable[g.marker] += g.length();
-    const auto most = std::max_element(fillable.begin(), fillable.end());
-    int start = gaps.empty() ? 0 : static_cast<int>(gaps.front().marker);
-    if (most != fillable.end() && *most > 0)
-        start = static_cast<int>(most - fillable.begin());
-    selectMarker(start);
+    m_selection->reset();
     fitListDocks();
     m_plot->fitView();
     m_fillPanel->updateMaxGapLabel();
     updateTitle();
-}
-
-void MainWindow::selectMarker(int marker)
-{
-    if (marker < 0 || marker >= m_markerModel->rowCount())
-        return;
-    m_markerDock->selectMarker(marker);
-    if (m_currentMarker != marker)
-        onMarkerSelected();
 }
 
 void MainWindow::onHistoryIndexChanged(int index)
@@ -324,91 +354,6 @@ void MainWindow::onHistoryIndexChanged(int index)
             m_document->clearRefusals();
         }
     report(tr("Undone: %1").arg(stack->text(index)));
-}
-
-void MainWindow::onMarkerSelected()
-{
-    const int marker = m_markerDock->currentMarker();
-    if (marker == m_currentMarker)
-        return;
-    m_currentMarker = marker;
-    m_plot->setMarker(marker);
-    m_gapDock->setMarker(marker);
-    fitListDocks();
-    if (!m_selecting && m_fill->hasGap() && static_cast<int>(m_fill->gapMarker()) != marker)
-        m_fill->clearGap();
-    m_compare->setGap(marker, {});
-}
-
-void MainWindow::onGapSelected(std::size_t marker, FrameRange range)
-{
-    if (!m_selecting)
-        selectGap(marker, range);
-}
-
-void MainWindow::onGapTableRebuilt()
-{
-    // Rows move when the table is rebuilt: keep the selected gap selected.
-    if (!m_fill->hasGap())
-        return;
-    m_selecting = true;
-    m_gapDock->selectGap(m_fill->gapMarker(), m_fill->gap(), false);
-    m_selecting = false;
-}
-
-void MainWindow::selectGap(std::size_t marker, FrameRange range)
-{
-    if (!m_document->hasTrial() || marker >= m_document->trial().markers.size())
-        return;
-    m_selecting = true;
-    selectMarker(static_cast<int>(marker));
-    m_gapDock->selectGap(marker, range, true);
-    m_selecting = false;
-    m_plot->setSelectedGap(range);
-    // Zoom when the gap is out of view or lost in a view much wider than the gap with its context.
-    const auto [lo, hi] = m_plot->visibleFrames();
-    const auto [zlo, zhi] = m_plot->gapZoomRange(range);
-    if (static_cast<double>(range.begin) < lo || static_cast<double>(range.end) > hi || (hi - lo) > 3.0 * (zhi - zlo))
-        m_plot->zoomToFrames(range);
-    m_plot->setCursorFrame(range.begin);
-    m_fill->setGap(marker, range);
-    m_compare->setGap(static_cast<int>(marker), range);
-}
-
-bool MainWindow::selectFirstGap()
-{
-    if (!m_document->hasTrial())
-        return false;
-    const auto gaps = findGaps(m_document->trial());
-    if (gaps.empty())
-        return false;
-    // The first interior gap; else the first gap of all.
-    const auto interior = neighbourGap(gaps, {}, GapDirection::Next);
-    const Gap& g = interior ? *interior : gaps.front();
-    selectGap(g.marker, g.range);
-    return true;
-}
-
-void MainWindow::nextGap(int direction)
-{
-    if (!m_document->hasTrial())
-        return;
-    const auto gaps = findGaps(m_document->trial());
-    if (gaps.empty()) {
-        report(tr("The trial has no gaps."));
-        return;
-    }
-    GapPosition here;
-    here.marker = m_fill->hasGap() ? m_fill->gapMarker() : static_cast<std::size_t>(std::max(0, m_currentMarker));
-    here.frame = m_fill->hasGap() ? m_fill->gap().begin : std::max<std::int64_t>(-1, m_plot->cursorFrame());
-    GapNavigationOptions options;
-    // End gaps can only be extrapolated: N and P pass them by unless the user asked otherwise.
-    options.skipEndGaps = QSettings().value(kSkipEndGaps, true).toBool();
-    const auto pick = neighbourGap(gaps, here, direction > 0 ? GapDirection::Next : GapDirection::Previous, options);
-    if (!pick)
-        return;
-    selectGap(pick->marker, pick->range);
-    m_plot->zoomToFrames(pick->range);
 }
 
 void MainWindow::onPreviewChanged()
@@ -430,7 +375,7 @@ bool MainWindow::applyPreview()
         return false;
     const std::size_t marker = m_fill->gapMarker();
     const FrameRange gap = m_fill->gap();
-    if (!confirmRiskyApply(marker, gap))
+    if (!m_fillPanel->confirmApply(marker, gap))
         return false;
     if (!m_fill->applyPreview())
         return false;
@@ -442,57 +387,12 @@ bool MainWindow::applyPreview()
     return true;
 }
 
-bool MainWindow::confirmRiskyApply(std::size_t marker, FrameRange gap)
-{
-    const Trial& t = m_document->trial();
-    const int maxGap = m_fillPanel->maxGap(); // 0 = no limit
-    const bool tooLong = maxGap > 0 && gap.size() > maxGap;
-    const bool atStart = gap.begin <= 0;
-    const bool atEnd = gap.end >= static_cast<std::int64_t>(t.frameCount());
-    if (!tooLong && !atStart && !atEnd)
-        return true;
-    QSettings settings;
-    if (!settings.value(kAskRiskyApply, true).toBool())
-        return true;
-    if (!m_interactive)
-        return m_riskyApplyAnswer();
-
-    QStringList why;
-    if (tooLong)
-        why << tr("it is %1 frames long, longer than Max gap (%2)").arg(gap.size()).arg(m_fillPanel->maxGapText());
-    if (atStart && atEnd)
-        why << tr("the marker is never measured");
-    else if (atStart || atEnd)
-        why << tr("it touches the trial's %1, so %2 can only extrapolate it")
-                   .arg(atStart ? tr("start") : tr("end"), m_fillPanel->methodText());
-    QMessageBox box(QMessageBox::Question, tr("Apply this fill?"),
-        tr("The gap of %1 %2: %3.\nThe batch fill refuses such a gap. Apply the fill anyway?")
-            .arg(QString::fromStdString(t.markers[marker].label), frames(t, gap), why.join(tr("; "))),
-        QMessageBox::NoButton, this);
-    box.setObjectName(QStringLiteral("riskyApplyBox"));
-    QPushButton* applyButton = box.addButton(tr("Apply"), QMessageBox::AcceptRole);
-    box.addButton(QMessageBox::Cancel);
-    box.setDefaultButton(applyButton);
-    auto* dontAsk = new QCheckBox(tr("Don't ask again"), &box);
-    dontAsk->setObjectName(QStringLiteral("dontAskAgain"));
-    box.setCheckBox(dontAsk);
-    box.exec();
-    const bool apply = box.clickedButton() == applyButton;
-    if (apply && dontAsk->isChecked())
-        settings.setValue(kAskRiskyApply, false); // remembered for the next Apply and session
-    return apply;
-}
-
 void MainWindow::onPreviewApplied(std::size_t marker, FrameRange gap)
 {
     report(
         tr("Filled %1 %2.")
             .arg(QString::fromStdString(m_document->trial().markers[marker].label), frames(m_document->trial(), gap)));
-    // Keep the filled stretch selected so the user sees the result.
-    m_plot->setSelectedGap(gap);
-    m_selecting = true;
-    m_gapDock->selectGap(marker, gap, false);
-    m_selecting = false;
+    m_selection->keepSelected(marker, gap);
 }
 
 void MainWindow::fillAll(FillScope scope)
@@ -501,9 +401,9 @@ void MainWindow::fillAll(FillScope scope)
         return;
     std::vector<std::size_t> markers; // empty: the whole trial
     if (scope == FillScope::Marker) {
-        if (m_currentMarker < 0)
+        if (currentMarker() < 0)
             return;
-        markers = { static_cast<std::size_t>(m_currentMarker) };
+        markers = { static_cast<std::size_t>(currentMarker()) };
     } else if (scope == FillScope::SelectedMarkers) {
         markers = m_markerDock->selectedMarkers();
         if (markers.empty())
@@ -521,6 +421,7 @@ EvaluationWindow* MainWindow::openEvaluation()
     auto* w = new EvaluationWindow(m_document, this);
     w->setAttribute(Qt::WA_DeleteOnClose);
     connect(m_document, &Document::markersReset, w, &QWidget::close);
+    connect(m_document, &Document::propertiesChanged, w, &QWidget::close);
     w->show();
     return w;
 }

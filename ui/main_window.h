@@ -6,13 +6,16 @@
 #include "document_actions.h"
 #include "fill/fill_panel.h"
 #include "io/file_controller.h"
+#include "selection/selection_sync.h"
 
 #include <trajfill/model/frame_range.h>
+#include <trajfill/model/trial_properties.h>
 
 #include <QMainWindow>
 #include <QStringList>
 
 #include <functional>
+#include <optional>
 
 class QAction;
 class QDialog;
@@ -29,6 +32,7 @@ class EvaluationWindow;
 class FillController;
 class GapTableModel;
 class MarkerListModel;
+class NoticeBanner;
 class TracePlotWidget;
 
 /// The editor window: wires the marker and gap docks, the trace plots, the fill panel, the
@@ -48,7 +52,7 @@ public:
     void setUnsavedAnswer(std::function<int()> answer) { m_files->setUnsavedAnswer(std::move(answer)); }
     /// Answer for "apply a fill longer than Max gap or touching an end?" when not interactive
     /// (default: apply). Called once per such Apply unless "Don't ask again" was chosen.
-    void setRiskyApplyAnswer(std::function<bool()> answer) { m_riskyApplyAnswer = std::move(answer); }
+    void setRiskyApplyAnswer(std::function<bool()> answer) { m_fillPanel->setRiskyApplyAnswer(std::move(answer)); }
 
     /// Start loading a file off the GUI thread; emits loadFinished(). False if refused now
     /// (unsaved changes kept by the user, or a load already running).
@@ -63,15 +67,19 @@ public:
     bool maybeSave() { return m_files->maybeSave(); }
 
     /// Select a gap (0-based frames) in the table and the plots: previews it at once.
-    void selectGap(std::size_t marker, FrameRange range);
-    bool selectFirstGap();
+    void selectGap(std::size_t marker, FrameRange range) { m_selection->selectGap(marker, range); }
+    bool selectFirstGap() { return m_selection->selectFirstGap(); }
     /// The next (direction > 0) or previous gap of the trial, by marker then frame.
-    void nextGap(int direction);
+    void nextGap(int direction) { m_selection->nextGap(direction); }
     bool applyPreview();
     void fillAll(FillScope scope);
     void setMethod(const QString& id) { m_fillPanel->setMethod(id); }
     void setMaxGap(int frames) { m_fillPanel->setMaxGap(frames); }
     void showCompare(bool on);
+    /// Trial > Properties: ask for the frame rate, units and first frame (or take `answer`
+    /// without a dialog) and apply them as one undo step. False when nothing changed.
+    bool editTrialProperties(const std::optional<TrialProperties>& answer = std::nullopt);
+    NoticeBanner* banner() const { return m_banner; }
     /// Open the evaluation mode on the current trial (a non-modal window; nullptr without a trial).
     EvaluationWindow* openEvaluation();
 
@@ -93,7 +101,8 @@ public:
     QString lastMessage() const { return m_lastMessage; }
     QString previewText() const { return m_fillPanel->previewText(); }
     QString batchSummary() const { return m_fillPanel->summary(); }
-    int currentMarker() const { return m_currentMarker; }
+    int currentMarker() const { return m_selection->currentMarker(); }
+    SelectionSync* selection() const { return m_selection; }
     /// The action of this object name (actionOpen, actionApply, ...), or nullptr.
     QAction* action(const QString& name) const { return m_actions->find(name); }
     /// Every warning the reader gave for the open file (empty for documents set directly).
@@ -118,18 +127,13 @@ private:
     void fitListDocks();
 
     void onTrialReset();
+    /// The open file's reader warnings: the Reader Warnings action and the banner above the plots.
+    void onReaderWarnings(const QStringList& warnings);
     /// After an undo: clear what the undone step put on screen (status, batch summary, refusals).
     void onHistoryIndexChanged(int index);
-    void onMarkerSelected();
-    void onGapSelected(std::size_t marker, FrameRange range);
-    void onGapTableRebuilt();
     void onPreviewChanged();
     /// A fill was applied (at once, or when auto's deferred answer arrived): say so, keep it selected.
     void onPreviewApplied(std::size_t marker, trajfill::FrameRange gap);
-    void selectMarker(int marker);
-    /// Before applying a gap longer than Max gap or touching the trial's start or end (the
-    /// batch fill refuses it): ask, unless the user said "Don't ask again". True = apply.
-    bool confirmRiskyApply(std::size_t marker, FrameRange gap);
 
     Document* m_document;
     FillController* m_fill;
@@ -137,6 +141,7 @@ private:
     MarkerListModel* m_markerModel;
     GapTableModel* m_gapModel;
     DocumentActions* m_actions;
+    SelectionSync* m_selection = nullptr;
 
     QStackedWidget* m_stack = nullptr;
     TracePlotWidget* m_plot = nullptr;
@@ -146,13 +151,11 @@ private:
     GapDock* m_gapDock = nullptr;
     FillPanel* m_fillPanel = nullptr;
     QLabel* m_cursorLabel = nullptr;
+    NoticeBanner* m_banner = nullptr;
 
     QString m_lastMessage;
-    std::function<bool()> m_riskyApplyAnswer = [] { return true; };
     bool m_interactive = true;
-    int m_currentMarker = -1;
     int m_historyIndex = 0;
-    bool m_selecting = false;
 };
 
 } // namespace trajfill::ui

@@ -151,3 +151,21 @@ TEST(GapNavigation, NothingToVisit)
     EXPECT_EQ(rangeOf(neighbourGap(gaps, { 0, 0 }, GapDirection::Next, all)), (FrameRange { 0, 5 }));
     EXPECT_EQ(rangeOf(neighbourGap(gaps, { 0, 0 }, GapDirection::Previous, all)), (FrameRange { 0, 5 }));
 }
+
+TEST(GapNavigation, StartMarkerIsThePhysicalMarkerWithMostToFill)
+{
+    Trial t = test::makeHelix(300, 4);
+    test::punch(t, 0, 0, 200); // a start gap: cannot be interpolated, does not count
+    test::punch(t, 1, 50, 60);
+    test::punch(t, 2, 100, 140); // the most interior frames, but a model output
+    test::punch(t, 3, 10, 30);
+    t.markers[2].role = PointRole::ModelOutput;
+    EXPECT_EQ(startMarker(t, findGaps(t)), 3u);
+    t.markers[2].role = PointRole::Marker;
+    EXPECT_EQ(startMarker(t, findGaps(t)), 2u);
+    // Only an end gap: its marker; no gap at all: the first marker.
+    Trial u = test::makeHelix(100, 3);
+    test::punch(u, 1, 90, 100);
+    EXPECT_EQ(startMarker(u, findGaps(u)), 1u);
+    EXPECT_EQ(startMarker(test::makeHelix(100, 3), {}), 0u);
+}

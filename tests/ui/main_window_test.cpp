@@ -10,6 +10,7 @@
 #include "plot/trace_plot_widget.h"
 #include "trial_builders.h"
 #include "ui_test_support.h"
+#include "widgets/notice_banner.h"
 
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
@@ -18,8 +19,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialog>
+#include <QDialogButtonBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFontMetrics>
 #include <QHeaderView>
 #include <QImage>
@@ -31,6 +35,7 @@
 #include <QPlainTextEdit>
 #include <QPointer>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QScrollBar>
 #include <QSettings>
 #include <QSortFilterProxyModel>
@@ -174,11 +179,12 @@ private slots:
         test::punch(t, 0, 2000, 2060);
         w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
         TracePlotWidget* plot = w.tracePlot();
-        // A 1-frame gap: 1 s (100 frames) each side, not a handful of frames.
+        // A 1-frame gap: 10 frames each side, so the gap is a readable share of the plot
+        // (1 s of context made it ~1 px wide at 250 Hz).
         w.selectGap(0, { 1000, 1001 });
         auto [lo, hi] = plot->visibleFrames();
-        QVERIFY2(lo <= 1000 - 100 && hi >= 1000 + 100, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
-        QVERIFY(hi - lo < 400);
+        QVERIFY2(
+            lo <= 1000 - 10 && hi >= 1000 + 10 && hi - lo < 30, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
         // Double-click in the gap table and Z zoom the same way.
         plot->fitView();
         const int row = w.gapModel()->findRow(0, { 1000, 1001 });
@@ -189,18 +195,18 @@ private slots:
         QVERIFY(pi.isValid());
         emit w.gapView()->doubleClicked(pi);
         std::tie(lo, hi) = plot->visibleFrames();
-        QVERIFY2(lo <= 900 && hi >= 1100 && hi - lo < 400, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+        QVERIFY2(lo <= 990 && hi >= 1010 && hi - lo < 30, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
         // A 60-frame gap: 3 x 60 = 180 frames each side (more than 1 s).
         w.selectGap(0, { 2000, 2060 });
         w.action(QStringLiteral("actionZoomGap"))->trigger();
         std::tie(lo, hi) = plot->visibleFrames();
         QVERIFY2(lo <= 2000 - 180 && hi >= 2059 + 180 && hi - lo < 600,
             qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
-        // Near the trial start the context is clamped to the trial.
+        // A 5-frame gap near the start: 15 frames each side.
         w.selectGap(0, { 30, 35 });
         w.action(QStringLiteral("actionZoomGap"))->trigger();
         std::tie(lo, hi) = plot->visibleFrames();
-        QVERIFY2(lo >= -0.51 && lo <= 0 && hi >= 134, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+        QVERIFY2(lo >= 14 && lo <= 15 && hi >= 49 && hi < 51, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
     }
 
     void isolatedSamplesAreDots()
@@ -501,6 +507,136 @@ private slots:
         o.absTolerance = 1e-9;
         const CompareReport cmp = compareTrials(saveState, back, o);
         QVERIFY2(cmp.same(), cmp.summary().c_str());
+    }
+
+    void trialPropertiesAreAnUndoableEditSavedWithTheFile()
+    {
+        // Issue 12, friction 7: a headerless CSV gets an assumed 100 Hz. The banner above the
+        // plots says so (with Show details); Trial > Properties (Alt+Enter) sets the rate as
+        // one undo step, and Save keeps it.
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QString msg;
+        QVERIFY2(load(w, QStringLiteral(TRAJFILL_TEST_DATA_DIR "/text/csv_spaces_nan.txt"), &msg), qPrintable(msg));
+        QCOMPARE(w.document()->trial().frameRate, 100.0);
+        QTRY_VERIFY(w.banner()->isVisible());
+        QVERIFY2(w.banner()->text().contains(QStringLiteral("2 warnings")), qPrintable(w.banner()->text()));
+        auto* details = w.banner()->findChild<QPushButton*>(QStringLiteral("noticeDetails"));
+        QVERIFY(details);
+        QTest::mouseClick(details, Qt::LeftButton);
+        auto* list = w.findChild<QDialog*>(QStringLiteral("readerWarningsDialog"));
+        QTRY_VERIFY(list && list->isVisible());
+        auto* listText = list->findChild<QPlainTextEdit*>(QStringLiteral("readerWarningsText"));
+        QVERIFY(listText && listText->toPlainText().contains(QStringLiteral("assuming 100 Hz")));
+        list->close();
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+
+        // Answer the dialog from inside its event loop with the keyboard: a bad unit first
+        // (OK stays disabled), then 250 Hz and m.
+        bool sawDisabledOk = false;
+        QTimer poll;
+        poll.setInterval(20);
+        connect(&poll, &QTimer::timeout, this, [&] {
+            auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            if (!dialog || dialog->objectName() != QStringLiteral("trialPropertiesDialog") || !dialog->isVisible())
+                return;
+            poll.stop();
+            auto* rate = dialog->findChild<QAbstractSpinBox*>(QStringLiteral("frameRate"));
+            auto* units = dialog->findChild<QComboBox*>(QStringLiteral("units"));
+            auto* buttons = dialog->findChild<QDialogButtonBox*>(QStringLiteral("buttons"));
+            QVERIFY(rate && units && buttons);
+            units->lineEdit()->selectAll();
+            QTest::keyClicks(units->lineEdit(), QStringLiteral("m m"));
+            sawDisabledOk = !buttons->button(QDialogButtonBox::Ok)->isEnabled();
+            units->lineEdit()->selectAll();
+            QTest::keyClicks(units->lineEdit(), QStringLiteral("m"));
+            rate->setFocus();
+            rate->selectAll();
+            QTest::keyClicks(rate, QStringLiteral("250"));
+            QTest::keyClick(rate, Qt::Key_Return);
+        });
+        poll.start();
+        press(w, Qt::Key_Return, Qt::AltModifier);
+        QVERIFY(sawDisabledOk);
+        QCOMPARE(w.document()->trial().frameRate, 250.0);
+        QCOMPARE(w.document()->trial().units, std::string("m"));
+        QVERIFY(w.document()->isModified());
+        QUndoStack* undo = w.document()->undoStack();
+        QCOMPARE(undo->count(), 1);
+        w.activateWindow(); // the offscreen platform does not give the focus back after a dialog
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        press(w, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.document()->trial().frameRate, 100.0);
+        QCOMPARE(w.document()->trial().units, std::string("mm"));
+        press(w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(w.document()->trial().frameRate, 250.0);
+
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("props.c3d"));
+        QVERIFY(w.saveTo(out));
+        QVERIFY2(load(w, out, &msg), qPrintable(msg));
+        QCOMPARE(w.document()->trial().frameRate, 250.0);
+        QCOMPARE(w.document()->trial().units, std::string("m"));
+        QVERIFY(!w.banner()->isVisible()); // the saved file reads without warnings
+    }
+
+    void truncatedFileShowsABanner()
+    {
+        QTemporaryDir dir;
+        QFile src(samplePath("PiG_Motion-FlatFoot-Hole.c3d"));
+        QVERIFY(src.open(QIODevice::ReadOnly));
+        const QByteArray bytes = src.readAll();
+        QFile cut(dir.filePath(QStringLiteral("cut.c3d")));
+        QVERIFY(cut.open(QIODevice::WriteOnly));
+        cut.write(bytes.left(bytes.size() * 2 / 3));
+        cut.close();
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QString msg;
+        QVERIFY2(load(w, cut.fileName(), &msg), qPrintable(msg));
+        QTRY_VERIFY(w.banner()->isVisible());
+        QVERIFY2(w.banner()->text().contains(QStringLiteral("holds only")), qPrintable(w.banner()->text()));
+        QVERIFY(w.banner()->text().contains(QStringLiteral("cut.c3d")));
+        // The close button hides it; a trial without warnings never shows it.
+        auto* close = w.banner()->findChild<QToolButton*>(QStringLiteral("noticeClose"));
+        QVERIFY(close);
+        QTest::mouseClick(close, Qt::LeftButton);
+        QVERIFY(!w.banner()->isVisible());
+        w.document()->setTrial(test::makeHelix(50, 1), QStringLiteral("synthetic"));
+        QVERIFY(!w.banner()->isVisible());
+    }
+
+    void gapTableSaysWhenThereAreNoGaps()
+    {
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1300, 850);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        Trial t = test::makeHelix(200, 2);
+        test::punch(t, 1, 50, 60);
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        auto* label = w.gapDock()->findChild<QLabel*>(QStringLiteral("noGapsLabel"));
+        QVERIFY(label);
+        QCOMPARE(w.currentMarker(), 1); // the marker with a gap
+        QVERIFY(!label->isVisible());
+        // Marker 0 (clicked in the list) has none.
+        const QModelIndex first = w.markerView()->model()->index(0, 0);
+        QTest::mouseClick(w.markerView()->viewport(), Qt::LeftButton, {}, w.markerView()->visualRect(first).center());
+        QCOMPARE(w.currentMarker(), 0);
+        QTRY_VERIFY(label->isVisible());
+        QVERIFY2(label->text().contains(QStringLiteral("has no gaps")), qPrintable(label->text()));
+        // A complete trial, all markers: the trial has none.
+        w.document()->setTrial(test::makeHelix(200, 2), QStringLiteral("complete"));
+        w.action(QStringLiteral("actionAllGaps"))->trigger();
+        QTRY_COMPARE(label->text(), QStringLiteral("The trial has no gaps."));
+        QVERIFY(label->isVisible());
     }
 
     void completeSampleHasNoGaps()

@@ -266,6 +266,14 @@ private slots:
         std::tie(lo, hi) = TraceSeries::gapZoomRange(t, { 2, 5 });
         QCOMPARE(lo, 0.5); // file frame 1 - 0.5
         QCOMPARE(hi, 6.0 - 0.5 + 10.0);
+        // A 2000-frame gap (8 s): its own length each side, not 3 x (the 2 s cap is shorter).
+        std::tie(lo, hi) = TraceSeries::gapZoomRange(t, { 1000, 3000 });
+        QCOMPARE(lo, 0.5); // clamped to the trial start
+        QCOMPARE(hi, 3001.0 - 0.5 + 2000.0);
+        // A 200-frame gap: capped at 2 s = 500 frames each side, not 600.
+        std::tie(lo, hi) = TraceSeries::gapZoomRange(t, { 2000, 2200 });
+        QCOMPARE(lo, 2001.0 - 0.5 - 500.0);
+        QCOMPARE(hi, 2201.0 - 0.5 + 500.0);
         std::tie(lo, hi) = TraceSeries::gapZoomRange(t, { 4990, 5000 });
         QCOMPARE(hi, 5000.5);
         QCOMPARE(lo, 4991.0 - 0.5 - 30.0);

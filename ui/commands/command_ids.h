@@ -7,6 +7,7 @@ namespace trajfill::ui {
 enum class CommandId {
     ApplyFill = 1,
     BatchFill,
+    TrialProperties,
 };
 
 } // namespace trajfill::ui

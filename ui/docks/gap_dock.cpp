@@ -6,6 +6,7 @@
 
 #include <QCheckBox>
 #include <QHeaderView>
+#include <QLabel>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -29,6 +30,12 @@ GapDock::GapDock(GapTableModel* model, QWidget* parent)
     m_allGaps = new QCheckBox(tr("Gaps of all markers"), panel);
     m_allGaps->setObjectName(QStringLiteral("allGaps"));
     l->addWidget(m_allGaps);
+    m_empty = new QLabel(panel);
+    m_empty->setObjectName(QStringLiteral("noGapsLabel"));
+    m_empty->setAlignment(Qt::AlignCenter);
+    m_empty->setStyleSheet(QStringLiteral("color: #555; padding: 6px;"));
+    m_empty->hide();
+    l->addWidget(m_empty);
     m_view = new QTableView(panel);
     m_view->setObjectName(QStringLiteral("gapView"));
     m_view->setModel(m_proxy);
@@ -55,6 +62,7 @@ GapDock::GapDock(GapTableModel* model, QWidget* parent)
         const GapTableModel::Row row = m_model->row(m_proxy->mapToSource(pi).row());
         emit gapActivated(row.marker, row.range);
     });
+    connect(m_model, &GapTableModel::rebuilt, this, &GapDock::updateEmptyText);
     connect(m_allGaps, &QCheckBox::toggled, this, [this](bool all) {
         m_model->setMarker(all ? -1 : std::max(0, m_marker));
         emit showAllGapsChanged(all);
@@ -88,6 +96,13 @@ void GapDock::selectGap(std::size_t marker, FrameRange range, bool scroll)
     m_view->selectionModel()->setCurrentIndex(pi, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     if (scroll)
         m_view->scrollTo(pi);
+}
+
+void GapDock::updateEmptyText()
+{
+    const QString text = m_model->emptyText();
+    m_empty->setText(text);
+    m_empty->setVisible(!text.isEmpty());
 }
 
 int GapDock::contentWidth() const

@@ -8,6 +8,7 @@
 #include <cstddef>
 
 class QCheckBox;
+class QLabel;
 class QSortFilterProxyModel;
 class QTableView;
 
@@ -42,9 +43,12 @@ signals:
     void showAllGapsChanged(bool all);
 
 private:
+    void updateEmptyText();
+
     GapTableModel* m_model;
     QSortFilterProxyModel* m_proxy;
     QCheckBox* m_allGaps = nullptr;
+    QLabel* m_empty = nullptr;
     QTableView* m_view = nullptr;
     int m_marker = -1;
 };

@@ -44,6 +44,11 @@ FillController::FillController(Document* document, QObject* parent)
         if (m_gap)
             recompute();
     });
+    // Methods that model time (Kalman, Woltring) depend on the frame rate.
+    connect(document, &Document::propertiesChanged, this, [this] {
+        if (m_gap)
+            recompute();
+    });
 }
 
 const FillMethod* FillController::method() const

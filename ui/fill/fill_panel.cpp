@@ -9,13 +9,16 @@
 #include <trajfill/fill/fill_method.h>
 #include <trajfill/model/trial.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -211,6 +214,49 @@ void FillPanel::setSummary(const QString& text)
 void FillPanel::clearSummary()
 {
     m_summary->clear();
+}
+
+bool FillPanel::confirmApply(std::size_t marker, FrameRange gap)
+{
+    static const QString kAskRiskyApply = QStringLiteral("fill/askBeforeRiskyApply");
+    const Trial& t = m_document->trial();
+    const int limit = maxGap(); // 0 = no limit
+    const bool tooLong = limit > 0 && gap.size() > limit;
+    const bool atStart = gap.begin <= 0;
+    const bool atEnd = gap.end >= static_cast<std::int64_t>(t.frameCount());
+    if (!tooLong && !atStart && !atEnd)
+        return true;
+    QSettings settings;
+    if (!settings.value(kAskRiskyApply, true).toBool())
+        return true;
+    if (!m_interactive)
+        return m_riskyApplyAnswer();
+
+    QStringList why;
+    if (tooLong)
+        why << tr("it is %1 frames long, longer than Max gap (%2)").arg(gap.size()).arg(maxGapText());
+    if (atStart && atEnd)
+        why << tr("the marker is never measured");
+    else if (atStart || atEnd)
+        why << tr("it touches the trial's %1, so %2 can only extrapolate it")
+                   .arg(atStart ? tr("start") : tr("end"), methodText());
+    QMessageBox box(QMessageBox::Question, tr("Apply this fill?"),
+        tr("The gap of %1 %2: %3.\nThe batch fill refuses such a gap. Apply the fill anyway?")
+            .arg(QString::fromStdString(t.markers[marker].label), QString::fromStdString(describeFrames(t, gap, true)),
+                why.join(tr("; "))),
+        QMessageBox::NoButton, window());
+    box.setObjectName(QStringLiteral("riskyApplyBox"));
+    QPushButton* applyButton = box.addButton(tr("Apply"), QMessageBox::AcceptRole);
+    box.addButton(QMessageBox::Cancel);
+    box.setDefaultButton(applyButton);
+    auto* dontAsk = new QCheckBox(tr("Don't ask again"), &box);
+    dontAsk->setObjectName(QStringLiteral("dontAskAgain"));
+    box.setCheckBox(dontAsk);
+    box.exec();
+    const bool apply = box.clickedButton() == applyButton;
+    if (apply && dontAsk->isChecked())
+        settings.setValue(kAskRiskyApply, false); // remembered for the next Apply and session
+    return apply;
 }
 
 } // namespace trajfill::ui

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <trajfill/model/frame_range.h>
+
 #include <QWidget>
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 class QComboBox;
@@ -62,6 +65,14 @@ public:
     void setSummary(const QString& text);
     void clearSummary();
 
+    /// Before applying a gap longer than Max gap or touching the trial's start or end (the
+    /// batch fill refuses it): ask, unless the user said "Don't ask again" (setting
+    /// fill/askBeforeRiskyApply). True = apply. Not interactive: the answer set below.
+    bool confirmApply(std::size_t marker, FrameRange gap);
+    void setInteractive(bool interactive) { m_interactive = interactive; }
+    /// The answer confirmApply() gives when not interactive (default: apply).
+    void setRiskyApplyAnswer(std::function<bool()> answer) { m_riskyApplyAnswer = std::move(answer); }
+
     ParamForm* paramForm() const { return m_paramForm; }
 
 signals:
@@ -79,6 +90,8 @@ private:
     QSpinBox* m_maxGap = nullptr;
     QLabel* m_maxGapMs = nullptr;
     QPlainTextEdit* m_summary = nullptr;
+    bool m_interactive = true;
+    std::function<bool()> m_riskyApplyAnswer = [] { return true; };
 };
 
 } // namespace trajfill::ui

@@ -255,13 +255,13 @@ void FileController::onLoadFinished()
         warnings << QString::fromStdString(w);
     if (!warnings.isEmpty()) {
         // The status bar shows the first line only: it names the first warning; the rest are
-        // one click away (the status bar button or View > Reader Warnings).
+        // one click away (the status bar button or Trial > Reader Warnings).
         QString first = warnings.front().simplified();
         if (first.size() > 140)
             first = first.left(139) + QChar(0x2026);
         msg += warnings.size() == 1
             ? tr(" 1 warning: %1").arg(first)
-            : tr(" %1 warnings, the first: %2 (View > Reader Warnings lists all)").arg(warnings.size()).arg(first);
+            : tr(" %1 warnings, the first: %2 (Trial > Reader Warnings lists all)").arg(warnings.size()).arg(first);
         for (const QString& w : warnings)
             msg += QStringLiteral("\n") + w;
     }

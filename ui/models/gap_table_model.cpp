@@ -26,6 +26,7 @@ GapTableModel::GapTableModel(Document* document, QObject* parent)
     });
     connect(document, &Document::trajectoryChanged, this, &GapTableModel::rebuild);
     connect(document, &Document::notesChanged, this, &GapTableModel::rebuild);
+    connect(document, &Document::propertiesChanged, this, &GapTableModel::rebuild);
     rebuild();
 }
 
@@ -173,6 +174,16 @@ QVariant GapTableModel::headerData(int section, Qt::Orientation orientation, int
     case Status: return tr("Status");
     }
     return {};
+}
+
+QString GapTableModel::emptyText() const
+{
+    if (!m_rows.empty() || !m_document->hasTrial() || m_document->trial().markers.empty())
+        return {};
+    const auto& markers = m_document->trial().markers;
+    if (m_marker < 0 || static_cast<std::size_t>(m_marker) >= markers.size())
+        return tr("The trial has no gaps.");
+    return tr("%1 has no gaps.").arg(QString::fromStdString(markers[static_cast<std::size_t>(m_marker)].label));
 }
 
 } // namespace trajfill::ui

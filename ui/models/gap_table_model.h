@@ -48,6 +48,9 @@ public:
     const Row& row(int r) const { return m_rows[static_cast<std::size_t>(r)]; }
     /// The row of this gap, or -1.
     int findRow(std::size_t marker, FrameRange range) const;
+    /// What an empty table means ("LANK has no gaps.", "The trial has no gaps."); empty when
+    /// there are rows or no trial.
+    QString emptyText() const;
 
 signals:
     /// After a rebuild (rows may have moved): views re-select by gap.

@@ -57,10 +57,18 @@ TracePlotWidget::TracePlotWidget(Document* document, QWidget* parent)
     // panel below them (compare) cannot squash them.
     m_plot->setMinimumSize(300, kMinimumPlotHeight);
     buildLayout();
+    updateAxisLabels();
     connect(document, &Document::markersReset, this, [this] {
+        updateAxisLabels();
         m_marker = -1;
         m_series = TraceSeries();
         m_cursor = -1;
+        rebuildAll();
+        fitView();
+    });
+    connect(document, &Document::propertiesChanged, this, [this] {
+        // Frame numbers, times and units changed: every key, the time axis, the labels.
+        updateAxisLabels();
         rebuildAll();
         fitView();
     });
@@ -124,7 +132,6 @@ void TracePlotWidget::buildLayout()
     connect(m_stripRect->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
         &TracePlotWidget::onRangeChanged);
 
-    static const char* names[3] = { "x", "y", "z" };
     for (int c = 0; c < 3; ++c) {
         auto* rect = new QCPAxisRect(m_plot, true);
         m_plot->plotLayout()->addElement(c + 1, 0, rect);
@@ -138,7 +145,9 @@ void TracePlotWidget::buildLayout()
         bottom->setTickLabels(c == 2);
         if (c == 2)
             bottom->setLabel(tr("frame"));
-        left->setLabel(QStringLiteral("%1 (%2)").arg(QLatin1String(names[c]), QStringLiteral("mm")));
+        // At least two labelled ticks inside a short plot's range (the default readability
+        // strategy could leave one or none on a narrow range 80 px high).
+        left->ticker()->setTickStepStrategy(QCPAxisTicker::tssMeetTickCount);
         connect(bottom, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, &TracePlotWidget::onRangeChanged);
         m_rects[static_cast<std::size_t>(c)] = rect;
 
@@ -567,10 +576,7 @@ void TracePlotWidget::onRangeChanged(const QCPRange& range)
 
 std::pair<double, double> TracePlotWidget::gapZoomRange(FrameRange range) const
 {
-    // TODO(issue 12, friction 2): TraceSeries::kMinGapContext once main_window_test expects it.
-    const Trial& t = m_document->trial();
-    const auto second = static_cast<std::int64_t>(std::llround(t.frameRate > 0 ? t.frameRate : 100.0));
-    return TraceSeries::gapZoomRange(t, range, second);
+    return TraceSeries::gapZoomRange(m_document->trial(), range);
 }
 
 void TracePlotWidget::zoomToFrames(FrameRange range)
@@ -644,6 +650,18 @@ bool TracePlotWidget::wheelOverYAxis(QWheelEvent* event)
         return true;
     }
     return false;
+}
+
+void TracePlotWidget::updateAxisLabels()
+{
+    static const char* const names[3] = { "x", "y", "z" };
+    const QString units = m_document->hasTrial() && !m_document->trial().units.empty()
+        ? QString::fromStdString(m_document->trial().units)
+        : QStringLiteral("mm");
+    for (int c = 0; c < 3; ++c)
+        m_rects[static_cast<std::size_t>(c)]
+            ->axis(QCPAxis::atLeft)
+            ->setLabel(QStringLiteral("%1 (%2)").arg(QLatin1String(names[c]), units));
 }
 
 void TracePlotWidget::fitTicks()

@@ -155,6 +155,8 @@ private:
     bool wheelOverYAxis(QWheelEvent* event);
     /// Fewer y ticks on short plots, so their labels never overlap.
     void fitTicks();
+    /// "x (mm)": the trial's units on the y axes.
+    void updateAxisLabels();
     /// As many legend columns as the widest entry allows, so no name is clipped.
     void fitLegend();
     void updateSampleDots(double visibleFrames);

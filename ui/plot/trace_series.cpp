@@ -277,9 +277,12 @@ std::pair<double, double> TraceSeries::gapZoomRange(const Trial& t, FrameRange r
 {
     // The gap plus max(3 x its length, kMinGapContext frames) each side: enough of the
     // trajectory around it to judge a fill, while the gap keeps a readable share of the plot
-    // (a 1-frame gap is 1/21 of the view, a long one 1/7). Clamped to the trial.
+    // (a 1-frame gap is 1/21 of the view, a long one 1/7). A very long gap gets at most
+    // kMaxContextSeconds each side, or its own length if longer. Clamped to the trial.
     const std::int64_t len = std::max<std::int64_t>(1, range.size());
-    const auto margin = static_cast<double>(std::max(3 * len, minContext));
+    const auto cap = std::max(
+        len, static_cast<std::int64_t>(std::llround(kMaxContextSeconds * (t.frameRate > 0 ? t.frameRate : 100.0))));
+    const auto margin = static_cast<double>(std::min(std::max(3 * len, minContext), std::max(cap, minContext)));
     double lo = static_cast<double>(t.toFileFrame(range.begin)) - 0.5 - margin;
     double hi = static_cast<double>(t.toFileFrame(range.begin + len)) - 0.5 + margin;
     const std::size_t n = t.frameCount();

@@ -110,10 +110,12 @@ public:
     /// The bin of missingStrip() holding frame `index` of a trial of `frames` frames.
     static double stripValueAt(const std::vector<double>& bins, std::size_t frames, std::int64_t index);
     /// The key range (file frame numbers) that shows gap `range` with context each side:
-    /// max(3 x its length, minContext frames), clamped to the trial.
+    /// max(3 x its length, minContext frames), capped at max(its length, kMaxContextSeconds of
+    /// frames), clamped to the trial.
     static std::pair<double, double> gapZoomRange(
         const Trial& trial, FrameRange range, std::int64_t minContext = kMinGapContext);
     static constexpr std::int64_t kMinGapContext = 10;
+    static constexpr double kMaxContextSeconds = 2.0;
     static std::vector<EventMark> eventMarks(const Trial& trial);
     /// The estimated error in mm converted to the trial's units ("m", "cm", else mm).
     static double mmToUnits(double mm, const std::string& units);

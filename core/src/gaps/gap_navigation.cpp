@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <trajfill/gaps/gap_navigation.h>
 
+#include <algorithm>
 #include <utility>
 
 namespace trajfill {
@@ -33,6 +34,18 @@ std::optional<Gap> neighbourGap(
     if (!pick)
         return std::nullopt;
     return *pick;
+}
+
+std::size_t startMarker(const Trial& trial, const std::vector<Gap>& gaps)
+{
+    std::vector<std::int64_t> fillable(trial.markers.size(), 0);
+    for (const Gap& g : gaps)
+        if (g.interior() && g.marker < trial.markers.size() && trial.markers[g.marker].role == PointRole::Marker)
+            fillable[g.marker] += g.length();
+    const auto most = std::max_element(fillable.begin(), fillable.end());
+    if (most != fillable.end() && *most > 0)
+        return static_cast<std::size_t>(most - fillable.begin());
+    return gaps.empty() ? 0 : gaps.front().marker;
 }
 
 } // namespace trajfill

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <trajfill/gaps/gaps.h>
+#include <trajfill/model/trial.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -32,5 +33,10 @@ struct GapNavigationOptions
 /// `gaps` must be in that order (as findGaps(Trial) returns them).
 std::optional<Gap> neighbourGap(
     const std::vector<Gap>& gaps, GapPosition here, GapDirection direction, const GapNavigationOptions& options = {});
+
+/// The marker a newly opened trial starts on: the physical marker (PointRole::Marker) with the
+/// most missing frames in interior gaps (the ones a fill can interpolate); else the marker of
+/// the first gap; else marker 0. `gaps` as findGaps(trial) returns them.
+std::size_t startMarker(const Trial& trial, const std::vector<Gap>& gaps);
 
 } // namespace trajfill
