@@ -118,6 +118,10 @@ void SceneRenderer::render(QPainter& p, QSize size, const SceneInput& in)
                 .arg(QCoreApplication::translate("SceneRenderer", "frame"))
                 .arg(t.toFileFrame(in.frame))
                 .arg(t.timeOf(in.frame), 0, 'f', 3));
+    } else if (!in.trial) {
+        p.setPen(QColor(130, 130, 130));
+        p.drawText(
+            QRect(QPoint(0, 0), size), Qt::AlignCenter, QCoreApplication::translate("SceneRenderer", "No trial open"));
     }
     drawTriad(p, size);
 }
