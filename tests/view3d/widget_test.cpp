@@ -395,11 +395,17 @@ private slots:
         dock.setSpeed(4.0);
         QCOMPARE(dock.speed(), 4.0);
         dock.setCurrentFrame(0);
+        frames.clear();
         clock.restart();
         dock.play();
         QTRY_VERIFY(dock.currentFrame() >= 160);
         QVERIFY(clock.elapsed() >= 240);
         dock.pause();
+        // Other views heard of it at most 30 times a second, and of the frame it stopped on.
+        QVERIFY2(frames.count() <= clock.elapsed() / 33 + 3,
+            qPrintable(QStringLiteral("%1 in %2 ms").arg(frames.count()).arg(clock.elapsed())));
+        QVERIFY(frames.count() >= 2);
+        QCOMPARE(frames.last().at(0).toLongLong(), dock.currentFrame());
 
         // Without loop, playback stops on the last frame.
         dock.setLoop(false);

@@ -407,26 +407,37 @@ void View3DDock::onPropertiesChanged()
 void View3DDock::updateTimeControls()
 {
     const bool has = m_document && m_document->hasTrial() && m_document->trial().frameCount() > 0;
-    const QSignalBlocker b1(m_slider), b2(m_frameBox);
-    m_syncing = true;
-    if (has) {
-        const Trial& t = m_document->trial();
-        const auto last = static_cast<int>(t.frameCount() - 1);
-        m_slider->setRange(0, last);
-        m_frameBox->setRange(static_cast<int>(t.toFileFrame(0)), static_cast<int>(t.toFileFrame(last)));
-        const qint64 f = m_view->currentFrame();
-        m_slider->setValue(static_cast<int>(f));
-        m_frameBox->setValue(static_cast<int>(t.toFileFrame(f)));
-        m_timeLabel->setText(QStringLiteral("%1 s").arg(t.timeOf(f), 0, 'f', 3));
-    } else {
-        m_slider->setRange(0, 0);
-        m_frameBox->setRange(0, 0);
-        m_timeLabel->clear();
+    {
+        const QSignalBlocker b1(m_slider), b2(m_frameBox);
+        if (has) {
+            const Trial& t = m_document->trial();
+            const auto last = static_cast<int>(t.frameCount() - 1);
+            m_slider->setRange(0, last);
+            m_frameBox->setRange(static_cast<int>(t.toFileFrame(0)), static_cast<int>(t.toFileFrame(last)));
+        } else {
+            m_slider->setRange(0, 0);
+            m_frameBox->setRange(0, 0);
+            m_timeLabel->clear();
+        }
     }
-    m_syncing = false;
     m_slider->setEnabled(has);
     m_frameBox->setEnabled(has);
     m_playAction->setEnabled(has);
+    updateFrameControls();
+}
+
+void View3DDock::updateFrameControls()
+{
+    if (!m_document || !m_document->hasTrial() || m_document->trial().frameCount() == 0)
+        return;
+    const Trial& t = m_document->trial();
+    const qint64 f = m_view->currentFrame();
+    const QSignalBlocker b1(m_slider), b2(m_frameBox);
+    m_syncing = true;
+    m_slider->setValue(static_cast<int>(f));
+    m_frameBox->setValue(static_cast<int>(t.toFileFrame(f)));
+    m_timeLabel->setText(QStringLiteral("%1 s").arg(t.timeOf(f), 0, 'f', 3));
+    m_syncing = false;
 }
 
 void View3DDock::onViewFrameChanged(qint64 frame)
@@ -434,7 +445,15 @@ void View3DDock::onViewFrameChanged(qint64 frame)
     // A frame chosen by hand while playing: playback goes on from there.
     if (!m_ticking && m_clock.isRunning())
         m_clock.start(frame, nowMs());
-    updateTimeControls();
+    updateFrameControls();
+    // During playback other views hear of the frame at most kPlaybackReportHz times a second
+    // (a trace plot's replot can cost more than a frame); the last frame is told on pause.
+    if (m_ticking && m_reported.isValid() && m_reported.elapsed() < 1000 / kPlaybackReportHz) {
+        m_reportPending = true;
+        return;
+    }
+    m_reportPending = false;
+    m_reported.start();
     emit currentFrameChanged(frame);
 }
 
@@ -489,6 +508,10 @@ void View3DDock::pause()
     const bool was = m_clock.isRunning() || m_timer.isActive();
     m_clock.stop();
     m_timer.stop();
+    if (m_reportPending) {
+        m_reportPending = false;
+        emit currentFrameChanged(m_view->currentFrame());
+    }
     updatePlayAction();
     if (was)
         emit playingChanged(false);

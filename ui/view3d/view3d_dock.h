@@ -37,12 +37,16 @@ class View3DWidget;
 /// (follow the selected marker, virtual points, trail length).
 ///
 /// Frames are 0-based indices into the trial (as FrameRange). currentFrameChanged is emitted
-/// whenever the frame changes (playback, keys, slider, setCurrentFrame), never for the same
-/// frame again, so connecting it both ways with another view cannot loop.
+/// whenever the frame changes (keys, slider, setCurrentFrame), never for the same frame again,
+/// so connecting it both ways with another view cannot loop. During playback it is emitted at
+/// most kPlaybackReportHz times a second (the view itself shows every frame it can), and the
+/// frame playback stopped on is always emitted.
 class View3DDock : public QDockWidget
 {
     Q_OBJECT
 public:
+    static constexpr int kPlaybackReportHz = 30;
+
     View3DDock(Document* document, FillController* fill, QWidget* parent = nullptr);
     ~View3DDock() override;
 
@@ -101,6 +105,7 @@ private:
     void onViewFrameChanged(qint64 frame);
     void onTick();
     void updateTimeControls();
+    void updateFrameControls();
     void updatePlayAction();
     void applyUpAxis();
     QString upAxisSettingsKey() const;
@@ -130,6 +135,8 @@ private:
     QTimer m_timer;
     bool m_ticking = false;
     bool m_syncing = false;
+    QElapsedTimer m_reported; ///< since currentFrameChanged was last emitted during playback
+    bool m_reportPending = false;
     std::optional<std::pair<std::size_t, FrameRange>> m_gap;
     view3d::UpAxis m_detectedUp = view3d::UpAxis::PlusZ;
     QString m_setId, m_setName;
