@@ -11,6 +11,7 @@
 
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
+#include <trajfill/model/trial_properties.h>
 
 #include <QAction>
 #include <QComboBox>
@@ -623,6 +624,33 @@ private slots:
         QVERIFY(w->projectedPosition(com));
         QTest::mouseClick(buttonOf(dock, "view3dShowComputed"), Qt::LeftButton);
         QVERIFY(!w->projectedPosition(com));
+    }
+
+    void dockFollowsEditedTrialProperties()
+    {
+        // Trial > Properties: a new first frame renumbers the frame box, a new rate changes
+        // the playback speed.
+        Document doc;
+        doc.setTrial(sample("walkingOptiTrack.c3d"), QStringLiteral("walk.c3d"));
+        View3DDock dock(&doc, nullptr);
+        dock.setCurrentFrame(100);
+        auto* box = dock.findChild<QSpinBox*>(QStringLiteral("view3dFrameBox"));
+        QVERIFY(box);
+        QCOMPARE(box->value(), int(doc.trial().toFileFrame(100)));
+        TrialProperties p = propertiesOf(doc.trial());
+        p.firstFrame = 1000;
+        p.frameRate = 10.0;
+        doc.setProperties(p);
+        QCOMPARE(box->value(), 1100);
+        QCOMPARE(box->minimum(), 1000);
+        QCOMPARE(dock.currentFrame(), qint64(100));
+        // At 10 Hz, 5 frames take half a second.
+        QElapsedTimer clock;
+        clock.start();
+        dock.play();
+        QTRY_VERIFY(dock.currentFrame() >= 105);
+        QVERIFY2(clock.elapsed() >= 480, qPrintable(QString::number(clock.elapsed())));
+        dock.pause();
     }
 
     void viewOutlivingItsDocumentDrawsNothing()

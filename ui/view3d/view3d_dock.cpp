@@ -67,7 +67,7 @@ View3DDock::View3DDock(Document* document, FillController* fill, QWidget* parent
     buildUi();
     if (m_document) {
         connect(m_document, &Document::markersReset, this, &View3DDock::onMarkersReset);
-        connectPropertiesChanged(m_document, this);
+        connect(m_document, &Document::propertiesChanged, this, &View3DDock::onPropertiesChanged);
     }
     onMarkersReset();
 }

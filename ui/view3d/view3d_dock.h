@@ -95,11 +95,9 @@ signals:
     void markerClicked(int marker);
     void playingChanged(bool playing);
 
-private slots:
+private:
     /// The trial's frame rate or first frame changed: the clock and the frame box follow.
     void onPropertiesChanged();
-
-private:
     void buildUi();
     void onMarkersReset();
     void onViewFrameChanged(qint64 frame);

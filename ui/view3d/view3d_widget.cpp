@@ -8,7 +8,6 @@
 #include <trajfill/model/trial.h>
 
 #include <QKeyEvent>
-#include <QMetaMethod>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -30,17 +29,6 @@ constexpr float kGridSpacingMm = 500.0F;
 
 } // namespace
 
-void connectPropertiesChanged(QObject* document, QObject* receiver)
-{
-    // By name: Document::propertiesChanged is newer than this view; without it, nothing to do.
-    const QMetaObject* from = document->metaObject();
-    const QMetaObject* to = receiver->metaObject();
-    const int signal = from->indexOfSignal("propertiesChanged()");
-    const int slot = to->indexOfSlot("onPropertiesChanged()");
-    if (signal >= 0 && slot >= 0)
-        QObject::connect(document, from->method(signal), receiver, to->method(slot));
-}
-
 View3DWidget::View3DWidget(Document* document, FillController* fill, QWidget* parent)
     : QWidget(parent)
     , m_document(document)
@@ -53,7 +41,7 @@ View3DWidget::View3DWidget(Document* document, FillController* fill, QWidget* pa
     if (m_document) {
         connect(m_document, &Document::markersReset, this, &View3DWidget::onMarkersReset);
         connect(m_document, &Document::trajectoryChanged, this, &View3DWidget::onTrajectoryChanged);
-        connectPropertiesChanged(m_document, this);
+        connect(m_document, &Document::propertiesChanged, this, &View3DWidget::onPropertiesChanged);
     }
     if (m_fill)
         connect(m_fill, &FillController::previewChanged, this, qOverload<>(&QWidget::update));

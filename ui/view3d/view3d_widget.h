@@ -18,10 +18,6 @@ namespace trajfill::ui {
 class Document;
 class FillController;
 
-/// Connect `document`'s propertiesChanged() to `receiver`'s onPropertiesChanged() slot when the
-/// document has that signal.
-void connectPropertiesChanged(QObject* document, QObject* receiver);
-
 /// The trial's points at the current frame in 3D, drawn with QPainter (see docs/3d-view.md).
 /// Reads Document::trial() at each paint (no copy), the fill preview from the FillController.
 ///
@@ -104,11 +100,9 @@ protected:
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
 
-private slots:
+private:
     /// The trial's frame rate, units or first frame changed (Document::propertiesChanged).
     void onPropertiesChanged();
-
-private:
     void onMarkersReset();
     void onTrajectoryChanged();
     view3d::SceneInput sceneInput() const;
