@@ -2,7 +2,6 @@
 #include "main_window.h"
 
 #include "commands/command_ids.h"
-#include "commands/trial_properties_command.h"
 #include "compare/compare_view.h"
 #include "dialogs/trial_properties_dialog.h"
 #include "docks/gap_dock.h"
@@ -19,7 +18,6 @@
 #include "widgets/notice_banner.h"
 
 #include <trajfill/fill/batch.h>
-#include <trajfill/gaps/gaps.h>
 
 #include <QAction>
 #include <QCloseEvent>
@@ -27,6 +25,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QResizeEvent>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -92,14 +91,21 @@ MainWindow::MainWindow(QWidget* parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_gapDock);
     resizeDocks({ m_markerDock }, { 390 }, Qt::Horizontal);
     m_fillPanel = new FillPanel(m_document, m_fill, this);
-    QDockWidget* fillDock = addDock(this, tr("Fill"), "fillDock", m_fillPanel, Qt::RightDockWidgetArea);
+    // The panel scrolls rather than squashing its form when the window is small (1024x700).
+    auto* fillScroll = new QScrollArea(this);
+    fillScroll->setObjectName(QStringLiteral("fillScroll"));
+    fillScroll->setWidgetResizable(true);
+    fillScroll->setFrameShape(QFrame::NoFrame);
+    fillScroll->setWidget(m_fillPanel);
+    fillScroll->setMinimumWidth(240);
+    m_fillDock = addDock(this, tr("Fill"), "fillDock", fillScroll, Qt::RightDockWidgetArea);
     m_compare = new CompareView(m_document, m_fill, this);
     m_compareDock = addDock(this, tr("Compare methods"), "compareDock", m_compare, Qt::BottomDockWidgetArea);
     m_compareDock->hide();
     m_selection = new SelectionSync(m_document, m_fill, m_markerDock, m_gapDock, m_gapModel, m_plot, m_compare, this);
 
     m_actions->addMenusAndToolBar(this, m_files->recentMenu(),
-        { m_markerDock->toggleViewAction(), m_gapDock->toggleViewAction(), fillDock->toggleViewAction(),
+        { m_markerDock->toggleViewAction(), m_gapDock->toggleViewAction(), m_fillDock->toggleViewAction(),
             m_compareDock->toggleViewAction() });
     connectActions();
 
@@ -194,48 +200,16 @@ void MainWindow::connectActions()
 void MainWindow::onReaderWarnings(const QStringList& warnings)
 {
     m_actions->setHasReaderWarnings(!warnings.isEmpty());
-    if (warnings.isEmpty()) {
-        m_banner->showNotice({});
-        return;
-    }
-    // Truncated, repaired or read with assumptions: said where the user looks, not only in
-    // the status bar.
-    const QString first = warnings.front().simplified();
-    m_banner->showNotice(warnings.size() == 1
-            ? tr("%1 was read with a warning: %2").arg(m_document->displayName(), first)
-            : tr("%1 was read with %2 warnings. The first: %3")
-                  .arg(m_document->displayName())
-                  .arg(warnings.size())
-                  .arg(first));
+    m_banner->showReaderWarnings(m_document->displayName(), warnings);
 }
 
 bool MainWindow::editTrialProperties(const std::optional<TrialProperties>& answer)
 {
-    if (!m_document->hasTrial())
-        return false;
-    const TrialProperties before = propertiesOf(m_document->trial());
-    TrialProperties after = before;
-    if (answer) {
-        after = *answer;
-    } else {
-        TrialPropertiesDialog dialog(before, m_document->trial().frameCount(), this);
-        if (dialog.exec() != QDialog::Accepted)
-            return false;
-        after = dialog.properties();
-    }
-    const std::string error = validateProperties(after);
-    if (!error.empty()) {
-        report(tr("Trial properties not changed: %1.").arg(QString::fromStdString(error)), true);
-        return false;
-    }
-    if (after == before)
-        return false;
-    m_document->undoStack()->push(new TrialPropertiesCommand(m_document, before, after));
-    report(tr("Trial properties: %1 Hz, %2, first frame %3 (saved with the file; Undo reverts)")
-               .arg(after.frameRate)
-               .arg(QString::fromStdString(after.units))
-               .arg(after.firstFrame));
-    return true;
+    QString message;
+    const bool changed = TrialPropertiesDialog::edit(m_document, this, answer, &message);
+    if (!message.isEmpty())
+        report(message, !changed);
+    return changed;
 }
 
 void MainWindow::setInteractive(bool interactive)
@@ -255,11 +229,8 @@ void MainWindow::readSettings()
         resize(1400, 900);
     if (s.contains(QStringLiteral("windowState")))
         restoreState(s.value(QStringLiteral("windowState")).toByteArray());
-    const QString fallback = builtinFillMethods().find("auto") ? QStringLiteral("auto") : QStringLiteral("linear");
-    setMethod(s.value(QStringLiteral("fill/method"), fallback).toString());
-    m_fillPanel->setMaxGap(s.value(QStringLiteral("fill/maxGap"), 25).toInt());
+    m_fillPanel->readSettings(s);
     m_gapDock->setShowAllGaps(s.value(QStringLiteral("view/allGaps"), false).toBool());
-    m_fillPanel->updateMaxGapLabel();
 }
 
 void MainWindow::writeSettings()
@@ -268,8 +239,7 @@ void MainWindow::writeSettings()
     m_files->writeSettings(s);
     s.setValue(QStringLiteral("geometry"), saveGeometry());
     s.setValue(QStringLiteral("windowState"), saveState());
-    s.setValue(QStringLiteral("fill/method"), m_fill->methodId());
-    s.setValue(QStringLiteral("fill/maxGap"), m_fillPanel->maxGap());
+    m_fillPanel->writeSettings(s);
     s.setValue(QStringLiteral("view/allGaps"), m_gapDock->showsAllGaps());
 }
 
@@ -290,23 +260,36 @@ void MainWindow::report(const QString& message, bool error)
 
 void MainWindow::fitListDocks()
 {
-    // Widen the left docks so every column of the marker list and the gap table shows
-    // (never narrower than now, at most 40 % of the window).
+    // The left docks show every column of the marker list and the gap table when the window
+    // has room (at most 40 % of it, leaving the plots 540 px); in a small window (1024 wide)
+    // both side docks give way to the plots.
     if (!m_markerDock->isVisible())
         return;
     const int margins = 8 + 2 * m_markerDock->style()->pixelMetric(QStyle::PM_DockWidgetFrameWidth) + 16;
     const int need = std::max(m_markerDock->contentWidth(), m_gapDock->contentWidth()) + margins;
-    const int target = std::min(need, std::max(250, width() * 2 / 5));
-    if (m_markerDock->width() < target)
-        resizeDocks({ m_markerDock }, { target }, Qt::Horizontal);
+    const int fill = m_fillDock->isVisible() ? std::min(m_fillDock->width(), std::max(260, width() / 4)) : 0;
+    const int cap = std::max(220, std::min(width() * 2 / 5, width() - fill - 540));
+    const int left = std::min(need, cap);
+    QList<QDockWidget*> docks;
+    QList<int> sizes;
+    if (m_markerDock->width() < left || m_markerDock->width() > cap) {
+        docks << m_markerDock;
+        sizes << (m_markerDock->width() < left ? left : cap);
+    }
+    if (m_fillDock->isVisible() && m_fillDock->width() > std::max(260, width() / 4)) {
+        docks << m_fillDock;
+        sizes << std::max(260, width() / 4);
+    }
+    if (!docks.isEmpty())
+        resizeDocks(docks, sizes, Qt::Horizontal);
 }
 
 void MainWindow::resizeEvent(QResizeEvent* event)
 {
     QMainWindow::resizeEvent(event);
-    // A window that grew gives the left docks their share back (they keep the width they had
-    // when it was small otherwise); after the layout has settled.
-    if (event->size().width() > event->oldSize().width())
+    // After the layout has settled: a window that grew gives the left docks their share back,
+    // one that shrank takes width from the side docks for the plots.
+    if (event->size().width() != event->oldSize().width())
         QTimer::singleShot(0, this, &MainWindow::fitListDocks);
 }
 

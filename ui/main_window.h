@@ -147,6 +147,7 @@ private:
     TracePlotWidget* m_plot = nullptr;
     CompareView* m_compare = nullptr;
     QDockWidget* m_compareDock = nullptr;
+    QDockWidget* m_fillDock = nullptr;
     MarkerDock* m_markerDock = nullptr;
     GapDock* m_gapDock = nullptr;
     FillPanel* m_fillPanel = nullptr;

@@ -2,6 +2,7 @@
 #include "welcome_page.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -19,6 +20,7 @@ WelcomePage::WelcomePage(const QString& samplePath, QWidget* parent)
                                 "the gaps in its marker trajectories.</p>"),
         this);
     title->setAlignment(Qt::AlignCenter);
+    title->setWordWrap(true); // the page never sets the window's minimum width
     l->addWidget(title);
     auto* row = new QHBoxLayout;
     row->addStretch();
@@ -34,8 +36,11 @@ WelcomePage::WelcomePage(const QString& samplePath, QWidget* parent)
     l->addWidget(sampleLabel);
     l->addStretch();
     sampleButton->setEnabled(!samplePath.isEmpty());
+    // The file name only: a long install path would widen the window's minimum.
+    sampleLabel->setWordWrap(true);
     sampleLabel->setText(samplePath.isEmpty() ? tr("(no sample trial found next to the program)")
-                                              : tr("Sample: %1").arg(QDir::toNativeSeparators(samplePath)));
+                                              : tr("Sample: %1").arg(QFileInfo(samplePath).fileName()));
+    sampleLabel->setToolTip(QDir::toNativeSeparators(samplePath));
     connect(openButton, &QPushButton::clicked, this, &WelcomePage::openRequested);
     connect(sampleButton, &QPushButton::clicked, this, &WelcomePage::openSampleRequested);
 }

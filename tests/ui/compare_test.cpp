@@ -5,6 +5,7 @@
 #include "eval/eval_table_model.h"
 #include "eval/evaluation_window.h"
 #include "fill/fill_controller.h"
+#include "fill/fill_panel.h"
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
 #include "style/method_palette.h"
@@ -14,6 +15,7 @@
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/fill_method.h>
 
+#include <QAbstractSpinBox>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
@@ -468,6 +470,15 @@ private slots:
         }
         // Every method's name in the legend is whole (no "cubic-splin").
         QTRY_VERIFY(plot->legendEntriesFit());
+        // The window is not forced wider than 1024 px, the plots keep half of it, and the fill
+        // panel scrolls rather than squashing its fields (spin boxes were 5 px high).
+        QCOMPARE(w.width(), 1024);
+        QTRY_VERIFY(plot->width() >= 480);
+        const auto fields = w.fillPanel()->findChildren<QAbstractSpinBox*>();
+        QVERIFY(!fields.isEmpty());
+        for (QAbstractSpinBox* f : fields)
+            QVERIFY2(f->height() >= f->sizeHint().height() - 2,
+                qPrintable(QStringLiteral("%1: %2 px").arg(f->objectName()).arg(f->height())));
         // The comparison table shows a few rows at least; more scroll.
         QTableView* table = w.compareView()->table();
         QVERIFY(table->isVisible());

@@ -1073,7 +1073,8 @@ private slots:
         QTRY_VERIFY(w.markerDock()->width() > 250);
         const int wide = w.markerDock()->width();
         w.resize(1024, 700);
-        QTRY_VERIFY(w.markerDock()->width() < wide);
+        // Small: the side docks give way, the plots keep at least about half of the width.
+        QTRY_VERIFY(w.markerDock()->width() < wide && w.tracePlot()->width() >= 480);
         const int small = w.markerDock()->width();
         w.resize(1600, 1000);
         // Every column of the marker list shows again (the dock is not left at its small width).

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dialogs/trial_properties_dialog.h"
 
+#include "commands/trial_properties_command.h"
+#include "document.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -8,6 +11,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <limits>
@@ -82,6 +86,36 @@ void TrialPropertiesDialog::updateState()
                                              .arg(last)
                                              .arg(static_cast<double>(m_frames) / p.frameRate, 0, 'f', 3)
                                        : tr("%1 frames").arg(m_frames));
+}
+
+bool TrialPropertiesDialog::edit(
+    Document* document, QWidget* parent, const std::optional<TrialProperties>& answer, QString* message)
+{
+    if (!document->hasTrial())
+        return false;
+    const TrialProperties before = propertiesOf(document->trial());
+    TrialProperties after = before;
+    if (answer) {
+        after = *answer;
+    } else {
+        TrialPropertiesDialog dialog(before, document->trial().frameCount(), parent);
+        if (dialog.exec() != QDialog::Accepted)
+            return false;
+        after = dialog.properties();
+    }
+    const std::string error = validateProperties(after);
+    if (!error.empty()) {
+        *message = tr("Trial properties not changed: %1.").arg(QString::fromStdString(error));
+        return false;
+    }
+    if (after == before)
+        return false;
+    document->undoStack()->push(new TrialPropertiesCommand(document, before, after));
+    *message = tr("Trial properties: %1 Hz, %2, first frame %3 (saved with the file; Undo reverts)")
+                   .arg(after.frameRate)
+                   .arg(QString::fromStdString(after.units))
+                   .arg(after.firstFrame);
+    return true;
 }
 
 } // namespace trajfill::ui

@@ -5,12 +5,16 @@
 
 #include <QDialog>
 
+#include <optional>
+
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QSpinBox;
 
 namespace trajfill::ui {
+
+class Document;
 
 /// Trial > Properties: frame rate, units and first frame, with what the reader assumed shown
 /// beside them. OK is only enabled for values that can be saved (validateProperties()).
@@ -21,6 +25,12 @@ public:
     TrialPropertiesDialog(const TrialProperties& current, std::size_t frames, QWidget* parent = nullptr);
 
     TrialProperties properties() const;
+
+    /// Trial > Properties on the document: ask (or take `answer` without a dialog), check,
+    /// and push the change as one undo step. `message` says what was done or why not.
+    /// True when the properties changed.
+    static bool edit(
+        Document* document, QWidget* parent, const std::optional<TrialProperties>& answer, QString* message);
 
 private:
     void updateState();

@@ -99,7 +99,7 @@ MarkerDock::MarkerDock(Document* document, MarkerListModel* model, QWidget* pare
     m_filter->setFocusPolicy(Qt::ClickFocus);
     m_filter->installEventFilter(this);
     l->addWidget(m_filter);
-    m_showAll = new QCheckBox(tr("Show never-seen points and model outputs"), panel);
+    m_showAll = new QCheckBox(tr("Show model outputs, never-seen"), panel);
     m_showAll->setObjectName(QStringLiteral("showAllPoints"));
     m_showAll->setToolTip(tr("Points never measured in this trial and model outputs (angles, forces, "
                              "moments, powers) have nothing to fill; they are hidden unless this is on."));

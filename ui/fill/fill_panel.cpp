@@ -216,6 +216,20 @@ void FillPanel::clearSummary()
     m_summary->clear();
 }
 
+void FillPanel::readSettings(const QSettings& s)
+{
+    const QString fallback = builtinFillMethods().find("auto") ? QStringLiteral("auto") : QStringLiteral("linear");
+    setMethod(s.value(QStringLiteral("fill/method"), fallback).toString());
+    setMaxGap(s.value(QStringLiteral("fill/maxGap"), 25).toInt());
+    updateMaxGapLabel();
+}
+
+void FillPanel::writeSettings(QSettings& s) const
+{
+    s.setValue(QStringLiteral("fill/method"), methodId());
+    s.setValue(QStringLiteral("fill/maxGap"), maxGap());
+}
+
 bool FillPanel::confirmApply(std::size_t marker, FrameRange gap)
 {
     static const QString kAskRiskyApply = QStringLiteral("fill/askBeforeRiskyApply");

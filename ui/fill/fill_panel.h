@@ -10,6 +10,7 @@
 #include <vector>
 
 class QComboBox;
+class QSettings;
 class QLabel;
 class QPlainTextEdit;
 class QPushButton;
@@ -64,6 +65,10 @@ public:
     QString summary() const;
     void setSummary(const QString& text);
     void clearSummary();
+
+    /// The method (default auto) and the maximum gap (default 25 frames) of the last session.
+    void readSettings(const QSettings& settings);
+    void writeSettings(QSettings& settings) const;
 
     /// Before applying a gap longer than Max gap or touching the trial's start or end (the
     /// batch fill refuses it): ask, unless the user said "Don't ask again" (setting

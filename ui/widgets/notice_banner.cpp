@@ -49,6 +49,20 @@ void NoticeBanner::showNotice(const QString& text)
     setVisible(!text.isEmpty());
 }
 
+void NoticeBanner::showReaderWarnings(const QString& fileName, const QStringList& warnings)
+{
+    if (warnings.isEmpty()) {
+        showNotice({});
+        return;
+    }
+    // Truncated, repaired or read with assumptions: said where the user looks, not only in
+    // the status bar.
+    const QString first = warnings.front().simplified();
+    showNotice(warnings.size() == 1
+            ? tr("%1 was read with a warning: %2").arg(fileName, first)
+            : tr("%1 was read with %2 warnings. The first: %3").arg(fileName).arg(warnings.size()).arg(first));
+}
+
 QString NoticeBanner::text() const
 {
     return m_text->text();

@@ -20,6 +20,9 @@ public:
     /// Show `text`; empty hides the banner.
     void showNotice(const QString& text);
     QString text() const;
+    /// The open file's reader warnings: "walk.c3d was read with 2 warnings. The first: ...";
+    /// none hides the banner.
+    void showReaderWarnings(const QString& fileName, const QStringList& warnings);
 
 signals:
     void detailsRequested();
