@@ -6,6 +6,7 @@
 #include "dialogs/trial_properties_dialog.h"
 #include "docks/gap_dock.h"
 #include "docks/marker_dock.h"
+#include "docks/side_docks.h"
 #include "document.h"
 #include "document_actions.h"
 #include "eval/evaluation_window.h"
@@ -29,14 +30,10 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
-#include <QStyle>
-#include <QTableView>
 #include <QTimer>
-#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
-#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -260,28 +257,7 @@ void MainWindow::report(const QString& message, bool error)
 
 void MainWindow::fitListDocks()
 {
-    // The left docks show every column of the marker list and the gap table when the window
-    // has room (at most 40 % of it, leaving the plots 540 px); in a small window (1024 wide)
-    // both side docks give way to the plots.
-    if (!m_markerDock->isVisible())
-        return;
-    const int margins = 8 + 2 * m_markerDock->style()->pixelMetric(QStyle::PM_DockWidgetFrameWidth) + 16;
-    const int need = std::max(m_markerDock->contentWidth(), m_gapDock->contentWidth()) + margins;
-    const int fill = m_fillDock->isVisible() ? std::min(m_fillDock->width(), std::max(260, width() / 4)) : 0;
-    const int cap = std::max(220, std::min(width() * 2 / 5, width() - fill - 540));
-    const int left = std::min(need, cap);
-    QList<QDockWidget*> docks;
-    QList<int> sizes;
-    if (m_markerDock->width() < left || m_markerDock->width() > cap) {
-        docks << m_markerDock;
-        sizes << (m_markerDock->width() < left ? left : cap);
-    }
-    if (m_fillDock->isVisible() && m_fillDock->width() > std::max(260, width() / 4)) {
-        docks << m_fillDock;
-        sizes << std::max(260, width() / 4);
-    }
-    if (!docks.isEmpty())
-        resizeDocks(docks, sizes, Qt::Horizontal);
+    fitSideDocks(this, m_markerDock, m_gapDock, m_fillDock);
 }
 
 void MainWindow::resizeEvent(QResizeEvent* event)
