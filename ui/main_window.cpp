@@ -30,6 +30,8 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTableView>
+#include <QToolButton>
 #include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
