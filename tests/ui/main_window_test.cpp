@@ -612,6 +612,22 @@ private slots:
         QVERIFY(!w.banner()->isVisible());
     }
 
+    void firstGapIsAPhysicalMarkers()
+    {
+        // A Plug-in Gait trial lists model outputs (LAnklePower) first; the first gap shown is a
+        // marker's, not an output's.
+        MainWindow w;
+        w.setInteractive(false);
+        Trial t = test::makeHelix(300, 3);
+        test::punch(t, 0, 40, 50);
+        test::punch(t, 2, 100, 120);
+        t.markers[0].role = PointRole::ModelOutput;
+        w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
+        QVERIFY(w.selectFirstGap());
+        QCOMPARE(w.fillController()->gapMarker(), std::size_t(2));
+        QCOMPARE(w.fillController()->gap(), (FrameRange { 100, 120 }));
+    }
+
     void gapTableSaysWhenThereAreNoGaps()
     {
         MainWindow w;

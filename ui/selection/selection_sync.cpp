@@ -131,8 +131,13 @@ bool SelectionSync::selectFirstGap()
     const auto gaps = findGaps(m_document->trial());
     if (gaps.empty())
         return false;
+    // The first interior gap of a physical marker (not a model output's or a virtual point's);
+    // else the first interior gap; else the first gap.
+    const Trial& t = m_document->trial();
+    const auto physical = std::find_if(gaps.begin(), gaps.end(),
+        [&](const Gap& g) { return g.interior() && t.markers[g.marker].role == PointRole::Marker; });
     const auto interior = neighbourGap(gaps, {}, GapDirection::Next);
-    const Gap& g = interior ? *interior : gaps.front();
+    const Gap& g = physical != gaps.end() ? *physical : interior ? *interior : gaps.front();
     selectGap(g.marker, g.range);
     return true;
 }

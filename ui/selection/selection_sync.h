@@ -33,7 +33,8 @@ public:
     /// Select a gap (0-based frames) everywhere: previews it at once, zooms to it when it is
     /// out of view or lost in a much wider view.
     void selectGap(std::size_t marker, FrameRange range);
-    /// The first interior gap of the trial (else its first gap). False when there is none.
+    /// The first interior gap of a physical marker (else of any point, else the first gap).
+    /// False when the trial has no gap.
     bool selectFirstGap();
     /// The next (direction > 0) or previous gap of the trial, by marker then frame; end gaps
     /// are passed by unless the setting navigation/skipEndGaps is off.
