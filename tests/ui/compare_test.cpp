@@ -13,6 +13,7 @@
 #include "ui_test_support.h"
 
 #include <trajfill/eval/evaluation.h>
+#include <trajfill/eval/evaluation_csv.h>
 #include <trajfill/fill/fill_method.h>
 
 #include <QAbstractSpinBox>
@@ -206,7 +207,12 @@ private slots:
         QVERIFY2(files.size() >= 5, qPrintable(files.join(','))); // csv + error png/pdf + gap png/pdf
         QFile csv(dir.filePath(QStringLiteral("walk_like_evaluation.csv")));
         QVERIFY(csv.open(QIODevice::ReadOnly));
-        QCOMPARE(csv.readAll().count('\n'), qsizetype(1 + 2 * 2 * 3)); // header + markers x lengths x methods
+        const QByteArray csvText = csv.readAll();
+        QCOMPARE(csvText.count('\n'), qsizetype(1 + 2 * 2 * 3)); // header + markers x lengths x methods
+        // Written by core's evaluationCsv, the CLI's writer: the same bytes, the same columns.
+        QVERIFY(ev.report());
+        QCOMPARE(csvText, QByteArray::fromStdString(evaluationCsv(*ev.report())));
+        QVERIFY(csvText.startsWith(kEvaluationCsvHeader));
 
         // Leaving the mode leaves the document untouched.
         QCOMPARE(doc.undoStack()->count(), 0);

@@ -5,8 +5,10 @@
 #include "document.h"
 #include "eval/eval_table_model.h"
 
+#include <trajfill/eval/evaluation_csv.h>
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/fill_method.h>
+#include <trajfill/io/formats.h>
 
 #include <QComboBox>
 #include <QDir>
@@ -660,19 +662,11 @@ QStringList EvaluationWindow::exportTo(const QString& folder)
     if (!m_report)
         return written;
     QDir dir(folder);
+    // The same table as trajfill-cli evaluate --csv: one writer in core, written atomically.
     const QString csv = dir.filePath(baseName() + QStringLiteral("_evaluation.csv"));
-    QFile f(csv);
-    if (f.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        QTextStream out(&f);
-        out << "marker,method,gap_frames,gap_ms,gaps,refused,mean_mm,rmse_mm,median_mm,p95_mm,max_mm,edge_jump_mm,"
-               "simultaneous\n";
-        for (const EvalStats& s : m_report->stats)
-            out << QString::fromStdString(s.markerLabel) << ',' << QString::fromStdString(s.method) << ','
-                << s.gapFrames << ',' << s.gapMs << ',' << s.gaps << ',' << s.failures << ',' << s.meanMm << ','
-                << s.rmseMm << ',' << s.medianMm << ',' << s.p95Mm << ',' << s.maxMm << ',' << s.edgeJumpMm << ','
-                << s.simultaneous << '\n';
+    const std::string text = evaluationCsv(*m_report);
+    if (writeFileAtomic(csv.toStdString(), std::as_bytes(std::span(text.data(), text.size()))))
         written << QFileInfo(csv).fileName();
-    }
     const QModelIndex cur = m_table->currentIndex();
     const int row = cur.isValid() ? cur.row() : 0;
     const QString marker = safeName(m_model->headerData(row, Qt::Vertical).toString());
