@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "docks/gap_dock.h"
 
-#include "docks/marker_dock.h"
+#include "docks/list_table.h"
 #include "models/gap_table_model.h"
 
 #include <QCheckBox>
@@ -36,17 +36,7 @@ GapDock::GapDock(GapTableModel* model, QWidget* parent)
     m_empty->setStyleSheet(QStringLiteral("color: #555; padding: 6px;"));
     m_empty->hide();
     l->addWidget(m_empty);
-    m_view = new QTableView(panel);
-    m_view->setObjectName(QStringLiteral("gapView"));
-    m_view->setModel(m_proxy);
-    m_view->setSortingEnabled(true);
-    m_view->sortByColumn(-1, Qt::AscendingOrder);
-    m_view->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_view->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    m_view->verticalHeader()->hide();
-    m_view->verticalHeader()->setDefaultSectionSize(m_view->fontMetrics().height() + 6);
-    m_view->horizontalHeader()->setStretchLastSection(true);
-    m_view->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_view = makeListTable(panel, QStringLiteral("gapView"), m_proxy);
     l->addWidget(m_view);
     setWidget(panel);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "docks/marker_dock.h"
 
+#include "docks/list_table.h"
 #include "document.h"
 #include "models/marker_list_model.h"
 
@@ -19,21 +20,6 @@
 #include <algorithm>
 
 namespace trajfill::ui {
-
-int tableContentWidth(const QTableView* v)
-{
-    int w = 0;
-    const int columns = v->model()->columnCount();
-    for (int c = 0; c < columns; ++c) {
-        // The columns as resized to their contents; the stretched last one does not shrink
-        // below the header's default section size.
-        const int hint = std::max(
-            static_cast<const QAbstractItemView*>(v)->sizeHintForColumn(c), v->horizontalHeader()->sectionSizeHint(c));
-        w += c + 1 < columns ? std::max(hint, v->columnWidth(c))
-                             : std::max(hint, v->horizontalHeader()->defaultSectionSize());
-    }
-    return w + 2 * v->frameWidth() + v->verticalScrollBar()->sizeHint().width();
-}
 
 namespace {
 
@@ -104,18 +90,8 @@ MarkerDock::MarkerDock(Document* document, MarkerListModel* model, QWidget* pare
     m_showAll->setToolTip(tr("Points never measured in this trial and model outputs (angles, forces, "
                              "moments, powers) have nothing to fill; they are hidden unless this is on."));
     l->addWidget(m_showAll);
-    m_view = new QTableView(panel);
-    m_view->setObjectName(QStringLiteral("markerView"));
-    m_view->setModel(m_proxy);
-    m_view->setSortingEnabled(true);
-    m_view->sortByColumn(-1, Qt::AscendingOrder);
-    m_view->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_view->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    m_view->verticalHeader()->hide();
-    m_view->verticalHeader()->setDefaultSectionSize(m_view->fontMetrics().height() + 6);
-    m_view->horizontalHeader()->setStretchLastSection(true);
+    m_view = makeListTable(panel, QStringLiteral("markerView"), m_proxy);
     m_view->setAlternatingRowColors(true);
-    m_view->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_view->setContextMenuPolicy(Qt::CustomContextMenu);
     l->addWidget(m_view);
     setWidget(panel);

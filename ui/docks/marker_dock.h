@@ -62,7 +62,4 @@ private:
     QTableView* m_view = nullptr;
 };
 
-/// Width a table needs to show all its columns at their content width (shared by the docks).
-int tableContentWidth(const QTableView* view);
-
 } // namespace trajfill::ui
