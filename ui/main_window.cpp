@@ -15,6 +15,8 @@
 #include "models/gap_table_model.h"
 #include "models/marker_list_model.h"
 #include "plot/trace_plot_widget.h"
+#include "view3d/view3d_dock.h"
+#include "view3d/view3d_widget.h"
 #include "welcome_page.h"
 #include "widgets/notice_banner.h"
 
@@ -31,8 +33,8 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTableView>
-#include <QToolButton>
 #include <QTimer>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -102,10 +104,13 @@ MainWindow::MainWindow(QWidget* parent)
     m_compareDock = addDock(this, tr("Compare methods"), "compareDock", m_compare, Qt::BottomDockWidgetArea);
     m_compareDock->hide();
     m_selection = new SelectionSync(m_document, m_fill, m_markerDock, m_gapDock, m_gapModel, m_plot, m_compare, this);
+    m_view3d = new View3DDock(m_document, m_fill, this);
+    addDockWidget(Qt::RightDockWidgetArea, m_view3d);
+    splitDockWidget(m_fillDock, m_view3d, Qt::Vertical);
 
     m_actions->addMenusAndToolBar(this, m_files->recentMenu(),
         { m_markerDock->toggleViewAction(), m_gapDock->toggleViewAction(), m_fillDock->toggleViewAction(),
-            m_compareDock->toggleViewAction() });
+            m_view3d->toggleViewAction(), m_compareDock->toggleViewAction() });
     connectActions();
 
     statusBar()->addPermanentWidget(m_files->warningsButton());
@@ -132,6 +137,21 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::pathChanged, this, &MainWindow::updateTitle);
     connect(m_selection, &SelectionSync::markerChanged, this, &MainWindow::fitListDocks);
+    // The 3D view: one selection and one current frame with the lists and the trace plots.
+    connect(m_view3d, &View3DDock::markerClicked, m_selection, &SelectionSync::selectMarker);
+    connect(m_selection, &SelectionSync::markerChanged, m_view3d, &View3DDock::setSelectedMarker);
+    connect(m_selection, &SelectionSync::gapSelected, m_view3d, [this](std::size_t marker, FrameRange gap) {
+        m_view3d->setSelectedGap(marker, gap);
+        m_view3d->view()->fitFrame(); // the gap in space, as the traces zoom to it
+    });
+    connect(m_plot, &TracePlotWidget::cursorFrameChanged, m_view3d, [this](qint64 f) {
+        if (f >= 0)
+            m_view3d->setCurrentFrame(f);
+    });
+    connect(m_view3d, &View3DDock::currentFrameChanged, m_plot, [this](qint64 f) {
+        if (m_plot->cursorFrame() != f)
+            m_plot->setCursorFrame(f);
+    });
     connect(m_selection, &SelectionSync::reported, this, [this](const QString& m) { report(m); });
     connect(m_fill, &FillController::previewChanged, this, &MainWindow::onPreviewChanged);
     connect(m_fill, &FillController::previewApplied, this, &MainWindow::onPreviewApplied);
@@ -228,6 +248,8 @@ void MainWindow::readSettings()
         resize(1400, 900);
     if (s.contains(QStringLiteral("windowState")))
         restoreState(s.value(QStringLiteral("windowState")).toByteArray());
+    else // the fill panel above the 3D view, about half each
+        resizeDocks({ m_fillDock, m_view3d }, { 5 * height() / 10, 4 * height() / 10 }, Qt::Vertical);
     m_fillPanel->readSettings(s);
     m_gapDock->setShowAllGaps(s.value(QStringLiteral("view/allGaps"), false).toBool());
 }

@@ -34,6 +34,7 @@ class GapTableModel;
 class MarkerListModel;
 class NoticeBanner;
 class TracePlotWidget;
+class View3DDock;
 
 /// The editor window: wires the marker and gap docks, the trace plots, the fill panel, the
 /// compare view, the actions and the file controller together, and keeps the marker, the gap
@@ -93,6 +94,7 @@ public:
     MarkerDock* markerDock() const { return m_markerDock; }
     GapDock* gapDock() const { return m_gapDock; }
     TracePlotWidget* tracePlot() const { return m_plot; }
+    View3DDock* view3d() const { return m_view3d; }
     MarkerListModel* markerModel() const { return m_markerModel; }
     GapTableModel* gapModel() const { return m_gapModel; }
     QTableView* markerView() const { return m_markerDock->view(); }
@@ -148,6 +150,7 @@ private:
     CompareView* m_compare = nullptr;
     QDockWidget* m_compareDock = nullptr;
     QDockWidget* m_fillDock = nullptr;
+    View3DDock* m_view3d = nullptr;
     MarkerDock* m_markerDock = nullptr;
     GapDock* m_gapDock = nullptr;
     FillPanel* m_fillPanel = nullptr;

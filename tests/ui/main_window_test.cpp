@@ -10,6 +10,8 @@
 #include "plot/trace_plot_widget.h"
 #include "trial_builders.h"
 #include "ui_test_support.h"
+#include "view3d/view3d_dock.h"
+#include "view3d/view3d_widget.h"
 #include "widgets/notice_banner.h"
 
 #include <trajfill/gaps/gaps.h>
@@ -626,6 +628,55 @@ private slots:
         QVERIFY(w.selectFirstGap());
         QCOMPARE(w.fillController()->gapMarker(), std::size_t(2));
         QCOMPARE(w.fillController()->gap(), (FrameRange { 100, 120 }));
+    }
+
+    void view3dSharesSelectionAndTime()
+    {
+        // Issue 8: a click on a marker in the 3D view selects it in the list, the gap table and
+        // the plots; the list's selection shows in 3D; the plots' cursor and the 3D frame move
+        // together.
+        MainWindow w;
+        w.setInteractive(false);
+        w.resize(1500, 950);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QString msg;
+        QVERIFY2(load(w, samplePath("walkingOptiTrack.c3d"), &msg), qPrintable(msg));
+        View3DDock* dock = w.view3d();
+        QVERIFY(dock && dock->isVisible());
+        View3DWidget* view = dock->view();
+        QTRY_VERIFY(view->width() > 100 && view->height() > 100);
+        const int start = w.currentMarker();
+        QTRY_COMPARE(dock->selectedMarker(), start);
+        // The plots' cursor moves the 3D frame.
+        w.tracePlot()->setCursorFrame(1200);
+        QCOMPARE(dock->currentFrame(), qint64(1200));
+        view->fitFrame();
+        // Click another marker measured at this frame, where the view draws it.
+        const Trial& t = w.document()->trial();
+        int target = -1;
+        for (int m = 0; m < static_cast<int>(t.markers.size()) && target < 0; ++m)
+            if (m != start && t.markers[static_cast<std::size_t>(m)].traj.isValid(1200) && view->projectedPosition(m)
+                && view->markerAt(*view->projectedPosition(m)) == m)
+                target = m;
+        QVERIFY(target >= 0);
+        QTest::mouseClick(view, Qt::LeftButton, {}, view->projectedPosition(target)->toPoint());
+        QTRY_COMPARE(w.currentMarker(), target);
+        QCOMPARE(w.markerDock()->currentMarker(), target);
+        QCOMPARE(w.gapModel()->marker(), target);
+        // Back from the list: the 3D view highlights the list's marker.
+        w.markerDock()->selectMarker(start);
+        QTRY_COMPARE(dock->selectedMarker(), start);
+        // A step in the 3D view moves the plots' cursor.
+        view->setFocus();
+        QTest::keyClick(view, Qt::Key_Right);
+        QTRY_COMPARE(w.tracePlot()->cursorFrame(), std::int64_t(1201));
+        // Selecting a gap puts the 3D view at the gap's first frame.
+        const auto gaps = findGaps(t);
+        QVERIFY(!gaps.empty());
+        w.selectGap(gaps.back().marker, gaps.back().range);
+        QCOMPARE(dock->currentFrame(), gaps.back().range.begin);
+        QCOMPARE(dock->selectedMarker(), static_cast<int>(gaps.back().marker));
     }
 
     void gapTableSaysWhenThereAreNoGaps()

@@ -18,9 +18,12 @@ void fitSideDocks(QMainWindow* window, MarkerDock* markers, GapDock* gaps, QDock
     const int width = window->width();
     const int margins = 8 + 2 * markers->style()->pixelMetric(QStyle::PM_DockWidgetFrameWidth) + 16;
     const int need = std::max(markers->contentWidth(), gaps->contentWidth()) + margins;
-    const int fillCap = std::max(260, width / 4);
-    const int fillWidth = fill && fill->isVisible() ? std::min(fill->width(), fillCap) : 0;
-    const int cap = std::max(220, std::min(width * 2 / 5, width - fillWidth - 540));
+    // The fill dock (with the 3D view below it) keeps 280 px to a quarter of the window.
+    const int fillCap = std::max(280, width / 4);
+    const int fillMin = std::min(fillCap, 280);
+    const bool hasFill = fill && fill->isVisible();
+    const int fillWidth = hasFill ? std::clamp(fill->width(), fillMin, fillCap) : 0;
+    const int cap = std::max(220, std::min(width / 3, width - fillWidth - 540));
     const int left = std::min(need, cap);
     QList<QDockWidget*> docks;
     QList<int> sizes;
@@ -28,9 +31,9 @@ void fitSideDocks(QMainWindow* window, MarkerDock* markers, GapDock* gaps, QDock
         docks << markers;
         sizes << (markers->width() < left ? left : cap);
     }
-    if (fill && fill->isVisible() && fill->width() > fillCap) {
+    if (hasFill && fill->width() != fillWidth) {
         docks << fill;
-        sizes << fillCap;
+        sizes << fillWidth;
     }
     if (!docks.isEmpty())
         window->resizeDocks(docks, sizes, Qt::Horizontal);
