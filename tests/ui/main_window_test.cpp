@@ -1104,10 +1104,10 @@ private slots:
         auto* toggle = w.markerDock()->findChild<QCheckBox*>(QStringLiteral("showAllPoints"));
         QVERIFY(toggle);
         QVERIFY(!toggle->isChecked());
-        QTest::mouseClick(toggle, Qt::LeftButton);
+        QTest::mouseClick(toggle, Qt::LeftButton, {}, QPoint(10, toggle->height() / 2)); // on its box
         QCOMPARE(listed().size(), 5);
         QCOMPARE(w.currentMarker(), 2); // the selection stays
-        QTest::mouseClick(toggle, Qt::LeftButton);
+        QTest::mouseClick(toggle, Qt::LeftButton, {}, QPoint(10, toggle->height() / 2)); // on its box
         QCOMPARE(listed().size(), 3);
 
         // A click on the Missing header sorts by it (twice: the other way round).

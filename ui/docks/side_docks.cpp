@@ -23,7 +23,7 @@ void fitSideDocks(QMainWindow* window, MarkerDock* markers, GapDock* gaps, QDock
     const int fillMin = std::min(fillCap, 280);
     const bool hasFill = fill && fill->isVisible();
     const int fillWidth = hasFill ? std::clamp(fill->width(), fillMin, fillCap) : 0;
-    const int cap = std::max(220, std::min(width / 3, width - fillWidth - 540));
+    const int cap = std::max(220, std::min(width * 2 / 5, width - fillWidth - 540));
     const int left = std::min(need, cap);
     QList<QDockWidget*> docks;
     QList<int> sizes;
