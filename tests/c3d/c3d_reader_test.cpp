@@ -96,13 +96,7 @@ TEST_P(C3dFacts, MatchesIndependentReader)
 INSTANTIATE_TEST_SUITE_P(RealFiles, C3dFacts,
     ::testing::Values("Eb015pi.c3d", "Eb015pr.c3d", "Eb015vi.c3d", "Eb015vr.c3d", "dec_int.c3d", "dec_real.c3d",
         "pc_int.c3d", "pc_real.c3d", "gait-raw.c3d", "kyowadengyo.c3d", "emgwl.c3d", "16_07.c3d"),
-    [](const auto& testParam) {
-        std::string n = testParam.param;
-        for (auto& c : n)
-            if (!std::isalnum(static_cast<unsigned char>(c)))
-                c = '_';
-        return n;
-    });
+    FileParamName());
 
 // The six encodings of sample01 (and sample02) hold one trial: same labels, same validity,
 // same coordinates (exactly between float files, within the int16 step between int and float).

@@ -9,6 +9,7 @@
 #include <trajfill/model/compare.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
@@ -17,6 +18,36 @@
 #include <string>
 
 namespace trajfill::test {
+
+/// A test name gtest accepts for a file name ("Eb015pi.c3d" -> "Eb015pi_c3d").
+struct FileParamName
+{
+    template <class Info>
+    std::string operator()(const Info& info) const
+    {
+        std::string n = info.param;
+        for (auto& c : n)
+            if (!std::isalnum(static_cast<unsigned char>(c)))
+                c = '_';
+        return n;
+    }
+};
+
+/// Keep the first n frames of every marker and the analog samples that go with them.
+inline void keepFirstFrames(Trial& t, std::size_t n)
+{
+    for (auto& m : t.markers) {
+        auto& tr = m.traj;
+        tr.x.resize(n);
+        tr.y.resize(n);
+        tr.z.resize(n);
+        tr.valid.resize(n);
+        tr.residual.resize(n);
+        tr.cameraMask.resize(n);
+    }
+    for (auto& ch : t.analog.channels)
+        ch.resize(n * static_cast<std::size_t>(std::max(0, t.analog.samplesPerFrame)));
+}
 
 inline void checkAgainstFacts(const Trial& t, const Json& f, const std::string& who, double coordTol)
 {

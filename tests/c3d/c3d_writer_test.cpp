@@ -95,13 +95,7 @@ INSTANTIATE_TEST_SUITE_P(RealFiles, C3dRoundTrip,
     ::testing::Values("Eb015pi.c3d", "Eb015pr.c3d", "Eb015si.c3d", "Eb015sr.c3d", "Eb015vi.c3d", "Eb015vr.c3d",
         "pc_int.c3d", "sgi_real.c3d", "dec_int.c3d", "gait-raw.c3d", "bad_parameter_section.c3d", "kyowadengyo.c3d",
         "Dance.c3d", "emgwl.c3d", "16_07.c3d"),
-    [](const auto& testParam) {
-        std::string n = testParam.param;
-        for (auto& c : n)
-            if (!std::isalnum(static_cast<unsigned char>(c)))
-                c = '_';
-        return n;
-    });
+    FileParamName());
 
 TEST(C3dWriter, BundledSampleKeepsEventsAndAnalogBitForBit)
 {
@@ -294,17 +288,7 @@ TEST(C3dWriter, RenamedMarkerAndTrimmedTrial)
     t.markers[2].label = "RENAMED";
     // Drop the last 50 frames: analog is re-encoded from the decoded values.
     const std::size_t n = t.frameCount() - 50;
-    for (auto& m : t.markers) {
-        auto& tr = m.traj;
-        tr.x.resize(n);
-        tr.y.resize(n);
-        tr.z.resize(n);
-        tr.valid.resize(n);
-        tr.residual.resize(n);
-        tr.cameraMask.resize(n);
-    }
-    for (auto& ch : t.analog.channels)
-        ch.resize(n * static_cast<std::size_t>(t.analog.samplesPerFrame));
+    keepFirstFrames(t, n);
     const auto o = readBack(writeOk(t));
     EXPECT_EQ(o.trial.markers[2].label, "RENAMED");
     EXPECT_EQ(o.trial.markers[3].label, t.markers[3].label);
@@ -360,17 +344,7 @@ TEST(C3dWriter, TrimmedInt16FileReencodesAnalog)
 {
     Trial t = readFile("Eb015vi.c3d"); // DEC int16, 16 analog channels, 4 samples per frame
     const std::size_t n = 100;
-    for (auto& m : t.markers) {
-        auto& tr = m.traj;
-        tr.x.resize(n);
-        tr.y.resize(n);
-        tr.z.resize(n);
-        tr.valid.resize(n);
-        tr.residual.resize(n);
-        tr.cameraMask.resize(n);
-    }
-    for (auto& ch : t.analog.channels)
-        ch.resize(n * 4);
+    keepFirstFrames(t, n);
     const auto o = readBack(writeOk(t));
     EXPECT_EQ(o.trial.frameCount(), n);
     ASSERT_EQ(o.trial.analog.channelCount(), 16u);
