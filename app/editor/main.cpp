@@ -236,6 +236,7 @@ int main(int argc, char** argv)
                     t.markers[static_cast<std::size_t>(m)].traj.clear(f);
                 w.document()->setTrial(std::move(t), w.document()->path());
                 w.selectGap(static_cast<std::size_t>(m), { first, first + p[2].toLongLong() });
+                w.tracePlot()->zoomToFrames({ first, first + p[2].toLongLong() });
             } else if (!gapChoice.isEmpty()) {
                 // LABEL:N: the N-th gap (1-based, in frame order) of marker LABEL.
                 const int colon = static_cast<int>(gapChoice.lastIndexOf(QLatin1Char(':')));

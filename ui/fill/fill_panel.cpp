@@ -35,6 +35,9 @@ FillPanel::FillPanel(Document* document, FillController* fill, QWidget* parent)
     auto* form = new QFormLayout;
     m_method = new QComboBox(this);
     m_method->setObjectName(QStringLiteral("fillMethod"));
+    // The longest method name does not set the dock's width; the list shows names whole.
+    m_method->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_method->setMinimumContentsLength(14);
     for (const auto& m : builtinFillMethods().methods())
         m_method->addItem(QString::fromStdString(m->displayName()), QString::fromStdString(m->id()));
     form->addRow(tr("Method"), m_method);
