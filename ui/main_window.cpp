@@ -16,8 +16,8 @@
 #include "models/marker_list_model.h"
 #include "plot/trace_plot_widget.h"
 #include "view3d/view3d_dock.h"
-#include "view3d/view3d_widget.h"
 #include "welcome_page.h"
+#include "widgets/frame_label.h"
 #include "widgets/notice_banner.h"
 
 #include <trajfill/fill/batch.h>
@@ -114,9 +114,7 @@ MainWindow::MainWindow(QWidget* parent)
     connectActions();
 
     statusBar()->addPermanentWidget(m_files->warningsButton());
-    m_cursorLabel = new QLabel(this);
-    m_cursorLabel->setObjectName(QStringLiteral("cursorLabel"));
-    m_cursorLabel->setMinimumWidth(260);
+    m_cursorLabel = new FrameLabel(m_document, this);
     statusBar()->addPermanentWidget(m_cursorLabel);
 
     connect(welcome, &WelcomePage::openRequested, m_files, &FileController::open);
@@ -125,10 +123,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_files, &FileController::busy, this, [this](const QString& m) { statusBar()->showMessage(m); });
     connect(m_files, &FileController::readerWarningsChanged, this, &MainWindow::onReaderWarnings);
     connect(m_banner, &NoticeBanner::detailsRequested, m_files, &FileController::showReaderWarnings);
-    connect(m_document, &Document::propertiesChanged, this, [this] {
-        m_fillPanel->updateMaxGapLabel();
-        m_cursorLabel->clear();
-    });
+    connect(m_document, &Document::propertiesChanged, m_fillPanel, &FillPanel::updateMaxGapLabel);
     connect(m_files, &FileController::loadFinished, this, &MainWindow::loadFinished);
     connect(m_files, &FileController::saveFinished, this, &MainWindow::saveFinished);
 
@@ -137,21 +132,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_document, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document, &Document::pathChanged, this, &MainWindow::updateTitle);
     connect(m_selection, &SelectionSync::markerChanged, this, &MainWindow::fitListDocks);
-    // The 3D view: one selection and one current frame with the lists and the trace plots.
-    connect(m_view3d, &View3DDock::markerClicked, m_selection, &SelectionSync::selectMarker);
-    connect(m_selection, &SelectionSync::markerChanged, m_view3d, &View3DDock::setSelectedMarker);
-    connect(m_selection, &SelectionSync::gapSelected, m_view3d, [this](std::size_t marker, FrameRange gap) {
-        m_view3d->setSelectedGap(marker, gap);
-        m_view3d->view()->fitFrame(); // the gap in space, as the traces zoom to it
-    });
-    connect(m_plot, &TracePlotWidget::cursorFrameChanged, m_view3d, [this](qint64 f) {
-        if (f >= 0)
-            m_view3d->setCurrentFrame(f);
-    });
-    connect(m_view3d, &View3DDock::currentFrameChanged, m_plot, [this](qint64 f) {
-        if (m_plot->cursorFrame() != f)
-            m_plot->setCursorFrame(f);
-    });
+    m_selection->addView3d(m_view3d);
     connect(m_selection, &SelectionSync::reported, this, [this](const QString& m) { report(m); });
     connect(m_fill, &FillController::previewChanged, this, &MainWindow::onPreviewChanged);
     connect(m_fill, &FillController::previewApplied, this, &MainWindow::onPreviewApplied);
@@ -166,14 +147,7 @@ MainWindow::MainWindow(QWidget* parent)
             m_fill->setGap(marker, gap);
         applyPreview();
     });
-    connect(m_plot, &TracePlotWidget::hoverFrame, this, [this](qint64 f) {
-        const Trial& t = m_document->trial();
-        if (!m_document->hasTrial() || f < 0 || f >= static_cast<qint64>(t.frameCount())) {
-            m_cursorLabel->clear();
-            return;
-        }
-        m_cursorLabel->setText(tr("frame %1  |  %2 s").arg(t.toFileFrame(f)).arg(t.timeOf(f), 0, 'f', 3));
-    });
+    connect(m_plot, &TracePlotWidget::hoverFrame, m_cursorLabel, &FrameLabel::showFrame);
 
     readSettings();
     updateTitle();
@@ -310,7 +284,6 @@ void MainWindow::onTrialReset()
     const bool has = m_document->hasTrial();
     m_stack->setCurrentIndex(has ? 1 : 0);
     m_fillPanel->clearSummary();
-    m_cursorLabel->clear(); // no frame of the previous trial
     m_plot->setMessage({});
     m_fillPanel->refreshMethod();
     if (!has)

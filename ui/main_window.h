@@ -31,6 +31,7 @@ class Document;
 class EvaluationWindow;
 class FillController;
 class GapTableModel;
+class FrameLabel;
 class MarkerListModel;
 class NoticeBanner;
 class TracePlotWidget;
@@ -154,7 +155,7 @@ private:
     MarkerDock* m_markerDock = nullptr;
     GapDock* m_gapDock = nullptr;
     FillPanel* m_fillPanel = nullptr;
-    QLabel* m_cursorLabel = nullptr;
+    FrameLabel* m_cursorLabel = nullptr;
     NoticeBanner* m_banner = nullptr;
 
     QString m_lastMessage;

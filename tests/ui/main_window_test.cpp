@@ -671,6 +671,22 @@ private slots:
         view->setFocus();
         QTest::keyClick(view, Qt::Key_Right);
         QTRY_COMPARE(w.tracePlot()->cursorFrame(), std::int64_t(1201));
+        // A drag along the missing strip scrubs the plots' cursor, and the 3D frame with it.
+        QWidget* plotWidget = w.tracePlot()->plotWidget();
+        const QRect strip = w.tracePlot()->stripRect();
+        QVERIFY(strip.width() > 100);
+        const QPoint from(strip.left() + strip.width() / 4, strip.center().y());
+        const QPoint to(strip.left() + 3 * strip.width() / 4, strip.center().y());
+        QTest::mousePress(plotWidget, Qt::LeftButton, {}, from);
+        const qint64 atPress = dock->currentFrame();
+        QCOMPARE(w.tracePlot()->cursorFrame(), atPress);
+        QMouseEvent move(QEvent::MouseMove, QPointF(to), plotWidget->mapToGlobal(QPointF(to)), Qt::NoButton,
+            Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(plotWidget, &move);
+        QTest::mouseRelease(plotWidget, Qt::LeftButton, {}, to);
+        QVERIFY2(dock->currentFrame() > atPress + 100,
+            qPrintable(QStringLiteral("%1 -> %2").arg(atPress).arg(dock->currentFrame())));
+        QCOMPARE(w.tracePlot()->cursorFrame(), dock->currentFrame());
         // Selecting a gap puts the 3D view at the gap's first frame.
         const auto gaps = findGaps(t);
         QVERIFY(!gaps.empty());

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace trajfill::ui {
 
@@ -117,7 +118,8 @@ void TracePlotWidget::buildLayout()
     stripLeft->setRange(0, 1);
     stripLeft->grid()->setVisible(false);
     m_stripRect->axis(QCPAxis::atBottom)->grid()->setVisible(false);
-    m_stripRect->setRangeDrag(Qt::Horizontal);
+    // A drag in the strip scrubs the time cursor (the 3D view follows); the wheel zooms.
+    m_stripRect->setRangeDrag(Qt::Orientations());
     m_stripRect->setRangeZoom(Qt::Horizontal);
     m_strip = new QCPColorMap(m_stripRect->axis(QCPAxis::atBottom), stripLeft);
     m_strip->setInterpolate(false);
@@ -425,6 +427,11 @@ QPoint TracePlotWidget::pixelOf(std::int64_t index, int axis) const
 QRect TracePlotWidget::plotRectOf(int axis) const
 {
     return m_rects[static_cast<std::size_t>(std::clamp(axis, 0, 2))]->rect();
+}
+
+QRect TracePlotWidget::stripRect() const
+{
+    return m_stripRect->rect();
 }
 
 std::pair<double, double> TracePlotWidget::valueRange(int axis) const
@@ -753,10 +760,27 @@ void TracePlotWidget::resizeEvent(QResizeEvent* event)
 void TracePlotWidget::onMousePress(QMouseEvent* event)
 {
     m_pressPos = event->pos();
+    m_scrubbing =
+        event->button() == Qt::LeftButton && m_document->hasTrial() && m_stripRect->rect().contains(event->pos());
+    if (m_scrubbing)
+        scrubTo(event->pos().x());
+}
+
+void TracePlotWidget::scrubTo(int x)
+{
+    const auto n = static_cast<std::int64_t>(m_document->trial().frameCount());
+    if (n == 0)
+        return;
+    const std::int64_t f =
+        std::clamp<std::int64_t>(indexAt(m_rects[0]->axis(QCPAxis::atBottom)->pixelToCoord(x)), 0, n - 1);
+    if (f != m_cursor)
+        setCursorFrame(f);
 }
 
 void TracePlotWidget::onMouseRelease(QMouseEvent* event)
 {
+    if (std::exchange(m_scrubbing, false))
+        return;
     if ((event->pos() - m_pressPos).manhattanLength() > 4 || event->button() != Qt::LeftButton)
         return;
     if (!m_document->hasTrial())
@@ -786,6 +810,8 @@ void TracePlotWidget::onMouseMove(QMouseEvent* event)
 {
     if (!m_document->hasTrial())
         return;
+    if (m_scrubbing && (event->buttons() & Qt::LeftButton))
+        scrubTo(event->pos().x());
     const double key = m_rects[0]->axis(QCPAxis::atBottom)->pixelToCoord(event->pos().x());
     emit hoverFrame(indexAt(key));
 }

@@ -108,6 +108,8 @@ public:
     /// The data area of plot `axis` (0 x, 1 y, 2 z) in the plot widget's pixels; its y axis
     /// and tick labels are just left of it.
     QRect plotRectOf(int axis) const;
+    /// The missing-marker strip (plotWidget() coordinates): a drag in it scrubs the cursor.
+    QRect stripRect() const;
     // Counts of what is drawn, read from series() (older tests use them).
     int eventLineCount() const;
     int previewPointCount() const;
@@ -155,6 +157,8 @@ private:
     bool wheelOverYAxis(QWheelEvent* event);
     /// Fewer y ticks on short plots, so their labels never overlap.
     void fitTicks();
+    /// Move the time cursor to the frame under x (a drag in the strip).
+    void scrubTo(int x);
     /// "x (mm)": the trial's units on the y axes.
     void updateAxisLabels();
     /// As many legend columns as the widest entry allows, so no name is clipped.
@@ -190,6 +194,7 @@ private:
     bool m_sampleDots = false;
     bool m_yManual = false;
     QPoint m_pressPos;
+    bool m_scrubbing = false; ///< a left drag that began in the missing strip moves the cursor
 };
 
 } // namespace trajfill::ui

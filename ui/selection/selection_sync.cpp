@@ -8,6 +8,8 @@
 #include "fill/fill_controller.h"
 #include "models/gap_table_model.h"
 #include "plot/trace_plot_widget.h"
+#include "view3d/view3d_dock.h"
+#include "view3d/view3d_widget.h"
 
 #include <trajfill/gaps/gap_navigation.h>
 #include <trajfill/gaps/gaps.h>
@@ -71,6 +73,25 @@ void SelectionSync::reset()
         return;
     const Trial& t = m_document->trial();
     selectMarker(static_cast<int>(startMarker(t, findGaps(t))));
+}
+
+void SelectionSync::addView3d(View3DDock* view3d)
+{
+    connect(view3d, &View3DDock::markerClicked, this, &SelectionSync::selectMarker);
+    connect(this, &SelectionSync::markerChanged, view3d, &View3DDock::setSelectedMarker);
+    connect(this, &SelectionSync::gapSelected, view3d, [view3d](std::size_t marker, FrameRange gap) {
+        view3d->setSelectedGap(marker, gap);
+        view3d->view()->fitFrame(); // the gap in space, as the traces zoom to it
+    });
+    // Each side forwards only a real change, so the two never echo each other.
+    connect(m_plot, &TracePlotWidget::cursorFrameChanged, view3d, [view3d](qint64 f) {
+        if (f >= 0 && f != view3d->currentFrame())
+            view3d->setCurrentFrame(f);
+    });
+    connect(view3d, &View3DDock::currentFrameChanged, m_plot, [this](qint64 f) {
+        if (m_plot->cursorFrame() != f)
+            m_plot->setCursorFrame(f);
+    });
 }
 
 void SelectionSync::selectMarker(int marker)

@@ -16,6 +16,7 @@ class GapDock;
 class GapTableModel;
 class MarkerDock;
 class TracePlotWidget;
+class View3DDock;
 
 /// Keeps the one selection of the editor (the current marker and the selected gap) the same in
 /// the marker list, the gap table, the trace plots, the compare view and the fill controller,
@@ -43,6 +44,10 @@ public:
     void keepSelected(std::size_t marker, FrameRange range);
     /// A new trial: forget the old selection and start on core's startMarker().
     void reset();
+    /// Keep the 3D view in the selection (a click on a marker selects it everywhere; the
+    /// current marker and gap show in 3D, a gap fitted to its frame and trail) and in time
+    /// (the plots' cursor and the 3D frame move together).
+    void addView3d(View3DDock* view3d);
 
 signals:
     void reported(const QString& message);
