@@ -132,7 +132,9 @@ private slots:
         QVERIFY(w.selectFirstGap());
         QCOMPARE(w.fillController()->gapMarker(), std::size_t(1));
         QCOMPARE(w.fillController()->gap(), (FrameRange { 150, 180 }));
-        QVERIFY(w.fillController()->preview());
+        // The method's own answer, not a stand-in shown while it computes on a worker (auto under
+        // ASan can take longer than the first checks below).
+        QTRY_VERIFY(w.fillController()->preview() && !w.fillController()->isComputing());
         QVERIFY(w.previewText().contains(QStringLiteral("Preview")));
         QCOMPARE(w.tracePlot()->previewPointCount(), 32); // 30 filled + the two frames it joins
         QVERIFY(w.tracePlot()->contextPointCount() >= 2);
@@ -141,7 +143,7 @@ private slots:
         w.action(QStringLiteral("actionZoomGap"))->trigger();
         const auto [zlo, zhi] = w.tracePlot()->visibleFrames();
         QVERIFY(zlo <= 150 && zhi >= 180);
-        QVERIFY(zhi - zlo < 300); // zoomed to the gap with 1 s (100 frames) of context each side
+        QVERIFY(zhi - zlo < 300); // zoomed to the gap with 3 x 30 frames of context each side
 
         // The grab shows the green measured curve and the red preview (once the queued replot ran).
         QTRY_VERIFY2(countColor(w.tracePlot()->grab().toImage(), QColor(220, 0, 0)) > 50, "no red preview pixels");
