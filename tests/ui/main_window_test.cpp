@@ -233,6 +233,7 @@ private slots:
         QVERIFY(hi - lo < TracePlotWidget::kDotsBelowFrames);
         QVERIFY(plot->sampleDotsShown()); // zoomed in: every measured sample is a dot
         // Filling one neighbouring gap leaves the sample joined by the fill's dashes, still drawn.
+        QTRY_VERIFY(!w.fillController()->isComputing()); // auto's own answer, not a stand-in
         QVERIFY(w.applyPreview());
         QCOMPARE(plot->isolatedSampleCount(), 1);
         plot->fitView();
@@ -431,6 +432,7 @@ private slots:
         test::punch(t, 0, 40, 45);
         w.document()->setTrial(std::move(t), QStringLiteral("synthetic"));
         w.selectFirstGap();
+        QTRY_VERIFY(!w.fillController()->isComputing()); // auto's own answer, not a stand-in
         QVERIFY(w.applyPreview());
         int asked = 0;
         w.setUnsavedAnswer([&] {
@@ -476,6 +478,7 @@ private slots:
         const FrameRange gap = w.fillController()->gap();
         const TrajectoryPatch preview = w.fillController()->preview()->patch;
         const Trajectory before = t.markers[marker].traj;
+        QTRY_VERIFY(!w.fillController()->isComputing()); // auto's own answer, not a stand-in
         QVERIFY(w.applyPreview());
         w.document()->undoStack()->undo();
         QVERIFY(test::sameTrajectory(w.document()->trial().markers[marker].traj, before));
@@ -928,6 +931,7 @@ private slots:
         // Undo of a fill: the status bar no longer says it was filled.
         w.document()->setTrial(t, QStringLiteral("first"));
         w.selectGap(0, { 50, 60 });
+        QTRY_VERIFY(!w.fillController()->isComputing()); // auto's own answer, not a stand-in
         QVERIFY(w.applyPreview());
         QVERIFY(w.statusBar()->currentMessage().startsWith(QStringLiteral("Filled")));
         press(w, Qt::Key_Z, Qt::ControlModifier);
