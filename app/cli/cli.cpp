@@ -1,12 +1,33 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli.h"
 
+#include "safe_text.h"
+
 #include <CLI/CLI.hpp>
 #include <ostream>
 
 namespace trajfill::cli {
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
+namespace {
+
+int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+} // namespace
+
+int run(const std::vector<std::string>& args, std::ostream& rawOut, std::ostream& rawErr)
+{
+    // Everything printed shows control characters escaped (labels and file names come from the files read).
+    SafeTextBuf outBuf(rawOut.rdbuf()), errBuf(rawErr.rdbuf());
+    std::ostream out(&outBuf), err(&errBuf);
+    const int status = runSafely(args, out, err);
+    out.flush();
+    err.flush();
+    return status;
+}
+
+namespace {
+
+int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
 {
     Context ctx;
     ctx.out = &out;
@@ -51,5 +72,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     }
     return ctx.exitCode;
 }
+
+} // namespace
 
 } // namespace trajfill::cli

@@ -3,10 +3,13 @@
 
 #include <trajfill/fill/donors.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ostream>
 #include <sstream>
+#include <sys/stat.h>
 #include <utility>
 
 namespace trajfill::cli {
@@ -33,6 +36,23 @@ std::vector<std::string> splitList(const std::string& s, char sep)
 
 std::optional<ReadOutcome> loadTrial(const std::string& path, Context& ctx, bool quietWarnings)
 {
+    // A pipe, a terminal or a device has no size to map: say what it is rather than "empty (0 bytes)".
+    struct stat st
+    {
+    };
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+        const char* what = S_ISFIFO(st.st_mode) ? "a pipe (FIFO)"
+            : S_ISCHR(st.st_mode)               ? "a character device (a terminal or a device node)"
+            : S_ISBLK(st.st_mode)               ? "a block device"
+            : S_ISSOCK(st.st_mode)              ? "a socket"
+                                                : "not a regular file";
+        reportError(ctx,
+            makeError(ErrorCode::Io,
+                path + ": is " + std::string(what)
+                    + "; TrajFill reads regular files only (save the data to a file first)"),
+            kBadInput);
+        return std::nullopt;
+    }
     auto r = readTrialFile(path);
     if (!r) {
         reportError(ctx, r.error(), kBadInput);
@@ -42,6 +62,17 @@ std::optional<ReadOutcome> loadTrial(const std::string& path, Context& ctx, bool
         for (const auto& w : r->warnings)
             *ctx.err << "warning: " << path << ": " << w << "\n";
     return std::move(r).value();
+}
+
+CLI::Validator seedValidator()
+{
+    return CLI::Validator(
+        [](std::string& s) -> std::string {
+            if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+                return "the seed must be a whole number from 0 to 18446744073709551615, not '" + s + "'";
+            return {};
+        },
+        "SEED");
 }
 
 bool usageError(Context& ctx, const std::string& message)
@@ -133,11 +164,25 @@ WriteOptions cliWriteOptions(const std::string& path, const std::string& formatI
     return o;
 }
 
+bool checkOutputFormat(const std::string& path, const std::string& formatId, Context& ctx)
+{
+    const TrialFormat* f = formatId.empty() ? builtinFormats().writerForPath(path) : builtinFormats().find(formatId);
+    if (!f)
+        return usageError(ctx, path + ": cannot tell which format to write; use .c3d, .trc, .txt or .csv");
+    if (!f->canWrite())
+        return usageError(ctx, path + ": " + f->displayName() + " cannot be written");
+    return true;
+}
+
 bool writeTrial(
     const Trial& t, const std::string& path, const std::string& formatId, const WriteOptions& options, Context& ctx)
 {
+    if (!checkOutputFormat(path, formatId, ctx))
+        return false;
+    // The arguments were checked: whatever fails now (a trial the format cannot hold, a folder that cannot be
+    // written, a symlink or FIFO without --force) is the operation failing, 3.
     if (auto st = writeTrialFile(t, path, formatId, options); !st)
-        return reportError(ctx, st.error(), exitCodeFor(st.error()));
+        return reportError(ctx, st.error(), kFailed);
     return true;
 }
 

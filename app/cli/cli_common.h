@@ -9,6 +9,7 @@
 #include <trajfill/io/formats.h>
 #include <trajfill/util/result.h>
 
+#include <CLI/CLI.hpp>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@ std::string fmt(double v, int decimals);
 
 /// "a,b,,c" -> {a, b, c} (empty items dropped).
 std::vector<std::string> splitList(const std::string& s, char sep = ',');
+
+/// --seed: a whole number from 0 to 2^64-1 (CLI11 alone would take "-1" as 2^64-1).
+CLI::Validator seedValidator();
 
 /// Reads a file for a command. On failure prints the error and sets exit status 2; otherwise prints the reader's
 /// warnings ("warning: FILE: ...") unless quietWarnings (JSON output).
@@ -59,7 +63,13 @@ bool checkMarkerParams(
 /// default, so the files the CLI writes do not change with it.
 WriteOptions cliWriteOptions(const std::string& path, const std::string& formatId = {});
 
-/// writeTrialFile; on failure prints the error with exit status 1 (bad arguments) or 3.
+/// The output path's extension (or formatId) names a format TrajFill writes; false (exit 1) otherwise. Commands
+/// check it before reading and filling, so a typo in OUT does not cost a long fill.
+bool checkOutputFormat(const std::string& path, const std::string& formatId, Context& ctx);
+
+/// writeTrialFile; on failure prints the error with exit status 1 (no format for the path) or 3 (the trial
+/// cannot be saved in that format, or the file cannot be written: over a symlink, FIFO or device node only
+/// with options.force).
 bool writeTrial(
     const Trial& t, const std::string& path, const std::string& formatId, const WriteOptions& options, Context& ctx);
 

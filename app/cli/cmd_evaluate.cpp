@@ -54,7 +54,7 @@ void addEvaluateCommand(CLI::App& app, Context& ctx)
     cmd->add_option("--gap-lengths", o->lengths, "gap lengths in frames, comma-separated (default 5,10,20,50)");
     cmd->add_option("--gaps-per-length", o->gaps, "punched gaps per marker and length (default 50)")
         ->check(CLI::Range(1, 100000));
-    cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)");
+    cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)")->check(seedValidator());
     cmd->add_option("--simultaneous", o->simultaneous,
            "markers missing at once: each gap also blanks the K-1 physical markers nearest to the target over the same "
            "frames (Gloersen & Federolf 2016; default 1 = the target only)")

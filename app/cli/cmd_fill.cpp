@@ -58,6 +58,7 @@ void addFillCommand(CLI::App& app, Context& ctx)
         std::vector<std::string> params;
         bool holdEnds = false;
         bool fillSuspect = false;
+        bool force = false;
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("IN", o->in, "input trial")->required();
@@ -75,7 +76,11 @@ void addFillCommand(CLI::App& app, Context& ctx)
     cmd->add_flag("--fill-suspect", o->fillSuspect,
         "also fill gaps whose edges look discontinuous (a label swap, a fragment of another marker); they are listed "
         "as suspect and left missing otherwise");
+    cmd->add_flag("--force", o->force,
+        "write even when OUT is a symbolic link (to the file it names), a FIFO or a device node; refused otherwise");
     cmd->callback([o, &ctx] {
+        if (!checkOutputFormat(o->out, {}, ctx))
+            return;
         const FillMethod* method = findMethod(o->method, ctx);
         if (!method)
             return;
@@ -104,7 +109,9 @@ void addFillCommand(CLI::App& app, Context& ctx)
         printPlan(trial, *plan, *ctx.out);
         applyPatches(trial, plan->patches);
         printSummary(*plan, *ctx.out);
-        if (writeTrial(trial, o->out, {}, cliWriteOptions(o->out), ctx))
+        WriteOptions wo = cliWriteOptions(o->out);
+        wo.force = o->force;
+        if (writeTrial(trial, o->out, {}, wo, ctx))
             *ctx.out << "wrote " << o->out << "\n";
     });
 }

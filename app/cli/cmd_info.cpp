@@ -248,9 +248,13 @@ void addInfoCommands(CLI::App& app, Context& ctx)
         auto marker = std::make_shared<std::string>();
         auto json = std::make_shared<bool>(false);
         cmd->add_option("FILE", *file, "trial file")->required();
-        cmd->add_option("--marker", *marker, "only this marker");
+        CLI::Option* markerOpt = cmd->add_option("--marker", *marker, "only this marker");
         cmd->add_flag("--json", *json, "machine-readable output (see README)");
-        cmd->callback([file, marker, json, &ctx] {
+        cmd->callback([file, marker, markerOpt, json, &ctx] {
+            if (marker->empty() && markerOpt->count() > 0) {
+                usageError(ctx, "--marker needs a marker label (it was empty)");
+                return;
+            }
             if (auto ro = loadTrial(*file, ctx, *json))
                 printGaps(ro->trial, *marker, *json, ctx);
         });
@@ -262,6 +266,7 @@ void addInfoCommands(CLI::App& app, Context& ctx)
         auto to = std::make_shared<std::string>();
         auto sep = std::make_shared<std::string>();
         auto missing = std::make_shared<std::string>("empty");
+        auto force = std::make_shared<bool>(false);
         cmd->add_option("IN", *in, "input trial")->required();
         cmd->add_option("OUT", *outPath, "output file (format from --to or the extension)")->required();
         cmd->add_option("--to", *to, "output format")->check(CLI::IsMember({ "c3d", "trc", "mokka", "csv" }));
@@ -269,7 +274,12 @@ void addInfoCommands(CLI::App& app, Context& ctx)
             "--separator", *sep, "text separator: comma, tab, semicolon, space or any string (default comma)");
         cmd->add_option("--missing", *missing, "missing samples in text: empty cells or 0,0,0")
             ->check(CLI::IsMember({ "empty", "zero" }));
-        cmd->callback([in, outPath, to, sep, missing, &ctx] {
+        cmd->add_flag("--force", *force,
+            "write even when OUT is a symbolic link (to the file it names), a FIFO or a device node; refused "
+            "otherwise");
+        cmd->callback([in, outPath, to, sep, missing, force, &ctx] {
+            if (!checkOutputFormat(*outPath, *to, ctx))
+                return;
             auto ro = loadTrial(*in, ctx);
             if (!ro)
                 return;
@@ -277,6 +287,7 @@ void addInfoCommands(CLI::App& app, Context& ctx)
             if (auto s = separatorFromName(*sep))
                 opt.separator = *s;
             opt.missing = *missing == "zero" ? MissingStyle::Zero : MissingStyle::Empty;
+            opt.force = *force;
             if (!writeTrial(ro->trial, *outPath, *to, opt, ctx))
                 return;
             *ctx.out << "wrote " << *outPath << " (" << ro->trial.markers.size() << " markers, "

@@ -71,7 +71,7 @@ void addPaperCommand(CLI::App& app, Context& ctx)
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("FILE", o->file, "another trial with LBHD, LWRA and LANK (default: the bundled walk)");
-    cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)");
+    cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)")->check(seedValidator());
     cmd->add_option("--csv", o->csv, "also write the statistics as CSV");
     cmd->callback([o, &ctx] {
         const std::string path =

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A small streaming JSON writer for the CLI's --json output (stable key order, UTF-8 passthrough).
+// A small streaming JSON writer for the CLI's --json output (stable key order). Strings are always valid UTF-8:
+// well-formed UTF-8 passes through, and each byte that is not part of well-formed UTF-8 (a label written in
+// Latin-1 or Windows-1252, a corrupt file) is transcoded as the Latin-1 character of that value, so "M\xfcller"
+// reads "Müller". Control characters (C0, DEL, C1) are written as \u escapes.
 #pragma once
+
+#include "safe_text.h"
 
 #include <cmath>
 #include <cstdint>
@@ -115,22 +120,32 @@ private:
     void string(const std::string& s)
     {
         m_out << '"';
-        for (unsigned char c : s) {
-            switch (c) {
+        for (std::size_t i = 0; i < s.size();) {
+            std::uint32_t cp = 0;
+            std::size_t len = utf8Sequence(s, i, cp);
+            const bool latin1 = len == 0;
+            if (latin1) {
+                cp = static_cast<unsigned char>(s[i]);
+                len = 1;
+            }
+            switch (cp) {
             case '"': m_out << "\\\""; break;
             case '\\': m_out << "\\\\"; break;
             case '\n': m_out << "\\n"; break;
             case '\r': m_out << "\\r"; break;
             case '\t': m_out << "\\t"; break;
             default:
-                if (c < 0x20) {
+                if (cp < 0x20 || (cp >= 0x7f && cp <= 0x9f)) {
                     char buf[8];
-                    std::snprintf(buf, sizeof buf, "\\u%04x", c);
+                    std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
                     m_out << buf;
+                } else if (latin1) {
+                    m_out << static_cast<char>(0xc0 | (cp >> 6)) << static_cast<char>(0x80 | (cp & 0x3f));
                 } else {
-                    m_out << static_cast<char>(c);
+                    m_out.write(s.data() + i, static_cast<std::streamsize>(len));
                 }
             }
+            i += len;
         }
         m_out << '"';
     }

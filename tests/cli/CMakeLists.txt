@@ -2,3 +2,6 @@
 add_executable(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE trajfill_cli_lib trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+# The signal tests run the real executable (a kill during a write must leave no temporary file).
+add_dependencies(cli_test trajfill-cli)
+target_compile_definitions(cli_test PRIVATE TRAJFILL_CLI_EXE="$<TARGET_FILE:trajfill-cli>")

@@ -8,11 +8,19 @@
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <trial_builders.h>
+#include <unistd.h>
 
 using namespace trajfill;
 namespace fs = std::filesystem;
@@ -449,4 +457,242 @@ TEST_F(CliTest, DonorOverridesReachTheFill)
     EXPECT_NE(bad.err.find("NOPE"), std::string::npos) << bad.err;
     const auto badFill = runCli({ "fill", kPig, out, "--method", "pca", "--include-donors", "NOPE" });
     EXPECT_EQ(badFill.status, 1);
+}
+
+namespace {
+
+/// Files in `dir` whose name holds writeFileAtomic's temporary-file marker.
+std::vector<std::string> tempFilesIn(const fs::path& dir)
+{
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().find(kTempFileMarker) != std::string::npos)
+            out.push_back(e.path().filename().string());
+    return out;
+}
+
+std::string slurp(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return { std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>() };
+}
+
+/// Every byte sequence is well-formed UTF-8 (an independent check of the JSON writer).
+bool validUtf8(const std::string& s)
+{
+    for (std::size_t i = 0; i < s.size();) {
+        const auto b = static_cast<unsigned char>(s[i]);
+        const std::size_t len = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
+        if (len == 0 || i + len > s.size())
+            return false;
+        for (std::size_t k = 1; k < len; ++k)
+            if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80)
+                return false;
+        if (len == 2 && b < 0xc2)
+            return false;
+        i += len;
+    }
+    return true;
+}
+
+} // namespace
+
+TEST_F(CliTest, ASignalDuringALargeWriteLeavesNoTemporaryFile)
+{
+    // A real long trial (60 markers x 60,000 frames, 58 MB as C3D): the temporary file is caught while it is
+    // being written and the process gets SIGTERM or SIGINT (Ctrl-C), as a user's kill would.
+    const std::string in = path("long.c3d");
+    ASSERT_TRUE(writeTrialFile(test::makeHelix(60000, 60), in));
+    for (const auto& [sig, out] :
+        { std::pair { SIGTERM, std::string("out.c3d") }, std::pair { SIGINT, std::string("out.trc") } }) {
+        const std::string target = path(out);
+        const pid_t pid = ::fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            const int devnull = ::open("/dev/null", O_WRONLY);
+            ::dup2(devnull, 1);
+            ::execl(
+                TRAJFILL_CLI_EXE, TRAJFILL_CLI_EXE, "convert", in.c_str(), target.c_str(), static_cast<char*>(nullptr));
+            ::_exit(127);
+        }
+        // Wait for the temporary file to hold data (C3D streams its blocks) or, for TRC (encoded whole before
+        // it is written), just to exist; then signal the writer.
+        bool caught = false;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (!caught && std::chrono::steady_clock::now() < deadline) {
+            for (const auto& name : tempFilesIn(m_dir)) {
+                std::error_code ec;
+                const auto size = fs::file_size(m_dir / name, ec);
+                if (!ec && (size > 0 || out.ends_with(".trc")))
+                    caught = true;
+            }
+            if (!caught) {
+                int status = 0;
+                if (::waitpid(pid, &status, WNOHANG) == pid)
+                    FAIL() << out << ": the write ended before it could be interrupted";
+                std::this_thread::sleep_for(std::chrono::microseconds(200));
+            }
+        }
+        ASSERT_TRUE(caught) << out << ": no temporary file appeared";
+        ASSERT_EQ(::kill(pid, sig), 0);
+        int status = 0;
+        ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << out << ": status " << status;
+        EXPECT_TRUE(tempFilesIn(m_dir).empty()) << out << ": " << tempFilesIn(m_dir).front();
+        EXPECT_FALSE(fs::exists(target)) << out;
+    }
+}
+
+TEST_F(CliTest, StaleTemporaryFilesOfOursAreRemovedOnTheNextWriteToTheFolder)
+{
+    // What a kill -9 leaves: our pattern, unchanged for over a minute. A fresh one may be another process's
+    // write under way and stays; so do files of other names.
+    const auto old = fs::file_time_type::clock::now() - std::chrono::minutes(5);
+    for (const char* name : { ".walk.c3d.trajfill-123456.tmp", ".other.trc.trajfill-7.tmp", ".walk.c3d.trajfill-99.tmp",
+             ".walk.c3d.trajfill-x.tmp", "notes.tmp" }) {
+        std::ofstream(path(name)) << "partial";
+        if (std::string(name) != ".walk.c3d.trajfill-99.tmp")
+            fs::last_write_time(path(name), old);
+    }
+    const CliRun r = runCli({ "convert", kGaitTrc, path("out.c3d") });
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_FALSE(fs::exists(path(".walk.c3d.trajfill-123456.tmp")));
+    EXPECT_FALSE(fs::exists(path(".other.trc.trajfill-7.tmp")));
+    EXPECT_TRUE(fs::exists(path(".walk.c3d.trajfill-99.tmp"))); // fresh
+    EXPECT_TRUE(fs::exists(path(".walk.c3d.trajfill-x.tmp"))); // not our pattern
+    EXPECT_TRUE(fs::exists(path("notes.tmp")));
+    EXPECT_TRUE(fs::exists(path("out.c3d")));
+}
+
+TEST_F(CliTest, WritingOverASymlinkOrFifoIsRefusedUnlessForced)
+{
+    const std::string real = path("real.trc");
+    std::ofstream(real) << "keep me";
+    fs::create_symlink(real, path("link.trc"));
+    CliRun r = runCli({ "convert", kGaitTrc, path("link.trc") });
+    EXPECT_EQ(r.status, 3);
+    EXPECT_NE(r.err.find("link.trc: is a symbolic link"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_symlink(path("link.trc")));
+    EXPECT_EQ(slurp(real), "keep me");
+    // --force writes the file the link names; the link stays a link.
+    r = runCli({ "convert", kGaitTrc, path("link.trc"), "--force" });
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(path("link.trc")));
+    EXPECT_EQ(readOrFail(real).frameCount(), readOrFail(kGaitTrc).frameCount());
+
+    const std::string fifo = path("pipe.trc");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    r = runCli({ "fill", kGaitTrc, fifo, "--method", "linear" });
+    EXPECT_EQ(r.status, 3);
+    EXPECT_NE(r.err.find("pipe.trc: is a FIFO"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    // --force streams into the FIFO, as `cat > pipe` would.
+    std::string received;
+    std::thread reader([&] { received = slurp(fifo); });
+    r = runCli({ "convert", kGaitTrc, fifo, "--force" });
+    reader.join();
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    EXPECT_NE(received.find("PathFileType"), std::string::npos);
+    EXPECT_TRUE(tempFilesIn(m_dir).empty());
+}
+
+TEST_F(CliTest, LabelsAreValidUtf8InJsonAndControlCharactersEscapedInText)
+{
+    // A Latin-1 label (0xfc) and one carrying a terminal escape sequence (ESC [ 2 J clears the screen).
+    Trial t = test::makeHelix(20, 2);
+    t.markers[0].label = "M\xfcller";
+    t.markers[1].label = "EVIL\x1b[2J\x9b";
+    t.markers[1].description = "bell\x07";
+    const std::string file = path("labels.c3d");
+    ASSERT_TRUE(writeTrialFile(t, file));
+
+    const CliRun j = runCli({ "info", "--json", file });
+    ASSERT_EQ(j.status, 0) << j.err;
+    EXPECT_TRUE(validUtf8(j.out)) << j.out;
+    EXPECT_NE(j.out.find("\"label\":\"M\xc3\xbcller\""), std::string::npos) << j.out; // transcoded from Latin-1
+    EXPECT_NE(j.out.find("EVIL\\u001b[2J\\u009b"), std::string::npos) << j.out;
+    EXPECT_NE(j.out.find("bell\\u0007"), std::string::npos) << j.out;
+
+    for (const auto& cmd : { std::vector<std::string> { "info", file }, std::vector<std::string> { "gaps", file } }) {
+        const CliRun r = runCli(cmd);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
+        EXPECT_EQ(r.out.find('\x9b'), std::string::npos) << r.out;
+    }
+    const CliRun r = runCli({ "info", file });
+    EXPECT_NE(r.out.find("EVIL\\x1b[2J\\x9b"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("M\\xfcller"), std::string::npos) << r.out;
+    // The same in messages on stderr.
+    const CliRun g = runCli({ "gaps", file, "--marker", "no\x1b]0;title\x07" });
+    EXPECT_EQ(g.status, 1);
+    EXPECT_EQ(g.err.find('\x1b'), std::string::npos) << g.err;
+    EXPECT_NE(g.err.find("no\\x1b]0;title\\x07"), std::string::npos) << g.err;
+}
+
+TEST_F(CliTest, ATrialThatReadsButCannotBeSavedExitsThree)
+{
+    // 65,536 points: more than a C3D's POINT:USED can hold.
+    std::vector<std::string> labels;
+    for (int m = 0; m < 65536; ++m)
+        labels.push_back("P" + std::to_string(m));
+    const Trial t = test::makeTrial(2, labels, [](std::size_t m, std::size_t i) {
+        return std::array<double, 3> { static_cast<double>(m), static_cast<double>(i), 1.0 };
+    });
+    const std::string wide = path("wide.csv");
+    ASSERT_TRUE(writeTrialFile(t, wide, "csv"));
+    const CliRun r = runCli({ "convert", wide, path("wide.c3d") });
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_NE(r.err.find("wide.c3d"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("wide.c3d")));
+}
+
+TEST_F(CliTest, FillChecksTheOutputFormatBeforeFilling)
+{
+    const CliRun r = runCli({ "fill", kGaitTrc, path("out.xyz"), "--method", "linear" });
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("out.xyz: cannot tell which format"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("filled"), std::string::npos) << r.out; // nothing was filled first
+    const CliRun c = runCli({ "convert", path("nope.c3d"), path("out.xyz") });
+    EXPECT_EQ(c.status, 1) << c.err; // the output is checked before the input is read
+}
+
+TEST_F(CliTest, ReadingFromAPipeSaysSo)
+{
+    const std::string fifo = path("in.c3d");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const CliRun r = runCli({ "info", fifo });
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("in.c3d: is a pipe"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("empty"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, BadParameterValuesAreRefusedWithExitOne)
+{
+    const std::string out = path("out.trc");
+    for (const std::vector<std::string>& args : {
+             std::vector<std::string> { "fill", kGaitTrc, out, "--method", "pca", "--param", "edge-correction=maybe" },
+             { "fill", kGaitTrc, out, "--method", "woltring", "--param", "edge-correction=maybe" },
+             { "fill", kGaitTrc, out, "--method", "lagrange", "--param", "degree=nan" },
+             { "fill", kGaitTrc, out, "--method", "lagrange", "--param", "degree=1e999" },
+             { "fill", kGaitTrc, out, "--method", "lagrange", "--param", "degree=-3" },
+             { "fill", kGaitTrc, out, "--method", "kalman", "--param", "tol=nan" },
+             { "fill", kGaitTrc, out, "--method", "kalman", "--param", "tol=inf" },
+             { "fill", kGaitTrc, out, "--method", "kalman", "--param", "tol=0.6" },
+             { "fill", kGaitTrc, out, "--method", "pca", "--param", "weight-scale=1e999" },
+             { "fill", kGaitTrc, out, "--method", "linear", "--max-gap", "-1" },
+             { "fill", kGaitTrc, out, "--method", "linear", "--max-gap", "nan" },
+             { "evaluate", kGaitTrc, "--seed", "-1" },
+             { "evaluate", kGaitTrc, "--seed", "nan" },
+             { "paper", "--seed", "-1" },
+             { "evaluate", kGaitTrc, "--gaps-per-length", "nan" },
+             { "gaps", kGaitTrc, "--marker", "" },
+         }) {
+        const CliRun r = runCli(args);
+        std::string joined;
+        for (const auto& a : args)
+            joined += a + " ";
+        EXPECT_EQ(r.status, 1) << joined << "\n" << r.out << r.err;
+        EXPECT_FALSE(fs::exists(out)) << joined;
+    }
 }

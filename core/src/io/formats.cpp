@@ -4,11 +4,16 @@
 #include <trajfill/model/roles.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <ctime>
+#include <dirent.h>
 #include <fcntl.h>
 #include <filesystem>
 #include <random>
+#include <string_view>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -196,66 +201,262 @@ Result<ReadOutcome> readTrialFile(const std::string& path, const ReadOptions& op
     return r;
 }
 
-Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes)
+namespace {
+
+// Temporary files being written, for the signal handler: fixed slots (no allocation, no locks), each
+// 0 free, 1 being filled in, 2 holding a path the handler may unlink.
+constexpr std::size_t kTempSlots = 32;
+constexpr std::size_t kTempPathMax = 4096;
+struct TempSlot
 {
-    return writeFileAtomic(path, [bytes](const TrialFormat::ByteSink& sink) { return sink(bytes); });
+    std::atomic<int> state { 0 };
+    char path[kTempPathMax] {};
+};
+TempSlot g_tempSlots[kTempSlots];
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+
+/// Registers a temporary file's path for removeTempFilesBeingWritten for as long as it lives.
+class TempFileGuard
+{
+public:
+    explicit TempFileGuard(std::string path)
+        : m_path(std::move(path))
+    {
+        if (m_path.size() >= kTempPathMax)
+            return; // not removed on a signal, but still on every error path and by the stale sweep
+        for (std::size_t i = 0; i < kTempSlots; ++i) {
+            int expected = 0;
+            if (g_tempSlots[i].state.compare_exchange_strong(expected, 1)) {
+                std::memcpy(g_tempSlots[i].path, m_path.c_str(), m_path.size() + 1);
+                g_tempSlots[i].state.store(2);
+                m_slot = static_cast<int>(i);
+                return;
+            }
+        }
+    }
+    TempFileGuard(const TempFileGuard&) = delete;
+    TempFileGuard& operator=(const TempFileGuard&) = delete;
+    /// Removes the file unless it was renamed into place (kept()).
+    ~TempFileGuard()
+    {
+        if (!m_kept)
+            ::unlink(m_path.c_str());
+        if (m_slot >= 0)
+            g_tempSlots[m_slot].state.store(0);
+    }
+    void kept() { m_kept = true; }
+    const std::string& path() const { return m_path; }
+
+private:
+    std::string m_path;
+    int m_slot = -1;
+    bool m_kept = false;
+};
+
+extern "C" void trajfillTempFileSignalHandler(int sig)
+{
+    const int savedErrno = errno;
+    removeTempFilesBeingWritten();
+    errno = savedErrno;
+    ::signal(sig, SIG_DFL);
+    ::raise(sig); // delivered with the default action once this handler returns
 }
 
-Status writeFileAtomic(const std::string& path, const std::function<Status(const TrialFormat::ByteSink&)>& produce)
+/// ".NAME.trajfill-DIGITS.tmp"
+bool isOurTempName(const char* name)
+{
+    const std::string_view n(name);
+    constexpr std::string_view suffix = ".tmp";
+    if (n.size() < 2 || n[0] != '.' || n.size() <= suffix.size() || n.substr(n.size() - suffix.size()) != suffix)
+        return false;
+    const std::string_view stem = n.substr(0, n.size() - suffix.size());
+    const auto at = stem.rfind(kTempFileMarker);
+    if (at == std::string_view::npos || at < 2)
+        return false;
+    const std::string_view digits = stem.substr(at + std::strlen(kTempFileMarker));
+    return !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+std::string describeNode(mode_t mode)
+{
+    if (S_ISLNK(mode))
+        return "a symbolic link";
+    if (S_ISFIFO(mode))
+        return "a FIFO (named pipe)";
+    if (S_ISCHR(mode))
+        return "a character device";
+    if (S_ISBLK(mode))
+        return "a block device";
+    if (S_ISSOCK(mode))
+        return "a socket";
+    if (S_ISDIR(mode))
+        return "a folder";
+    return "not a regular file";
+}
+
+/// Hands every piece to fd; the error names `path`.
+Status writeAll(int fd, const std::string& path, std::span<const std::byte> piece, const char* untouched)
+{
+    const std::byte* p = piece.data();
+    std::size_t left = piece.size();
+    while (left > 0) {
+        const ssize_t w = ::write(fd, p, left);
+        if (w < 0) {
+            if (errno == EINTR)
+                continue;
+            return makeError(ErrorCode::Io, path + ": writing failed (" + std::strerror(errno) + ")" + untouched);
+        }
+        p += w;
+        left -= static_cast<std::size_t>(w);
+    }
+    return Ok {};
+}
+
+/// --force on a FIFO or device: written in place, as `cat > path` would.
+Status writeInPlace(const std::string& path, const std::function<Status(const TrialFormat::ByteSink&)>& produce)
+{
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0)
+        return makeError(ErrorCode::Io, path + ": cannot open for writing: " + std::strerror(errno));
+    auto st = produce([&](std::span<const std::byte> piece) { return writeAll(fd, path, piece, ""); });
+    if (::close(fd) != 0 && st)
+        return makeError(ErrorCode::Io, path + ": writing failed (" + std::strerror(errno) + ")");
+    return st;
+}
+
+} // namespace
+
+void removeTempFilesBeingWritten() noexcept
+{
+    for (auto& slot : g_tempSlots)
+        if (slot.state.load() == 2)
+            ::unlink(slot.path);
+}
+
+void installTempFileCleanupOnSignals()
+{
+    for (const int sig : { SIGINT, SIGTERM, SIGHUP }) {
+        struct sigaction old
+        {
+        };
+        if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL)
+            continue; // ignored (nohup) or handled by the program itself: left alone
+        struct sigaction sa
+        {
+        };
+        sa.sa_handler = trajfillTempFileSignalHandler;
+        sigemptyset(&sa.sa_mask);
+        sa.sa_flags = 0;
+        ::sigaction(sig, &sa, nullptr);
+    }
+}
+
+std::size_t removeStaleTempFiles(const std::string& dir, int minAgeSeconds)
+{
+    DIR* d = ::opendir(dir.c_str());
+    if (!d)
+        return 0;
+    const std::time_t now = std::time(nullptr);
+    std::size_t removed = 0;
+    while (const dirent* e = ::readdir(d)) {
+        if (!isOurTempName(e->d_name))
+            continue;
+        struct stat st
+        {
+        };
+        if (::fstatat(::dirfd(d), e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0)
+            continue;
+        // Only regular files of this user untouched for the whole age: a write under way updates its
+        // file's time with every block, a killed one no longer does.
+        if (!S_ISREG(st.st_mode) || st.st_uid != ::geteuid() || now - st.st_mtime < minAgeSeconds)
+            continue;
+        if (::unlinkat(::dirfd(d), e->d_name, 0) == 0)
+            ++removed;
+    }
+    ::closedir(d);
+    return removed;
+}
+
+Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes, bool force)
+{
+    return writeFileAtomic(
+        path, [bytes](const TrialFormat::ByteSink& sink) { return sink(bytes); }, force);
+}
+
+Status writeFileAtomic(
+    const std::string& path, const std::function<Status(const TrialFormat::ByteSink&)>& produce, bool force)
 {
     namespace fs = std::filesystem;
+    struct stat node
+    {
+    };
+    if (::lstat(path.c_str(), &node) == 0 && !S_ISREG(node.st_mode)) {
+        if (S_ISDIR(node.st_mode))
+            return makeError(ErrorCode::Io, path + ": is a folder; give a file name to write");
+        if (!force)
+            return makeError(ErrorCode::Io,
+                path + ": is " + describeNode(node.st_mode)
+                    + ", not a regular file; not written (--force writes to what it names)");
+        if (S_ISLNK(node.st_mode)) {
+            std::error_code ec;
+            const fs::path target = fs::weakly_canonical(fs::path(path), ec);
+            if (ec)
+                return makeError(ErrorCode::Io, path + ": cannot follow the symbolic link: " + ec.message());
+            return writeFileAtomic(target.string(), produce, true);
+        }
+        return writeInPlace(path, produce);
+    }
+
     const fs::path target(path);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    removeStaleTempFiles(dir.string());
     std::random_device rd;
-    std::string tmpName(".");
-    tmpName += target.filename().string();
-    tmpName += ".trajfill-";
-    tmpName += std::to_string(rd() % 1000000);
-    tmpName += ".tmp";
-    const fs::path tmp = dir / tmpName;
-
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    int fd = -1;
+    std::string tmp;
+    for (int attempt = 0; attempt < 8 && fd < 0; ++attempt) {
+        std::string tmpName(".");
+        tmpName += target.filename().string();
+        tmpName += kTempFileMarker;
+        tmpName += std::to_string(rd() % 1000000);
+        tmpName += ".tmp";
+        tmp = (dir / tmpName).string();
+        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+        if (fd < 0 && errno != EEXIST)
+            break;
+    }
     if (fd < 0)
         return makeError(
             ErrorCode::Io, path + ": cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+    // From here on the temporary file is removed on every way out but the final rename (an error, an
+    // exception from `produce`, a signal once installTempFileCleanupOnSignals ran).
+    TempFileGuard guard(tmp);
+    struct FdCloser
+    {
+        int& fd;
+        ~FdCloser()
+        {
+            if (fd >= 0)
+                ::close(fd);
+        }
+    } closer { fd };
     // Keep the target's permissions when replacing it.
     struct stat st
     {
     };
     if (::stat(path.c_str(), &st) == 0)
         ::fchmod(fd, st.st_mode & 07777);
-    auto sink = [&](std::span<const std::byte> piece) -> Status {
-        const std::byte* p = piece.data();
-        std::size_t left = piece.size();
-        while (left > 0) {
-            const ssize_t w = ::write(fd, p, left);
-            if (w < 0) {
-                if (errno == EINTR)
-                    continue;
-                return makeError(ErrorCode::Io,
-                    path + ": writing failed (" + std::strerror(errno) + "); the existing file was not touched");
-            }
-            p += w;
-            left -= static_cast<std::size_t>(w);
-        }
-        return Ok {};
-    };
-    if (auto produced = produce(sink); !produced) {
-        ::close(fd);
-        ::unlink(tmp.c_str());
+    constexpr const char* untouched = "; the existing file was not touched";
+    auto sink = [&](std::span<const std::byte> piece) { return writeAll(fd, path, piece, untouched); };
+    if (auto produced = produce(sink); !produced)
         return produced;
-    }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        const std::string why = std::strerror(errno);
-        ::unlink(tmp.c_str());
-        return makeError(ErrorCode::Io, path + ": writing failed (" + why + "); the existing file was not touched");
-    }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        ::unlink(tmp.c_str());
-        return makeError(
-            ErrorCode::Io, path + ": cannot replace the file (" + why + "); the existing file was not touched");
-    }
+    const bool synced = ::fsync(fd) == 0;
+    const int closed = ::close(fd);
+    fd = -1;
+    if (!synced || closed != 0)
+        return makeError(ErrorCode::Io, path + ": writing failed (" + std::strerror(errno) + ")" + untouched);
+    if (::rename(tmp.c_str(), path.c_str()) != 0)
+        return makeError(ErrorCode::Io, path + ": cannot replace the file (" + std::strerror(errno) + ")" + untouched);
+    guard.kept();
     return Ok {};
 }
 
@@ -274,23 +475,26 @@ Status writeTrialFile(
         named.fileName = std::filesystem::path(path).filename().string();
     // The file is streamed into the temporary file as it is encoded, so a long trial is not held
     // in memory a second time as its file's bytes.
-    return writeFileAtomic(path, [&](const TrialFormat::ByteSink& sink) -> Status {
-        bool sinkFailed = false;
-        auto st = format->writeTo(
-            trial,
-            [&](std::span<const std::byte> piece) {
-                auto r = sink(piece);
-                sinkFailed = sinkFailed || !r;
-                return r;
-            },
-            named);
-        if (!st && !sinkFailed) {
-            Error e = st.error();
-            e.message = path + ": " + e.message;
-            return e;
-        }
-        return st;
-    });
+    return writeFileAtomic(
+        path,
+        [&](const TrialFormat::ByteSink& sink) -> Status {
+            bool sinkFailed = false;
+            auto st = format->writeTo(
+                trial,
+                [&](std::span<const std::byte> piece) {
+                    auto r = sink(piece);
+                    sinkFailed = sinkFailed || !r;
+                    return r;
+                },
+                named);
+            if (!st && !sinkFailed) {
+                Error e = st.error();
+                e.message = path + ": " + e.message;
+                return e;
+            }
+            return st;
+        },
+        options.force);
 }
 
 } // namespace trajfill

@@ -49,6 +49,8 @@ struct WriteOptions
     /// line). writeTrialFile sets it from the path it writes; empty: named after the source file.
     std::string fileName;
     std::function<bool(double)> progress;
+    /// Write over a symlink, FIFO or device node (see writeFileAtomic's `force`); refused otherwise.
+    bool force = false;
 };
 
 /// A file format TrajFill reads and/or writes. Readers parse from memory, never from a path.
@@ -118,10 +120,36 @@ Status writeTrialFile(
     const Trial& trial, const std::string& path, const std::string& formatId = {}, const WriteOptions& options = {});
 
 /// Atomic write of raw bytes (temp file + fsync + rename). Used by writeTrialFile.
-Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes);
+///
+/// The temporary file is `.NAME.trajfill-N.tmp` beside the target; it is removed on every error path
+/// and, once installTempFileCleanupOnSignals() ran, on SIGINT, SIGTERM and SIGHUP. Before writing, stale
+/// temporary files of this pattern in the target's folder (the user's own, regular, unchanged for over a
+/// minute: left by a process that was killed) are removed.
+///
+/// A target that is a symlink, FIFO, device node or socket is refused (ErrorCode::Io, "... is a symbolic
+/// link ...") unless `force`: then a symlink is followed and what it names is written, a FIFO or device is
+/// written directly (not atomically, no temporary file). A regular file is always replaced atomically.
+Status writeFileAtomic(const std::string& path, std::span<const std::byte> bytes, bool force = false);
 
 /// The same, with the content produced in pieces: `produce` hands each piece to the sink it is
 /// given. The target is replaced only when `produce` and every piece succeeded.
-Status writeFileAtomic(const std::string& path, const std::function<Status(const TrialFormat::ByteSink&)>& produce);
+Status writeFileAtomic(
+    const std::string& path, const std::function<Status(const TrialFormat::ByteSink&)>& produce, bool force = false);
+
+/// The suffix pattern of writeFileAtomic's temporary files: ".NAME" + kTempFileMarker + "DIGITS.tmp".
+inline constexpr const char* kTempFileMarker = ".trajfill-";
+
+/// For programs (the CLI; the editor may too), never called by the library itself: installs handlers for
+/// SIGINT, SIGTERM and SIGHUP (those whose action is still the default) that remove the temporary files
+/// being written (removeTempFilesBeingWritten), then end the process with the signal's default action.
+void installTempFileCleanupOnSignals();
+
+/// Unlinks every temporary file writeFileAtomic is writing at this moment. Async-signal-safe (only
+/// unlink(2) on paths registered beforehand), for a program's own signal handler.
+void removeTempFilesBeingWritten() noexcept;
+
+/// Removes the stale temporary files of writeFileAtomic in `dir` (see writeFileAtomic) older than
+/// `minAgeSeconds`; returns how many were removed. writeFileAtomic calls it with 60 s.
+std::size_t removeStaleTempFiles(const std::string& dir, int minAgeSeconds = 60);
 
 } // namespace trajfill
