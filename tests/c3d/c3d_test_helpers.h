@@ -7,6 +7,7 @@
 
 #include <trajfill/io/formats.h>
 #include <trajfill/model/compare.h>
+#include <trajfill/model/roles.h>
 
 #include <algorithm>
 #include <cctype>
@@ -49,6 +50,27 @@ inline void keepFirstFrames(Trial& t, std::size_t n)
         ch.resize(n * static_cast<std::size_t>(std::max(0, t.analog.samplesPerFrame)));
 }
 
+/// Whether the C3D reader treats an exactly 0,0,0 sample with a valid residual as missing: for
+/// physical markers (and unlabelled trajectories) by their names and the POINT model-output lists,
+/// as assignPointRoles gives roles before it looks at samples; model outputs and computed points
+/// keep such a sample valid.
+inline std::vector<bool> zeroIsMissingByName(const Trial& t)
+{
+    Trial probe;
+    probe.markers.resize(t.markers.size());
+    for (std::size_t m = 0; m < t.markers.size(); ++m)
+        probe.markers[m].label = t.markers[m].label;
+    if (t.c3d) {
+        probe.c3d = C3dMeta {};
+        probe.c3d->items = t.c3d->items;
+    }
+    assignPointRoles(probe);
+    std::vector<bool> out;
+    for (const auto& mk : probe.markers)
+        out.push_back(mk.role == PointRole::Marker || mk.role == PointRole::Unlabeled);
+    return out;
+}
+
 inline void checkAgainstFacts(const Trial& t, const Json& f, const std::string& who, double coordTol)
 {
     ASSERT_EQ(t.markers.size(), static_cast<std::size_t>(f["points"].num)) << who;
@@ -68,12 +90,14 @@ inline void checkAgainstFacts(const Trial& t, const Json& f, const std::string& 
     const Json& labels = f["labels"];
     for (std::size_t m = 0; m < t.markers.size() && m < labels.size(); ++m)
         EXPECT_EQ(t.markers[m].label, labels[m].str) << who << " point " << m;
-    // We read ezc3d's "valid but exactly 0,0,0" samples as missing too.
+    // We read ezc3d's "valid but exactly 0,0,0" samples as missing too for physical markers; for
+    // model outputs and computed points they stay valid, as for ezc3d.
     const Json& invalid = f["invalid"];
     const Json& zero = f["valid_zero"];
+    const auto zeroMissing = zeroIsMissingByName(t);
     for (std::size_t m = 0; m < t.markers.size(); ++m) {
         const auto missing = t.frameCount() - t.markers[m].traj.validCount();
-        EXPECT_EQ(missing, static_cast<std::size_t>(invalid[m].num + zero[m].num))
+        EXPECT_EQ(missing, static_cast<std::size_t>(invalid[m].num + (zeroMissing[m] ? zero[m].num : 0.0)))
             << who << " point " << t.markers[m].label;
     }
     const Json& sf = f["sample_frames"];

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <memory>
 #include <system_error>
 
 namespace trajfill {
@@ -183,9 +184,79 @@ Status validateMarkerParams(const FillMethod& method, const ParamValues& values,
     return Ok {};
 }
 
+namespace {
+
+/// The one finite check every fill passes before it becomes a patch: the patch covers the gap and
+/// every coordinate is finite. A non-finite result (inf or NaN from a degenerate fit, a division by
+/// zero, bad data) is a refusal with the reason, never "filled".
+Result<FillOutcome> checkFinite(const FillMethod& method, const FillRequest& request, Result<FillOutcome> result)
+{
+    if (!result)
+        return result;
+    const TrajectoryPatch& p = result->patch;
+    const auto n = static_cast<std::size_t>(std::max<std::int64_t>(0, request.gap.size()));
+    if (p.x.size() != n || p.y.size() != n || p.z.size() != n)
+        return makeError(ErrorCode::Refused,
+            "method " + method.id() + " returned " + std::to_string(p.x.size()) + " samples for a gap of "
+                + std::to_string(n) + " frames; not filled");
+    std::size_t bad = 0, firstBad = n;
+    double badValue = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        for (const double v : { p.x[i], p.y[i], p.z[i] }) {
+            if (std::isfinite(v))
+                continue;
+            if (bad == 0) {
+                firstBad = i;
+                badValue = v;
+            }
+            ++bad;
+            break;
+        }
+    }
+    if (bad == 0)
+        return result;
+    const std::string what = std::isnan(badValue) ? "NaN" : (badValue > 0 ? "+inf" : "-inf");
+    const std::int64_t frame = request.trial
+        ? request.trial->toFileFrame(request.gap.begin + static_cast<std::int64_t>(firstBad))
+        : request.gap.begin + static_cast<std::int64_t>(firstBad);
+    return makeError(ErrorCode::Refused,
+        "method " + method.id() + " computed a non-finite coordinate (" + what + ") for " + std::to_string(bad)
+            + " of the " + std::to_string(n) + " frames, first at frame " + std::to_string(frame) + "; not filled");
+}
+
+/// A registered method as the rest of TrajFill sees it: the method itself, with checkFinite on
+/// every result (so the editor, the CLI, batch fills, evaluation and auto's candidates all get it).
+class FiniteChecked final : public FillMethod
+{
+public:
+    explicit FiniteChecked(std::unique_ptr<FillMethod> inner)
+        : m_inner(std::move(inner))
+    {
+    }
+    std::string id() const override { return m_inner->id(); }
+    std::string displayName() const override { return m_inner->displayName(); }
+    std::string description() const override { return m_inner->description(); }
+    std::vector<ParamSpec> parameters() const override { return m_inner->parameters(); }
+    FillRequirements requirements(const ParamValues& params, std::int64_t gapLength) const override
+    {
+        return m_inner->requirements(params, gapLength);
+    }
+    Result<FillOutcome> fill(const FillRequest& request) const override
+    {
+        return checkFinite(*m_inner, request, m_inner->fill(request));
+    }
+
+private:
+    std::unique_ptr<FillMethod> m_inner;
+};
+
+} // namespace
+
 void FillRegistry::add(std::unique_ptr<FillMethod> method)
 {
-    m_methods.push_back(std::move(method));
+    if (!method)
+        return;
+    m_methods.push_back(std::make_unique<FiniteChecked>(std::move(method)));
 }
 
 const FillMethod* FillRegistry::find(const std::string& id) const

@@ -8,15 +8,19 @@
 #include "io/c3d/c3d_numbers.h"
 #include "io/c3d/c3d_params.h"
 
+#include <trajfill/model/roles.h>
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <thread>
 
 namespace trajfill::io::c3d {
@@ -306,31 +310,46 @@ ReadOutcome Reader::run()
             + " Hz) differ; using the header");
     }
 
-    // --- analog layout
+    // --- analog layout: every source of the words per frame, checked against the data below
     std::int64_t channels = 0;
     if (const auto used = toCount(firstNumber(findParam(items, "ANALOG", "USED"), true)))
         channels = *used;
     else if (hAnalogPerFrame > 0)
         warn("the header announces " + std::to_string(hAnalogPerFrame)
             + " analog samples per frame but there is no ANALOG:USED; analog data skipped as unlabelled words");
-    std::int64_t spf = 0;
     const auto aRate = firstNumber(findParam(items, "ANALOG", "RATE"));
+    // Candidates for the analog samples per frame of each channel, in order of trust.
+    struct Layout
+    {
+        std::int64_t spf;
+        std::string who;
+    };
+    std::vector<Layout> layouts;
+    auto addLayout = [&](std::int64_t s, const std::string& who) {
+        if (s <= 0 || s > 65535)
+            return;
+        for (auto& l : layouts)
+            if (l.spf == s)
+                return;
+        layouts.push_back({ s, who });
+    };
     if (channels > 0) {
         if (hAnalogPerFrame > 0 && hAnalogPerFrame % channels == 0)
-            spf = hAnalogPerFrame / channels;
-        else if (aRate && rate > 0 && std::isfinite(*aRate) && *aRate > 0 && *aRate / rate < 65536.0) {
-            spf = std::max<std::int64_t>(1, std::llround(*aRate / rate));
+            addLayout(hAnalogPerFrame / channels,
+                "the header (" + std::to_string(hAnalogPerFrame)
+                    + " analog words per frame / ANALOG:USED = " + std::to_string(channels) + ")");
+        else if (hAnalogPerFrame > 0)
             warn("the header's analog sample count (" + std::to_string(hAnalogPerFrame)
-                + ") does not fit ANALOG:USED = " + std::to_string(channels)
-                + "; using ANALOG:RATE / POINT:RATE = " + std::to_string(spf));
-        } else {
-            spf = 1;
-            warn("cannot tell the analog samples per frame; assuming 1");
+                + ") does not fit ANALOG:USED = " + std::to_string(channels));
+        addLayout(hU16(18), "the header's samples-per-frame word");
+        if (aRate && rate > 0 && std::isfinite(*aRate) && *aRate > 0 && *aRate / rate < 65536.0) {
+            const double ratio = *aRate / rate;
+            const auto r = std::llround(ratio);
+            if (r >= 1 && std::fabs(ratio - static_cast<double>(r)) <= 0.01 * ratio)
+                addLayout(r, "ANALOG:RATE / POINT:RATE");
         }
     }
-    // Words per frame: points then analog. Without ANALOG:USED the header count still takes room.
-    const std::int64_t analogWords = channels > 0 ? channels * spf : hAnalogPerFrame;
-    const std::size_t frameBytes = static_cast<std::size_t>(nPoints * 4 + analogWords) * word;
+    const bool anyWords = nPoints > 0 || channels > 0 || hAnalogPerFrame > 0;
 
     // --- data start
     const auto pDataStart = toCount(firstNumber(findParam(items, "POINT", "DATA_START"), true));
@@ -343,7 +362,7 @@ ReadOutcome Reader::run()
             warn("the header's data start block " + std::to_string(hDataStart)
                 + " is impossible; using POINT:DATA_START = " + std::to_string(*pDataStart));
             dataStart = *pDataStart;
-        } else if (frameBytes > 0) {
+        } else if (anyWords) {
             fail(ErrorCode::Malformed,
                 name + ": the data section start (block " + std::to_string(hDataStart) + ") lies outside the file ("
                     + std::to_string(size) + " bytes)",
@@ -356,10 +375,9 @@ ReadOutcome Reader::run()
             + std::to_string(hDataStart) + "); using the header");
     }
     const std::size_t dataOffset = dataStart > 0 ? static_cast<std::size_t>(dataStart - 1) * kBlock : size;
+    const std::size_t dataBytes = size - std::min(size, dataOffset);
 
-    // --- frames
-    const std::uint64_t avail =
-        frameBytes > 0 ? (size - std::min(size, dataOffset)) / frameBytes : std::numeric_limits<std::uint64_t>::max();
+    // --- frame counts the header and the parameters claim (checked against the data below)
     std::int64_t nHeader = hLast >= hFirst ? hLast - hFirst + 1 : 0;
     const auto pFrames = toCount(firstNumber(findParam(items, "POINT", "FRAMES"), true));
     const auto pLong = toCount(firstNumber(findParam(items, "POINT", "LONG_FRAMES")));
@@ -392,6 +410,63 @@ ReadOutcome Reader::run()
     // A header at its 16-bit limit is the last resort.
     if (headerSaturated && nHeader > 0)
         candidates.emplace_back("the header", nHeader);
+    // The layout: where the sources agree, theirs; where they disagree, the one whose frames fill
+    // the data section exactly (a claimed frame count of them, up to one block of padding).
+    std::int64_t spf = 0;
+    if (channels > 0) {
+        auto frameBytesFor = [&](std::int64_t s) {
+            return static_cast<std::size_t>(nPoints * 4 + channels * s) * word;
+        };
+        auto fits = [&](std::int64_t s) -> std::int64_t {
+            const std::size_t fb = frameBytesFor(s);
+            for (const auto& [who, n] : candidates) {
+                (void)who;
+                if (n <= 0 || fb == 0 || static_cast<std::uint64_t>(n) > dataBytes / fb)
+                    continue;
+                const std::size_t used = static_cast<std::size_t>(n) * fb;
+                if (dataBytes - used <= kBlock)
+                    return n;
+            }
+            return 0;
+        };
+        if (layouts.empty()) {
+            spf = 1;
+            warn("cannot tell the analog samples per frame; assuming 1");
+        } else if (layouts.size() == 1) {
+            spf = layouts.front().spf;
+        } else {
+            std::string said;
+            for (const auto& l : layouts)
+                said += (said.empty() ? "" : ", ") + l.who + " says " + std::to_string(l.spf);
+            std::vector<std::size_t> fitting;
+            std::int64_t fitFrames = 0;
+            for (std::size_t i = 0; i < layouts.size(); ++i)
+                if (const auto n = fits(layouts[i].spf)) {
+                    fitting.push_back(i);
+                    fitFrames = n;
+                }
+            const std::string section = "the data section (" + std::to_string(dataBytes) + " bytes from block "
+                + std::to_string(dataStart) + ")";
+            if (fitting.size() == 1) {
+                const Layout& l = layouts[fitting.front()];
+                spf = l.spf;
+                warn("analog samples per frame: " + said + "; " + section + " fits only " + std::to_string(spf) + " ("
+                    + std::to_string(fitFrames) + " frames of " + std::to_string(frameBytesFor(spf)) + " bytes); using "
+                    + std::to_string(spf));
+            } else {
+                spf = layouts.front().spf;
+                warn("analog samples per frame: " + said + "; " + section
+                    + (fitting.empty() ? " fits none of them" : " fits more than one of them") + "; using "
+                    + std::to_string(spf) + " (" + layouts.front().who
+                    + "): the analog data and the frames may be misread");
+            }
+        }
+    }
+    // Words per frame: points then analog. Without ANALOG:USED the header count still takes room.
+    const std::int64_t analogWords = channels > 0 ? channels * spf : hAnalogPerFrame;
+    const std::size_t frameBytes = static_cast<std::size_t>(nPoints * 4 + analogWords) * word;
+    const std::uint64_t avail = frameBytes > 0 ? dataBytes / frameBytes : std::numeric_limits<std::uint64_t>::max();
+
     std::int64_t frames = 0;
     std::string chosenFrom;
     if (!candidates.empty()) {
@@ -447,8 +522,13 @@ ReadOutcome Reader::run()
         first = *actualFirst;
     else if (headerSaturated && actualFirst)
         first = *actualFirst;
-    if (frames > 0 && frameBytes == 0 && nPoints == 0 && analogWords == 0) {
-        // No data words per frame: nothing to allocate, keep the count.
+    if (frames > 0 && frameBytes == 0) {
+        // No point and no analog words per frame: the bytes hold no frame at all, whatever the
+        // count says (a 1 KB file claiming 2^32-1 frames would otherwise become a trial of that
+        // many empty frames and a text export of gigabytes).
+        warn("the file claims " + std::to_string(frames)
+            + " frames but holds no point or analog data; read as 0 frames");
+        frames = 0;
     }
 
     // --- labels
@@ -489,6 +569,25 @@ ReadOutcome Reader::run()
         mk.label = mi < labels.size() ? labels[mi] : "Point" + std::to_string(m + 1);
         mk.description = mi < descriptions.size() ? descriptions[mi] : std::string();
     }
+    // Exactly 0,0,0 with a valid residual: missing for a physical marker (writers that code gaps
+    // so), a valid sample for a model output or computed point (a power or an origin can be 0,0,0).
+    // The roles from the names and the POINT:ANGLES/FORCES/MOMENTS/POWERS/SCALARS/REACTIONS lists,
+    // as assignPointRoles gives them (with no samples, only those rules apply).
+    std::vector<std::uint8_t> zeroIsMissing(static_cast<std::size_t>(nPoints), 1);
+    {
+        Trial probe;
+        probe.markers.resize(static_cast<std::size_t>(nPoints));
+        for (std::size_t m = 0; m < probe.markers.size(); ++m)
+            probe.markers[m].label = trial.markers[m].label;
+        probe.c3d = C3dMeta {};
+        probe.c3d->items = items;
+        assignPointRoles(probe);
+        for (std::size_t m = 0; m < probe.markers.size(); ++m) {
+            const PointRole role = probe.markers[m].role;
+            zeroIsMissing[m] = role == PointRole::Marker || role == PointRole::Unlabeled ? 1 : 0;
+        }
+    }
+    std::atomic<std::size_t> nonFinite[2] = { 0, 0 };
     std::atomic<bool> cancelled { false };
     const auto nMarkers = static_cast<std::size_t>(nPoints);
     const int workers = decodeWorkers(nMarkers * nFrames);
@@ -514,11 +613,13 @@ ReadOutcome Reader::run()
         // Blocks of frames that stay in cache while each marker of the block is decoded.
         constexpr std::size_t kChunk = 256;
         std::size_t sinceReport = 0;
+        std::size_t badSamples = 0;
         for (std::size_t f0 = 0; f0 < nFrames; f0 += kChunk) {
             if (cancelled.load(std::memory_order_relaxed))
-                return;
+                break;
             const std::size_t f1 = std::min(nFrames, f0 + kChunk);
             for (std::size_t m = mBegin; m < mEnd; ++m) {
+                const bool zeroMissing = zeroIsMissing[m] != 0;
                 Trajectory& t = trial.markers[m].traj;
                 double* X = t.x.data();
                 double* Y = t.y.data();
@@ -550,7 +651,13 @@ ReadOutcome Reader::run()
                         x = fx;
                         y = fy;
                         z = fz;
-                        missing = !(fw >= 0.0f) || std::isnan(fx) || std::isnan(fy) || std::isnan(fz);
+                        // A valid residual with an infinite or NaN coordinate (or an infinite
+                        // residual) is no sample: missing, and counted for one warning.
+                        const bool finite = std::isfinite(fx) && std::isfinite(fy) && std::isfinite(fz);
+                        const bool infiniteResidual = std::isinf(fw) && fw > 0.0f;
+                        missing = !(fw >= 0.0f) || !finite || infiniteResidual;
+                        if (fw >= 0.0f && (!finite || infiniteResidual))
+                            ++badSamples;
                         w = missing ? -1 : (fw < 65536.0f ? static_cast<std::int32_t>(fw) : 0xFFFF);
                     } else {
                         x = loadI16(p, proc) * absScale;
@@ -559,12 +666,19 @@ ReadOutcome Reader::run()
                         w = loadI16(p + 6, proc);
                         missing = w < 0;
                     }
-                    if (!missing && x == 0.0 && y == 0.0 && z == 0.0)
-                        missing = true; // writers that code missing samples as 0,0,0
-                    if (missing) {
-                        X[f] = std::isnan(x) ? 0.0 : x;
-                        Y[f] = std::isnan(y) ? 0.0 : y;
-                        Z[f] = std::isnan(z) ? 0.0 : z;
+                    if (!missing && zeroMissing && x == 0.0 && y == 0.0 && z == 0.0) {
+                        // A physical marker at exactly 0,0,0 (writers that code gaps so): missing,
+                        // with its residual word kept so that it is written back as it was.
+                        X[f] = 0.0;
+                        Y[f] = 0.0;
+                        Z[f] = 0.0;
+                        V[f] = 0;
+                        R[f] = static_cast<float>((w & 0xFF) * absScale);
+                        C[f] = static_cast<std::uint8_t>((w >> 8) & 0xFF);
+                    } else if (missing) {
+                        X[f] = std::isfinite(x) ? x : 0.0;
+                        Y[f] = std::isfinite(y) ? y : 0.0;
+                        Z[f] = std::isfinite(z) ? z : 0.0;
                         V[f] = 0;
                         R[f] = -1.0f;
                         C[f] = 0;
@@ -592,10 +706,11 @@ ReadOutcome Reader::run()
                 sinceReport = 0;
                 if (!options->progress(0.9 * static_cast<double>(f1) / static_cast<double>(nFrames))) {
                     cancelled = true;
-                    return;
+                    break;
                 }
             }
         }
+        nonFinite[reportProgress ? 0 : 1] += badSamples;
     };
     if (twoThreads) {
         const std::size_t half = nMarkers / 2;
@@ -611,6 +726,8 @@ ReadOutcome Reader::run()
         fail(ErrorCode::Cancelled, name + ": reading cancelled");
     if (nPoints == 0)
         trial.setFrameCountHint(nFrames);
+    if (const std::size_t bad = nonFinite[0] + nonFinite[1]; bad > 0)
+        warn(std::to_string(bad) + " sample(s) have an infinite or NaN coordinate or residual; read as missing");
     {
         std::size_t neverSeen = 0;
         for (const auto& mk : trial.markers)
@@ -681,6 +798,20 @@ ReadOutcome Reader::run()
     // --- events and provenance
     trial.events = decodeEvents(items, meta.header);
     trial.fills = decodeFills(items, trial.firstFrame);
+    // A trial whose first frame C3D cannot hold (before 0, or past 2^32-1) was written by
+    // TrajFill numbered from 1, its own first frame kept in TRAJFILL:FIRST_FRAME: restored here.
+    if (const Item* ff = findParam(items, kFillGroup, "FIRST_FRAME"); ff && trial.firstFrame == 1) {
+        const std::string text = firstString(ff);
+        std::int64_t original = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, original);
+        if (ec == std::errc() && ptr == end && !text.empty() && original != 1 && original > -(std::int64_t { 1 } << 62)
+            && original < (std::int64_t { 1 } << 62)) {
+            warn("the file numbers its frames from 1; TrajFill saved it from a trial whose first frame was "
+                + std::to_string(original) + " (which C3D cannot hold) and restores that numbering");
+            trial.firstFrame = original;
+        }
+    }
 
     trial.source.format = "c3d";
     trial.source.detail = meta.processorName() + (isFloat ? " float" : " int16 (scale " + fmtNumber(absScale) + ")");
@@ -729,6 +860,8 @@ Result<ReadOutcome> readC3d(std::span<const std::byte> bytes, const std::string&
         err.offset = e.offset;
         return err;
     } catch (const std::bad_alloc&) {
+        return makeError(ErrorCode::Io, name + ": not enough memory to read the file");
+    } catch (const std::length_error&) {
         return makeError(ErrorCode::Io, name + ": not enough memory to read the file");
     }
 }

@@ -136,7 +136,20 @@ Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const Wri
         return makeError(ErrorCode::InvalidArgument, "C3D holds at most 65535 points");
 
     const double rate = trial.frameRate > 0 && std::isfinite(trial.frameRate) ? trial.frameRate : 0.0;
-    const std::int64_t first = trial.firstFrame;
+    // Frame numbers: C3D holds 0..65535 in the header and up to 2^32-1 in TRIAL:ACTUAL_START_FIELD /
+    // ACTUAL_END_FIELD (two unsigned 16-bit words each). A trial outside that range (a TRC starting
+    // at frame -5, a first frame of 5e9) is written whole, numbered from 1, with its own first frame
+    // in TRAJFILL:FIRST_FRAME (TrajFill restores it on reading; other software sees frames 1..N).
+    constexpr std::int64_t kMaxFrameNumber = 4294967295LL;
+    if (nFrames > static_cast<std::size_t>(kMaxFrameNumber))
+        return makeError(ErrorCode::InvalidArgument,
+            "C3D holds at most " + std::to_string(kMaxFrameNumber) + " frames; the trial has "
+                + std::to_string(nFrames));
+    std::int64_t first = trial.firstFrame;
+    const bool renumbered =
+        first < 0 || first > kMaxFrameNumber - std::max<std::int64_t>(0, static_cast<std::int64_t>(nFrames) - 1);
+    if (renumbered)
+        first = 1;
     const std::int64_t last = first + static_cast<std::int64_t>(nFrames) - 1;
     const float absScale =
         meta && meta->pointScale != 0.0f && std::isfinite(meta->pointScale) ? std::fabs(meta->pointScale) : 1.0f;
@@ -267,6 +280,11 @@ Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const Wri
 
     // --- TRAJFILL: provenance of fills, rewritten as a whole
     ed.removeGroup(kFillGroup);
+    if (renumbered) {
+        ed.ensureGroup(kFillGroup, "Gaps filled by TrajFill");
+        ed.setString(kFillGroup, "FIRST_FRAME", std::to_string(trial.firstFrame),
+            "the trial's own first frame (C3D cannot hold it; the file numbers frames from 1)");
+    }
     if (!trial.fills.empty()) {
         ed.ensureGroup(kFillGroup, "Gaps filled by TrajFill");
         std::vector<std::string> markers, ranges, methods, params, notes, errors;
@@ -280,8 +298,7 @@ Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const Wri
             }
             errors.emplace_back(est);
             markers.push_back(r.marker);
-            ranges.push_back(std::to_string(trial.toFileFrame(r.range.begin)) + "-"
-                + std::to_string(trial.toFileFrame(r.range.end - 1)));
+            ranges.push_back(std::to_string(first + r.range.begin) + "-" + std::to_string(first + r.range.end - 1));
             methods.push_back(r.method);
             std::string p;
             for (const auto& [k, v] : r.params) {
@@ -384,6 +401,15 @@ Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const Wri
                         int res = 0;
                         if (hasRes && t.residual[f] > 0.0f)
                             res = static_cast<int>(std::min(255.0, std::nearbyint(t.residual[f] * invScale)));
+                        const int mask = hasMask ? t.cameraMask[f] & 0x7F : 0;
+                        storeF32(p + 12, static_cast<float>((mask << 8) | res));
+                    } else if (hasRes && t.residual[f] >= 0.0f && t.x[f] == 0.0 && t.y[f] == 0.0 && t.z[f] == 0.0) {
+                        // A marker sample read as missing because it was exactly 0,0,0 with a valid
+                        // residual: written back with that residual word, as it was.
+                        storeF32(p, 0.0f);
+                        storeF32(p + 4, 0.0f);
+                        storeF32(p + 8, 0.0f);
+                        const int res = static_cast<int>(std::min(255.0, std::nearbyint(t.residual[f] * invScale)));
                         const int mask = hasMask ? t.cameraMask[f] & 0x7F : 0;
                         storeF32(p + 12, static_cast<float>((mask << 8) | res));
                     } else {
