@@ -494,7 +494,7 @@ TEST(C3dZeroSamples, RealFileWithZeroMarkersIsWrittenBackWordForWord)
             differ += std::memcmp(bytes.data() + a, out.data() + b, 16) != 0 ? 1 : 0;
         }
     EXPECT_EQ(zeros, 646u);
-    EXPECT_GT(compared, 40000u);
+    EXPECT_EQ(compared, 65063u);
     EXPECT_EQ(differ, 0u) << "of " << compared << " samples";
 }
 
