@@ -93,3 +93,35 @@ TEST(TextSniff, ScoresStayInRange)
         EXPECT_LE(s, 100) << f->id();
     }
 }
+
+// Issue 10: a trial of more than ~150 markers has header lines longer than 4 KiB; detection used
+// to see only the first 4 KiB, cut inside the marker-names line, and TrajFill could not read its
+// own export.
+TEST(TextSniff, WideWrittenFilesGoBackToTheirReaders)
+{
+    for (std::size_t markers : { std::size_t { 160 }, std::size_t { 400 }, std::size_t { 3000 } }) {
+        std::vector<std::string> labels;
+        for (std::size_t m = 0; m < markers; ++m)
+            labels.push_back("Subject01:LongMarkerName" + std::to_string(m));
+        const Trial t = makeTrial(
+            5, labels,
+            [](std::size_t m, std::size_t i) {
+                return std::array<double, 3> { 1000.25 + static_cast<double>(m), -2.5 * static_cast<double>(i), 3.0 };
+            },
+            100.0);
+        for (const char* id : { "trc", "mokka", "csv" }) {
+            for (const char* sep : { ",", "\t" }) {
+                WriteOptions o;
+                o.separator = sep;
+                const std::string s = writeAs(id, t, o);
+                ASSERT_GT(s.size(), 3 * 4096u) << id;
+                EXPECT_EQ(detected(std::vector<std::byte>(asBytes(s).begin(), asBytes(s).end()), "out.csv"), id)
+                    << id << " sep '" << sep << "' " << markers << " markers";
+                const auto r = readTrialBytes(asBytes(s), "out.csv");
+                ASSERT_TRUE(r.ok()) << id << " " << markers << ": " << r.error().describe();
+                EXPECT_EQ(r->trial.source.format, id);
+                EXPECT_EQ(r->trial.markers.size(), markers) << id;
+            }
+        }
+    }
+}

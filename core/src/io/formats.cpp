@@ -115,15 +115,45 @@ const TrialFormat* FormatRegistry::find(const std::string& id) const
     return nullptr;
 }
 
-const TrialFormat* FormatRegistry::detect(std::span<const std::byte> head, const std::string& name) const
+namespace {
+
+/// What the sniffers see of a file: its first 4 KiB, extended to the end of the line they end in
+/// and then by kSniffExtraLines more whole lines, so that a header line of a wide trial (a TRC,
+/// Mokka or CSV marker-names line of thousands of markers) and the lines after it are seen whole,
+/// never cut. Bounded by kSniffMaxBytes (binary files have few line ends).
+constexpr std::size_t kSniffMinBytes = 4096;
+constexpr std::size_t kSniffExtraLines = 4;
+constexpr std::size_t kSniffMaxBytes = std::size_t { 32 } << 20;
+
+std::span<const std::byte> sniffHead(std::span<const std::byte> bytes)
+{
+    const std::size_t limit = std::min(bytes.size(), kSniffMaxBytes);
+    if (limit <= kSniffMinBytes)
+        return bytes.first(limit);
+    const char* data = reinterpret_cast<const char*>(bytes.data());
+    std::size_t pos = kSniffMinBytes;
+    for (std::size_t line = 0; line <= kSniffExtraLines && pos < limit; ++line) {
+        while (pos < limit && data[pos] != '\n' && data[pos] != '\r')
+            ++pos;
+        if (pos >= limit)
+            return bytes.first(limit);
+        pos += (data[pos] == '\r' && pos + 1 < limit && data[pos + 1] == '\n') ? 2 : 1;
+    }
+    return bytes.first(std::min(pos, limit));
+}
+
+} // namespace
+
+const TrialFormat* FormatRegistry::detect(std::span<const std::byte> bytes, const std::string& name) const
 {
     const std::string ext = lowerExtension(name);
+    const std::span<const std::byte> head = sniffHead(bytes);
     const TrialFormat* best = nullptr;
     int bestScore = 0;
     for (const auto& f : m_formats) {
         if (!f->canRead())
             continue;
-        int score = f->sniff(head.first(std::min<std::size_t>(head.size(), 4096)));
+        int score = f->sniff(head);
         // The extension breaks ties between formats whose content looks alike.
         const auto exts = f->extensions();
         if (score > 0 && std::find(exts.begin(), exts.end(), ext) != exts.end())

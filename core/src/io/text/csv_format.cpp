@@ -7,6 +7,7 @@
 #include "io/formats_private.h"
 #include "io/text/text_common.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace trajfill {
@@ -70,7 +71,20 @@ struct Layout
     int timeCol = -1;
     std::size_t firstCoord = 0;
     std::vector<std::string> names;
+    double headerRate = 0.0; ///< from a Time header "Time (50 Hz)"; 0 when it has none
 };
+
+/// The rate in a Time header such as "Time (50 Hz)" (written for trials of fewer than 2 frames,
+/// whose Time column cannot tell it); 0 when there is none.
+double rateInTimeHeader(std::string_view cell)
+{
+    const auto open = cell.find('(');
+    const auto close = cell.rfind("Hz)");
+    if (open == std::string_view::npos || close == std::string_view::npos || close <= open)
+        return 0.0;
+    const auto r = parseNumber(cell.substr(open + 1, close - open - 1));
+    return r && std::isfinite(*r) && *r > 0 ? *r : 0.0;
+}
 
 Layout headerLayout(const std::vector<std::string_view>& cells)
 {
@@ -83,9 +97,10 @@ Layout headerLayout(const std::vector<std::string_view>& cells)
             && (equalsNoCase(t, "frame") || equalsNoCase(t, "frame#") || equalsNoCase(t, "frames")
                 || equalsNoCase(t, "frame number") || equalsNoCase(t, "field #")))
             L.frameCol = static_cast<int>(c);
-        else if (L.timeCol < 0 && startsWithNoCase(t, "time"))
+        else if (L.timeCol < 0 && startsWithNoCase(t, "time")) {
             L.timeCol = static_cast<int>(c);
-        else
+            L.headerRate = rateInTimeHeader(t);
+        } else
             break;
     }
     L.firstCoord = c;
@@ -105,18 +120,21 @@ public:
         LineReader lr(head);
         std::vector<std::string_view> cells;
         int dataLines = 0;
-        bool first = true, pattern = false;
+        bool first = true, pattern = false, indexOnly = false;
         std::size_t width = 0;
         char sep = 1;
+        // The head is cut at a line end (FormatRegistry::detect); one cut elsewhere (at its size
+        // bound) may end in a partial line: do not judge that one.
+        const bool cutInLine =
+            head.size() >= 4096 && static_cast<char>(head.back()) != '\n' && static_cast<char>(head.back()) != '\r';
         while (auto l = lr.next()) {
-            // The last line of a cut head may be partial: do not judge it.
-            if (lr.atEnd() && head.size() >= 4096)
+            if (lr.atEnd() && cutInLine)
                 break;
             if (isBlank(*l))
                 continue;
             if (sep == 1)
                 sep = detectSeparator(*l);
-            splitCells(*l, sep, cells);
+            splitCells(withoutBlankTail(*l, sep == 0 ? std::string_view() : std::string_view(&sep, 1)), sep, cells);
             if (first) {
                 first = false;
                 if (!allNumeric(cells)) {
@@ -124,6 +142,8 @@ public:
                     const std::size_t nc = cells.size() - L.firstCoord;
                     pattern = nc >= 3 && nc % 3 == 0 && axisStem(cells[L.firstCoord], 'X')
                         && axisStem(cells[L.firstCoord + 1], 'Y') && axisStem(cells[L.firstCoord + 2], 'Z');
+                    // "Frame,Time" alone: what the writer writes for a trial of no markers.
+                    indexOnly = L.firstCoord == 2 && nc == 0;
                     width = cells.size();
                     continue;
                 }
@@ -135,8 +155,8 @@ public:
             if (++dataLines >= 20)
                 break;
         }
-        if (dataLines == 0)
-            return 0;
+        if (dataLines == 0) // a header alone (a trial of no frames) only when it is one the writer writes
+            return pattern || indexOnly ? 40 : 0;
         if (pattern)
             return 60;
         return width % 3 == 0 ? 50 : 10;
@@ -161,7 +181,10 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     if (!line)
         fail(ErrorCode::Truncated, 0, "the file is empty");
     const char sep = detectSeparator(*line);
-    splitCells(*line, sep, cells);
+    const std::string_view sepText = sep == 0 ? std::string_view() : std::string_view(&sep, 1);
+    // The first line without its blank cells at the end (a header of millions of empty cells
+    // costs nothing).
+    splitCells(withoutBlankTail(*line, sepText), sep, cells);
     const std::int64_t firstLineNo = lr.lineNumber();
 
     Layout L;
@@ -171,7 +194,8 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         L = headerLayout(cells);
         const std::size_t used = usedCells(cells, L.firstCoord);
         const std::size_t nc = used - L.firstCoord;
-        if (nc == 0 || nc % 3 != 0)
+        // No coordinate columns at all is a trial of no markers, when Frame or Time columns say so.
+        if ((nc == 0 && L.firstCoord == 0) || nc % 3 != 0)
             fail(ErrorCode::Malformed, firstLineNo,
                 "the header names " + std::to_string(nc) + " coordinate columns; a marker needs three (x, y, z)");
         for (std::size_t k = 0; k < nc / 3; ++k) {
@@ -180,9 +204,9 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
             std::string nm;
             // The X column's stem names the marker (whether or not Y and Z agree), else the cell itself.
             if (sx)
-                nm = std::string(*sx);
+                nm = unescapeLabel(*sx);
             else
-                nm = std::string(trim(cells[c]));
+                nm = unescapeLabel(trim(cells[c]));
             if (nm.empty())
                 nm = "M" + std::to_string(k + 1);
             L.names.push_back(std::move(nm));
@@ -206,60 +230,92 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     const std::size_t budget = sampleBudget(bytes.size());
     if (n > budget)
         fail(ErrorCode::Malformed, firstLineNo, "too many columns for the size of the file");
-    for (const auto& nm : L.names)
-        addMarker(trial.markers, nm);
+    trial.markers.reserve(n);
+    for (auto& nm : L.names)
+        addMarker(trial.markers, std::move(nm));
+    // Every trajectory is sized once for the rows the rest of the file can hold (its line ends).
+    {
+        const std::size_t rest = bytes.size() - std::min(bytes.size(), lr.position());
+        const char* restData = reinterpret_cast<const char*>(bytes.data()) + (bytes.size() - rest);
+        std::size_t rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\n'));
+        if (rowsAhead == 0)
+            rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\r'));
+        rowsAhead = std::min(rowsAhead + 1, budget / std::max<std::size_t>(1, n));
+        for (auto& m : trial.markers) {
+            m.traj.x.reserve(rowsAhead);
+            m.traj.y.reserve(rowsAhead);
+            m.traj.z.reserve(rowsAhead);
+            m.traj.valid.reserve(rowsAhead);
+        }
+    }
 
     std::size_t rows = 0;
     std::optional<std::int64_t> firstFrame;
     double firstTime = 0, lastTime = 0;
     bool timeOk = L.timeCol >= 0;
-    auto addRow = [&](std::int64_t ln) {
-        const std::size_t used = usedCells(cells, columns);
+    // One row, read field by field from the line (FieldCursor): never split into a list.
+    auto addRow = [&](std::string_view row, std::int64_t ln) {
+        const std::string_view usedPart = withoutBlankTail(row, sepText);
+        const std::size_t used = usedPart.empty() ? 0 : countFields(usedPart, sepText);
         if (used > columns)
             fail(ErrorCode::Malformed, ln,
                 "this row has " + std::to_string(used) + " columns; the first row has " + std::to_string(columns));
         checkRowBudget(n, rows, budget, ln, "markers");
-        for (std::size_t c = 0; c < used; ++c)
-            if (!isNumericCell(cells[c]))
-                failNotNumber(ln, "column", c, cells[c]);
-        if (L.frameCol >= 0 && rows == 0 && static_cast<std::size_t>(L.frameCol) < used) {
-            const auto f = parseInteger(cells[static_cast<std::size_t>(L.frameCol)]);
-            if (f)
-                firstFrame = *f;
+        std::optional<double> time;
+        {
+            FieldCursor cur(usedPart, sepText);
+            for (std::size_t c = 0; c < used; ++c) {
+                const std::string_view cell = cur.next().value_or("");
+                if (!isNumericCell(cell))
+                    failNotNumber(ln, "column", c, cell);
+                if (L.frameCol >= 0 && rows == 0 && c == static_cast<std::size_t>(L.frameCol))
+                    if (const auto f = parseInteger(cell))
+                        firstFrame = *f;
+                if (L.timeCol >= 0 && c == static_cast<std::size_t>(L.timeCol))
+                    time = parseNumber(cell);
+            }
         }
         if (L.timeCol >= 0) {
-            const auto t = static_cast<std::size_t>(L.timeCol) < used
-                ? parseNumber(cells[static_cast<std::size_t>(L.timeCol)])
-                : std::nullopt;
-            if (!t || !std::isfinite(*t))
+            if (!time || !std::isfinite(*time))
                 timeOk = false;
             else {
                 if (rows == 0)
-                    firstTime = *t;
-                lastTime = *t;
+                    firstTime = *time;
+                lastTime = *time;
             }
         }
         // Every cell was checked above; the cells past `used` are blank, so missing.
+        FieldCursor cur(usedPart, sepText);
+        cur.skip(L.firstCoord);
         for (std::size_t k = 0; k < n; ++k) {
             double v[3] = { 0, 0, 0 };
-            const bool ok = readPoint(cells, L.firstCoord + 3 * k, ln, "column", false, v);
+            bool ok = true;
+            for (std::size_t a = 0; a < 3; ++a) {
+                const auto f = cur.next();
+                if (!f || isMissingCell(*f)) {
+                    ok = false;
+                    continue;
+                }
+                v[a] = parseNumber(*f).value_or(0.0);
+            }
             appendSample(trial.markers[k].traj, v, ok);
         }
         ++rows;
     };
     if (pendingFirstRow)
-        addRow(firstLineNo);
+        addRow(*line, firstLineNo);
     while ((line = lr.next())) {
         const std::int64_t ln = lr.lineNumber();
         progress.update(lr.position(), ln);
         if (isBlank(*line))
             continue;
-        splitCells(*line, sep, cells);
-        addRow(ln);
+        addRow(*line, ln);
     }
 
     const double timeRate = timeOk ? rateFromTimes(firstTime, lastTime, rows) : 0.0;
-    if (timeRate > 0) {
+    if (L.headerRate > 0 && rows < 2) {
+        trial.frameRate = L.headerRate;
+    } else if (timeRate > 0) {
         trial.frameRate = timeRate;
     } else {
         trial.frameRate = kDefaultRate;
@@ -289,16 +345,22 @@ Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     const double rate = trial.frameRate;
     if (!(rate > 0) || !std::isfinite(rate))
         return makeError(ErrorCode::InvalidArgument, "the trial has no frame rate; the CSV Time column needs one");
+    if (auto st = checkFrameNumbers(trial, "CSV"); !st)
+        return st;
     const std::size_t frames = trial.frameCount();
     const std::size_t nm = trial.markers.size();
     std::string s;
     s.reserve(1024 + frames * (16 + nm * 30));
     s += "Frame" + S + "Time";
+    if (frames < 2) { // the Time column cannot tell the rate: the header does
+        s += " (";
+        appendShortest(s, rate);
+        s += " Hz)";
+    }
     for (std::size_t m = 0; m < nm; ++m) {
-        std::string label;
-        for (char c : trial.markers[m].label)
-            label.push_back(c == S[0] || c == '\n' || c == '\r' ? '_' : c);
-        if (trim(label).empty())
+        // Every separator the reader may detect is escaped, whichever this file uses.
+        std::string label = escapeLabel(trial.markers[m].label, ",;\t");
+        if (label.empty())
             label = "M" + std::to_string(m + 1);
         s += S + label + "_X" + S + label + "_Y" + S + label + "_Z";
     }

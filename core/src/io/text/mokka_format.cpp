@@ -46,19 +46,26 @@ std::string_view axesSeparator(std::string_view line)
     return sep;
 }
 
-/// Number of X/Y/Z triplets on an axes line, or 0 when it is not one.
-std::size_t axesTriplets(std::string_view line, std::string_view sep, std::vector<std::string_view>& cells)
+/// Number of X/Y/Z triplets on an axes line, or 0 when it is not one. Looks at the fields one by
+/// one (FieldCursor), so a line of millions of separators costs no memory.
+std::size_t axesTriplets(std::string_view line, std::string_view sep)
 {
     if (sep.empty())
         return 0;
-    splitOn(line, sep, cells);
-    const std::size_t n = usedCells(cells, 1);
-    if (n < 4 || !trim(cells[0]).empty() || (n - 1) % 3 != 0)
+    const std::string_view used = withoutBlankTail(line, sep);
+    FieldCursor c(used, sep);
+    const auto first = c.next();
+    if (!first || !trim(*first).empty())
         return 0;
     static const char* axes[3] = { "X", "Y", "Z" };
-    for (std::size_t i = 1; i < n; ++i)
-        if (!equalsNoCase(trim(cells[i]), axes[(i - 1) % 3]))
+    std::size_t n = 1;
+    while (auto f = c.next()) {
+        if (!equalsNoCase(trim(*f), axes[(n - 1) % 3]))
             return 0;
+        ++n;
+    }
+    if (n < 4 || (n - 1) % 3 != 0)
+        return 0;
     return (n - 1) / 3;
 }
 
@@ -72,8 +79,7 @@ struct PointBlock
 };
 
 /// The point block whose Time line is line i, if it is one.
-std::optional<PointBlock> pointBlockAt(
-    const std::vector<std::string_view>& lines, std::size_t i, std::vector<std::string_view>& cells)
+std::optional<PointBlock> pointBlockAt(const std::vector<std::string_view>& lines, std::size_t i)
 {
     if (!startsWithTimeWord(lines[i]))
         return std::nullopt;
@@ -81,7 +87,7 @@ std::optional<PointBlock> pointBlockAt(
         const auto sep = axesSeparator(lines[j]);
         if (sep.empty())
             continue;
-        const std::size_t n = axesTriplets(lines[j], sep, cells);
+        const std::size_t n = axesTriplets(lines[j], sep);
         if (n == 0)
             continue;
         PointBlock b;
@@ -92,15 +98,28 @@ std::optional<PointBlock> pointBlockAt(
         b.triplets = n;
         return b;
     }
+    // A block of no points, as written for a trial with no markers: "Time" alone, the units line
+    // "s", then an axes line that holds only the separator.
+    if (i + 2 < lines.size() && equalsNoCase(trim(lines[i]), "time") && equalsNoCase(trim(lines[i + 1]), "s")) {
+        const std::string_view axes = lines[i + 2];
+        if (!axes.empty() && axes.size() <= 16 && std::none_of(axes.begin(), axes.end(), isAlnum)) {
+            PointBlock b;
+            b.timeLine = i;
+            b.unitsLine = i + 1;
+            b.axesLine = i + 2;
+            b.sep = std::string(axes);
+            b.triplets = 0;
+            return b;
+        }
+    }
     return std::nullopt;
 }
 
 /// Find the first point block at or after line `from`.
-std::optional<PointBlock> findPointBlock(
-    const std::vector<std::string_view>& lines, std::size_t from, std::vector<std::string_view>& cells)
+std::optional<PointBlock> findPointBlock(const std::vector<std::string_view>& lines, std::size_t from)
 {
     for (std::size_t i = from; i < lines.size(); ++i)
-        if (auto b = pointBlockAt(lines, i, cells))
+        if (auto b = pointBlockAt(lines, i))
             return b;
     return std::nullopt;
 }
@@ -138,10 +157,10 @@ Event parseEventName(std::string_view name)
 }
 
 /// The names on a "Time S name S S ..." line, for a point block of n triplets.
-std::vector<std::string> pointNames(
-    std::string_view line, std::string_view sep, std::size_t n, std::vector<std::string_view>& cells)
+std::vector<std::string> pointNames(std::string_view line, std::string_view sep, std::size_t n)
 {
     std::vector<std::string> names;
+    names.reserve(n + 1);
     // Each name is followed by two empty cells, so names are separated by three separators in a
     // row; this also keeps names that contain the separator (e.g. a space) whole.
     const std::string head = "Time";
@@ -166,14 +185,19 @@ std::vector<std::string> pointNames(
         names.emplace_back(trim(rest.substr(start, p - start)));
         start = p + triple.size();
     }
-    if (names.size() == n)
+    if (names.size() == n) {
+        for (auto& nm : names)
+            nm = unescapeLabel(nm);
         return names;
+    }
     // Fall back to positions: name k in cell 1 + 3k.
-    splitOn(line, sep, cells);
     names.clear();
+    FieldCursor c(line, sep);
+    c.skip(1);
     for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t c = 1 + 3 * k;
-        names.emplace_back(c < cells.size() ? trim(cells[c]) : std::string_view {});
+        const auto f = c.next();
+        names.push_back(unescapeLabel(f ? trim(*f) : std::string_view {}));
+        c.skip(2);
     }
     return names;
 }
@@ -196,8 +220,7 @@ public:
                 break;
         }
         // The last line of a 4 KiB head may be cut; it still counts for the layout checks.
-        std::vector<std::string_view> cells;
-        if (findPointBlock(lines, 0, cells))
+        if (findPointBlock(lines, 0))
             return 85;
         for (const auto& l : lines) {
             if (isBlank(l))
@@ -221,21 +244,26 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
 {
     Progress progress(options, bytes.size());
 
+    // The lines, as views into the input, in a list sized once (16 bytes a line).
     std::vector<std::string_view> lines;
-    std::vector<std::size_t> ends; // byte position after each line, for progress
     {
+        const char* text = reinterpret_cast<const char*>(bytes.data());
+        const auto lf = static_cast<std::size_t>(std::count(text, text + bytes.size(), '\n'));
+        const auto cr = static_cast<std::size_t>(std::count(text, text + bytes.size(), '\r'));
+        lines.reserve(std::max(lf, cr) + 1);
         LineReader lr(bytes);
-        while (auto l = lr.next()) {
+        while (auto l = lr.next())
             lines.push_back(*l);
-            ends.push_back(lr.position());
-        }
     }
+    const char* const textBegin = reinterpret_cast<const char*>(bytes.data());
+    // Byte position after line i, for progress.
+    auto endOf = [&](std::size_t i) { return static_cast<std::size_t>(lines[i].data() + lines[i].size() - textBegin); };
     if (lines.empty() || std::all_of(lines.begin(), lines.end(), [](std::string_view l) { return isBlank(l); }))
         fail(ErrorCode::Truncated, 0, "the file is empty");
     auto lineNo = [](std::size_t index) { return static_cast<std::int64_t>(index + 1); };
 
     std::vector<std::string_view> cells;
-    const auto block = findPointBlock(lines, 0, cells);
+    const auto block = findPointBlock(lines, 0);
     if (!block) {
         for (std::size_t i = 0; i < lines.size(); ++i)
             if (startsWithTimeWord(lines[i]))
@@ -272,8 +300,7 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
             }
         }
         if (slot) {
-            splitOn(lt.substr(key.size() + sep.size()), sep, cells);
-            const auto value = parseNumber(cells[0]);
+            const auto value = parseNumber(FieldCursor(lt.substr(key.size() + sep.size()), sep).next().value_or(""));
             if (!value)
                 warnings.push_back(
                     "line " + std::to_string(lineNo(i)) + ": '" + std::string(key) + "' has no number; ignored");
@@ -281,21 +308,21 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
                 *slot = value;
             continue;
         }
-        splitOn(lines[i], sep, cells);
         // An event line: a name (which may itself contain the separator), then times.
-        std::size_t firstNum = cells.size();
-        for (std::size_t c = 1; c < cells.size(); ++c) {
-            if (parseNumber(cells[c])) {
-                firstNum = c;
+        FieldCursor c(lines[i], sep);
+        c.skip(1);
+        std::optional<std::string_view> firstNum;
+        while (auto f = c.next())
+            if (parseNumber(*f)) {
+                firstNum = f;
                 break;
             }
-        }
-        bool timesOk = firstNum < cells.size();
+        bool timesOk = firstNum.has_value();
         std::vector<double> times;
-        for (std::size_t c = firstNum; timesOk && c < cells.size(); ++c) {
-            if (trim(cells[c]).empty())
+        for (auto f = firstNum; timesOk && f; f = c.next()) {
+            if (trim(*f).empty())
                 continue;
-            const auto t = parseNumber(cells[c]);
+            const auto t = parseNumber(*f);
             if (!t || !std::isfinite(*t))
                 timesOk = false;
             else
@@ -307,12 +334,8 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
                   "line nor an event line; skipped");
             continue;
         }
-        std::string nm;
-        for (std::size_t c = 0; c < firstNum; ++c) {
-            if (c)
-                nm += sep;
-            nm += std::string(cells[c]);
-        }
+        const auto nameEnd = static_cast<std::size_t>(firstNum->data() - lines[i].data()) - sep.size();
+        std::string nm(lines[i].substr(0, nameEnd));
         eventLines.push_back({ std::string(trim(nm)), std::move(times) });
     }
 
@@ -321,37 +344,63 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
     const std::size_t budget = sampleBudget(bytes.size());
     if (n > budget)
         fail(ErrorCode::Malformed, lineNo(block->axesLine), "too many points for the size of the file");
-    const auto names = pointNames(lines[block->timeLine], sep, n, cells);
+    const auto names = pointNames(lines[block->timeLine], sep, n);
+    trial.markers.reserve(n);
     for (std::size_t k = 0; k < n; ++k)
         addMarker(trial.markers, names[k].empty() ? unlabeledName(k) : names[k]);
     if (block->unitsLine != std::string_view::npos) {
-        splitOn(lines[block->unitsLine], sep, cells);
-        if (cells.size() > 1 && !trim(cells[1]).empty())
-            trial.units = std::string(trim(cells[1]));
+        FieldCursor c(lines[block->unitsLine], sep);
+        c.skip(1);
+        if (const auto u = c.next(); u && !trim(*u).empty())
+            trial.units = std::string(trim(*u));
     }
 
     // Point rows, until an empty line.
     std::size_t rows = 0, zeroMissing = 0, emptyMissing = 0;
     double firstTime = 0.0, lastTime = 0.0;
     std::size_t i = block->axesLine + 1;
+    std::size_t rowsAhead = 0;
+    while (i + rowsAhead < lines.size() && !isBlank(lines[i + rowsAhead]) && !startsWithTimeWord(lines[i + rowsAhead]))
+        ++rowsAhead;
+    rowsAhead = std::min(rowsAhead, budget / std::max<std::size_t>(1, n));
+    for (auto& m : trial.markers) {
+        m.traj.x.reserve(rowsAhead);
+        m.traj.y.reserve(rowsAhead);
+        m.traj.z.reserve(rowsAhead);
+        m.traj.valid.reserve(rowsAhead);
+    }
     for (; i < lines.size() && !isBlank(lines[i]) && !startsWithTimeWord(lines[i]); ++i) {
-        progress.update(ends[i], lineNo(i));
-        splitOn(lines[i], sep, cells);
-        const auto time = parseNumber(cells[0]);
+        progress.update(endOf(i), lineNo(i));
+        FieldCursor cur(lines[i], sep);
+        const std::string_view timeCell = cur.next().value_or("");
+        const auto time = parseNumber(timeCell);
         if (!time)
             fail(ErrorCode::Malformed, lineNo(i),
-                "expected a time in the first cell, found '" + excerpt(cells[0]) + "'");
+                "expected a time in the first cell, found '" + excerpt(timeCell) + "'");
         checkRowBudget(n, rows, budget, lineNo(i), "points");
-        const std::size_t used = usedCells(cells, 1);
+        const std::size_t used = countFields(withoutBlankTail(lines[i], sep), sep);
         if (used > 1 + 3 * n)
             fail(ErrorCode::Malformed, lineNo(i),
                 "this row has " + std::to_string(used) + " cells; the point block has " + std::to_string(n)
                     + " points (" + std::to_string(1 + 3 * n) + " cells)");
         for (std::size_t k = 0; k < n; ++k) {
             double v[3] = { 0, 0, 0 };
-            bool ok = readPoint(cells, 1 + 3 * k, lineNo(i), "cell", false, v);
-            if (ok && v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0) {
-                ok = false; // Mokka writes a missing sample as 0,0,0
+            bool ok = true;
+            for (std::size_t a = 0; a < 3; ++a) {
+                const auto f = cur.next();
+                if (!f || isMissingCell(*f)) {
+                    ok = false;
+                    continue;
+                }
+                const auto num = parseNumber(*f);
+                if (!num)
+                    failNotNumber(lineNo(i), "cell", 1 + 3 * k + a, *f);
+                v[a] = *num;
+            }
+            if (ok && v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && !std::signbit(v[0]) && !std::signbit(v[1])
+                && !std::signbit(v[2])) {
+                // Mokka writes a missing sample as 0,0,0; TrajFill writes a valid one as 0,0,-0.
+                ok = false;
                 ++zeroMissing;
             } else if (!ok) {
                 ++emptyMissing; // an absent or empty cell
@@ -416,7 +465,7 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         if (i >= lines.size())
             break;
         const std::size_t start = i;
-        const auto other = pointBlockAt(lines, start, cells);
+        const auto other = pointBlockAt(lines, start);
         if (other) {
             warnings.push_back("a second point block (force-plate quantities) at line " + std::to_string(lineNo(start))
                 + " was skipped");
@@ -448,23 +497,31 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         }
         an.units.resize(channels);
         an.channels.assign(channels, {});
+        std::size_t analogAhead = 0;
+        while (i + analogAhead < lines.size() && !isBlank(lines[i + analogAhead]))
+            ++analogAhead;
+        analogAhead = std::min(analogAhead, budget / std::max<std::size_t>(1, channels));
+        for (auto& ch : an.channels)
+            ch.reserve(analogAhead);
         std::size_t samples = 0;
         double aFirst = 0, aLast = 0;
         for (; i < lines.size() && !isBlank(lines[i]); ++i) {
-            progress.update(ends[i], lineNo(i));
-            splitOn(lines[i], sep, cells);
-            const auto t = parseNumber(cells[0]);
+            progress.update(endOf(i), lineNo(i));
+            FieldCursor cur(lines[i], sep);
+            const std::string_view timeCell = cur.next().value_or("");
+            const auto t = parseNumber(timeCell);
             if (!t)
                 fail(ErrorCode::Malformed, lineNo(i),
-                    "expected a time in the first cell of the analog row, found '" + excerpt(cells[0]) + "'");
+                    "expected a time in the first cell of the analog row, found '" + excerpt(timeCell) + "'");
             if (channels > budget / (samples + 1))
                 fail(ErrorCode::Malformed, lineNo(i), "more analog samples than the size of the file can hold");
             for (std::size_t c = 0; c < channels; ++c) {
                 float v = std::numeric_limits<float>::quiet_NaN();
-                if (1 + c < cells.size() && !isMissingCell(cells[1 + c])) {
-                    const auto num = parseNumber(cells[1 + c]);
+                const auto f = cur.next();
+                if (f && !isMissingCell(*f)) {
+                    const auto num = parseNumber(*f);
                     if (!num)
-                        failNotNumber(lineNo(i), "analog cell", 1 + c, cells[1 + c]);
+                        failNotNumber(lineNo(i), "analog cell", 1 + c, *f);
                     v = static_cast<float>(*num);
                 }
                 an.channels[c].push_back(v);
@@ -507,6 +564,8 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
                 "the separator '" + S
                     + "' cannot be used: it must not contain letters, digits, "
                       "'.', '+', '-' or line ends");
+    if (auto st = checkFrameNumbers(trial, "Mokka text"); !st)
+        return st;
     const int prec = options.precision;
     const std::size_t frames = trial.frameCount();
     const std::size_t nm = trial.markers.size();
@@ -566,7 +625,7 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
     // 3. Points.
     s += "Time";
     for (const auto& m : trial.markers)
-        s += S + m.label + S + S;
+        s += S + escapeLabel(m.label, S) + S + S;
     s += "\ns";
     for (std::size_t m = 0; m < nm; ++m)
         for (int a = 0; a < 3; ++a)
@@ -574,18 +633,27 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
     s += '\n';
     for (std::size_t m = 0; m < nm; ++m)
         s += S + "X" + S + "Y" + S + "Z";
+    if (nm == 0)
+        s += S; // a block of no points: the axes line is the separator alone
     s += '\n';
     Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         num(static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / rate);
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
             if (writableSample(t, i)) {
+                // A valid sample at exactly 0,0,0 would read as Mokka's missing 0,0,0: its z is
+                // written as -0 (the same value), which no Mokka missing sample has.
+                const bool atOrigin = t.x[i] == 0.0 && t.y[i] == 0.0 && t.z[i] == 0.0 && !std::signbit(t.x[i])
+                    && !std::signbit(t.y[i]) && !std::signbit(t.z[i]);
                 s += S;
                 num(t.x[i]);
                 s += S;
                 num(t.y[i]);
                 s += S;
-                num(t.z[i]);
+                if (atOrigin)
+                    s += "-0";
+                else
+                    num(t.z[i]);
             } else if (options.missing == MissingStyle::Zero) {
                 s += S + "0" + S + "0" + S + "0";
             } else {

@@ -7,6 +7,7 @@
 #include "io/formats_private.h"
 #include "io/text/text_common.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace trajfill {
@@ -97,8 +98,7 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
     const char sepChar =
         (rateLine->find(',') == std::string_view::npos && rateLine->find('\t') != std::string_view::npos) ? '\t' : ',';
     const std::string_view sep(&sepChar, 1);
-    splitOn(*rateLine, sep, cells);
-    const auto rate = parseNumber(cells[0]);
+    const auto rate = parseNumber(FieldCursor(*rateLine, sep).next().value_or(""));
     if (!rate || !std::isfinite(*rate) || *rate <= 0)
         fail(ErrorCode::Malformed, lr.lineNumber(),
             "expected the frame rate (e.g. 100,Hz) after TRAJECTORIES, found '" + excerpt(*rateLine) + "'");
@@ -113,7 +113,7 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
     const std::int64_t axesLineNo = lr.lineNumber();
 
     // The axes line: "Field #" or "Frame" [, "Sub Frame"], then X,Y,Z per marker.
-    splitOn(*axesLine, sep, cells);
+    splitOn(withoutBlankTail(*axesLine, sep), sep, cells);
     std::size_t offset = cells.size();
     for (std::size_t c = 0; c < cells.size(); ++c)
         if (equalsNoCase(trim(cells[c]), "X")) {
@@ -135,11 +135,14 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
     const std::size_t n = (used - offset) / 3;
     const std::size_t budget = sampleBudget(bytes.size());
 
-    splitOn(*namesLine, sep, cells);
+    trial.markers.reserve(n);
     std::size_t unnamed = 0;
+    FieldCursor names(*namesLine, sep);
+    names.skip(offset);
     for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t c = offset + 3 * k;
-        std::string label = c < cells.size() ? std::string(trim(cells[c])) : std::string();
+        const auto f = names.next();
+        names.skip(2);
+        std::string label = f ? std::string(trim(*f)) : std::string();
         if (label.empty()) {
             label = unlabeledName(k);
             ++unnamed;
@@ -152,11 +155,28 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
 
     // Optional units line (Nexus 2.x).
     if (auto u = lr.peek(); u && !isBlank(*u)) {
-        splitOn(*u, sep, cells);
-        if (!parseNumber(cells[0])) {
+        FieldCursor c(*u, sep);
+        if (!parseNumber(c.next().value_or(""))) {
             lr.next();
-            if (offset < cells.size() && !trim(cells[offset]).empty())
-                trial.units = std::string(trim(cells[offset]));
+            c.skip(offset - 1);
+            if (const auto unit = c.next(); unit && !trim(*unit).empty())
+                trial.units = std::string(trim(*unit));
+        }
+    }
+
+    // Every trajectory is sized once for the rows the rest of the file can hold (its line ends).
+    {
+        const std::size_t rest = bytes.size() - std::min(bytes.size(), lr.position());
+        const char* restData = reinterpret_cast<const char*>(bytes.data()) + (bytes.size() - rest);
+        std::size_t rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\n'));
+        if (rowsAhead == 0)
+            rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\r'));
+        rowsAhead = std::min(rowsAhead + 1, budget / std::max<std::size_t>(1, n));
+        for (auto& m : trial.markers) {
+            m.traj.x.reserve(rowsAhead);
+            m.traj.y.reserve(rowsAhead);
+            m.traj.z.reserve(rowsAhead);
+            m.traj.valid.reserve(rowsAhead);
         }
     }
 
@@ -168,23 +188,36 @@ void NexusCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& 
         progress.update(lr.position(), ln);
         if (isBlank(*line))
             break;
-        splitOn(*line, sep, cells);
-        const auto frame = parseInteger(cells[0]);
+        FieldCursor cur(*line, sep);
+        const std::string_view frameCell = cur.next().value_or("");
+        const auto frame = parseInteger(frameCell);
         if (!frame) {
             if (!otherSection(*line).empty())
                 break;
             fail(ErrorCode::Malformed, ln,
-                "expected a frame number in the first cell, found '" + excerpt(cells[0]) + "'");
+                "expected a frame number in the first cell, found '" + excerpt(frameCell) + "'");
         }
         checkRowBudget(n, rows, budget, ln, "markers");
-        const std::size_t rowCells = usedCells(cells, offset);
+        const std::size_t rowCells = std::max(countFields(withoutBlankTail(*line, sep), sep), offset);
         if (rowCells > offset + 3 * n)
             fail(ErrorCode::Malformed, ln,
                 "this row has " + std::to_string(rowCells) + " cells; the header has "
                     + std::to_string(offset + 3 * n));
+        cur.skip(offset - 1);
         for (std::size_t k = 0; k < n; ++k) {
             double v[3] = { 0, 0, 0 };
-            const bool ok = readPoint(cells, offset + 3 * k, ln, "cell", false, v);
+            bool ok = true;
+            for (std::size_t a = 0; a < 3; ++a) {
+                const auto f = cur.next();
+                if (!f || isMissingCell(*f)) {
+                    ok = false;
+                    continue;
+                }
+                const auto num = parseNumber(*f);
+                if (!num)
+                    failNotNumber(ln, "cell", offset + 3 * k + a, *f);
+                v[a] = *num;
+            }
             appendSample(trial.markers[k].traj, v, ok);
         }
         if (rows == 0)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/text/text_common.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -172,6 +173,73 @@ void splitWhitespace(std::string_view line, std::vector<std::string_view>& out)
     }
 }
 
+std::optional<std::string_view> FieldCursor::next()
+{
+    if (m_done)
+        return std::nullopt;
+    const std::size_t n = m_line.size();
+    if (m_sep.empty()) {
+        while (m_pos < n && (m_line[m_pos] == ' ' || m_line[m_pos] == '\t'))
+            ++m_pos;
+        if (m_pos >= n) {
+            m_done = true;
+            return std::nullopt;
+        }
+        const std::size_t b = m_pos;
+        while (m_pos < n && m_line[m_pos] != ' ' && m_line[m_pos] != '\t')
+            ++m_pos;
+        return m_line.substr(b, m_pos - b);
+    }
+    const std::size_t p = m_sep.size() == 1 ? m_line.find(m_sep[0], m_pos) : m_line.find(m_sep, m_pos);
+    const std::size_t b = m_pos;
+    if (p == std::string_view::npos) {
+        m_done = true;
+        return m_line.substr(b);
+    }
+    m_pos = p + m_sep.size();
+    return m_line.substr(b, p - b);
+}
+
+std::size_t FieldCursor::skip(std::size_t n)
+{
+    std::size_t k = 0;
+    while (k < n && next())
+        ++k;
+    return k;
+}
+
+std::string_view withoutBlankTail(std::string_view line, std::string_view sep)
+{
+    for (;;) {
+        std::size_t e = line.size();
+        while (e > 0 && (line[e - 1] == ' ' || line[e - 1] == '\t' || line[e - 1] == '\r' || line[e - 1] == '\n'))
+            --e;
+        line = line.substr(0, e);
+        if (!sep.empty() && line.size() >= sep.size() && line.substr(line.size() - sep.size()) == sep
+            && sep.find_first_not_of(" \t") != std::string_view::npos)
+            line.remove_suffix(sep.size());
+        else
+            return line;
+    }
+}
+
+std::size_t countFields(std::string_view line, std::string_view sep)
+{
+    if (sep.empty()) {
+        FieldCursor c(line, sep);
+        std::size_t k = 0;
+        while (c.next())
+            ++k;
+        return k;
+    }
+    if (sep.size() == 1)
+        return static_cast<std::size_t>(std::count(line.begin(), line.end(), sep[0])) + 1;
+    std::size_t k = 1;
+    for (std::size_t p = line.find(sep); p != std::string_view::npos; p = line.find(sep, p + sep.size()))
+        ++k;
+    return k;
+}
+
 std::optional<double> parseNumber(std::string_view s)
 {
     s = trim(s);
@@ -279,6 +347,88 @@ void addMarker(std::vector<Marker>& markers, std::string label)
 std::string unlabeledName(std::size_t index)
 {
     return "Unlabel#" + std::to_string(index + 1);
+}
+
+std::string escapeLabel(std::string_view label, std::string_view separator)
+{
+    static const char* hex = "0123456789ABCDEF";
+    std::size_t b = 0, e = label.size();
+    while (b < e && label[b] == ' ')
+        ++b;
+    while (e > b && label[e - 1] == ' ')
+        --e;
+    std::string out;
+    out.reserve(label.size());
+    for (std::size_t i = 0; i < label.size(); ++i) {
+        const char c = label[i];
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\\')
+            out += "\\\\";
+        else if (c == '\n')
+            out += "\\n";
+        else if (c == '\r')
+            out += "\\r";
+        else if (c == '\t')
+            out += "\\t";
+        else if (u < 0x20 || u == 0x7F || separator.find(c) != std::string_view::npos
+            || (c == ' ' && (i < b || i >= e))) {
+            out += "\\x";
+            out.push_back(hex[u >> 4]);
+            out.push_back(hex[u & 0xF]);
+        } else {
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+static int hexDigit(char c)
+{
+    if (c >= '0' && c <= '9')
+        return c - '0';
+    if (c >= 'a' && c <= 'f')
+        return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F')
+        return c - 'A' + 10;
+    return -1;
+}
+
+std::string unescapeLabel(std::string_view field)
+{
+    if (field.find('\\') == std::string_view::npos)
+        return std::string(field);
+    std::string out;
+    out.reserve(field.size());
+    for (std::size_t i = 0; i < field.size(); ++i) {
+        const char c = field[i];
+        if (c != '\\' || i + 1 >= field.size()) {
+            out.push_back(c);
+            continue;
+        }
+        const char n = field[i + 1];
+        if (n == '\\' || n == 'n' || n == 'r' || n == 't') {
+            out.push_back(n == 'n' ? '\n' : n == 'r' ? '\r' : n == 't' ? '\t' : '\\');
+            ++i;
+        } else if (n == 'x' && i + 3 < field.size() && hexDigit(field[i + 2]) >= 0 && hexDigit(field[i + 3]) >= 0) {
+            out.push_back(static_cast<char>(hexDigit(field[i + 2]) * 16 + hexDigit(field[i + 3])));
+            i += 3;
+        } else {
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+Status checkFrameNumbers(const Trial& trial, std::string_view format)
+{
+    const std::int64_t first = trial.firstFrame;
+    const auto frames = static_cast<std::int64_t>(std::min<std::size_t>(trial.frameCount(), std::size_t { 1 } << 62));
+    if (first < -kMaxTextFrameNumber || first > kMaxTextFrameNumber || frames > kMaxTextFrameNumber - first)
+        return makeError(ErrorCode::Unsupported,
+            std::string(format) + " cannot hold this trial's frame numbers (first frame " + std::to_string(first) + ", "
+                + std::to_string(frames) + " frames): frame numbers beyond +-" + std::to_string(kMaxTextFrameNumber)
+                + " would not read back");
+    return Ok {};
 }
 
 bool writableSample(const Trajectory& t, std::size_t i)

@@ -116,6 +116,35 @@ void splitOn(std::string_view line, std::string_view sep, std::vector<std::strin
 /// Split on runs of spaces and tabs (no empty fields).
 void splitWhitespace(std::string_view line, std::vector<std::string_view>& out);
 
+/// The fields of one line, one at a time, without storing them (a line of millions of separators
+/// costs no memory). With a separator: the fields between separators (empty ones kept), as
+/// splitOn; without (empty separator): runs of spaces and tabs, as splitWhitespace.
+class FieldCursor
+{
+public:
+    FieldCursor(std::string_view line, std::string_view sep)
+        : m_line(line)
+        , m_sep(sep)
+    {
+    }
+    /// The next field, or nullopt after the last.
+    std::optional<std::string_view> next();
+    /// Skip up to n fields; returns how many were skipped.
+    std::size_t skip(std::size_t n);
+
+private:
+    std::string_view m_line;
+    std::string_view m_sep;
+    std::size_t m_pos = 0;
+    bool m_done = false;
+};
+
+/// The line without the blank fields at its end (those usedCells drops): trailing spaces, tabs and
+/// separators. The fields of the result are the used ones.
+std::string_view withoutBlankTail(std::string_view line, std::string_view sep);
+/// The number of fields FieldCursor gives for this line.
+std::size_t countFields(std::string_view line, std::string_view sep);
+
 /// Parse a decimal number in C locale (leading '+', exponents, "nan"/"inf" accepted); surrounding
 /// spaces are ignored. nullopt when the text is not a number.
 std::optional<double> parseNumber(std::string_view s);
@@ -145,6 +174,21 @@ bool appendSample(Trajectory& t, const double v[3], bool ok);
 void addMarker(std::vector<Marker>& markers, std::string label);
 /// "Unlabel#<index + 1>", the name of a marker a file does not name.
 std::string unlabeledName(std::size_t index);
+
+/// Writers: a label as one field of a text file (docs/text-formats.md, "Labels"). Backslash,
+/// control characters (below 0x20 and 0x7F: line ends, tabs), the characters of `separator`, and
+/// spaces at either end are written as escapes: \\ \n \r \t and \xHH (two hex digits); every other
+/// byte, UTF-8 or not, as it is. unescapeLabel reads them back, so every label round-trips.
+std::string escapeLabel(std::string_view label, std::string_view separator);
+/// Readers: undo escapeLabel. A backslash not starting one of those escapes is kept as it is.
+std::string unescapeLabel(std::string_view field);
+
+/// The largest frame number a text file holds so that its readers read it back exactly (the Mokka
+/// reader takes a First frame header up to 1e15; TRC and CSV frame numbers up to 2^53).
+constexpr std::int64_t kMaxTextFrameNumber = 1'000'000'000'000'000;
+/// Writers: an error naming the format when a frame number of the trial (first to last) is beyond
+/// +-kMaxTextFrameNumber, so a trial is never written as a file that reads back otherwise.
+Status checkFrameNumbers(const Trial& trial, std::string_view format);
 
 /// Writers: true when frame i of the trajectory is present and finite.
 bool writableSample(const Trajectory& t, std::size_t i);

@@ -6,6 +6,7 @@
 #include "io/formats_private.h"
 #include "io/text/text_common.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -64,14 +65,24 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     if (!valuesLine)
         fail(ErrorCode::Truncated, 2, std::string("the file ends after line 2; ") + layout);
 
-    std::vector<std::string_view> keys, values, fields;
-    splitWhitespace(*keysLine, keys);
-    splitWhitespace(*valuesLine, values);
+    // The header keys and values: the first kMaxHeaderKeys are kept (a TRC has 8), the rest counted.
+    constexpr std::size_t kMaxHeaderKeys = 64;
+    std::vector<std::string_view> keys, values;
+    auto headerFields = [&](std::string_view line, std::vector<std::string_view>& out) {
+        FieldCursor c(line, {});
+        std::size_t count = 0;
+        while (auto f = c.next())
+            if (++count <= kMaxHeaderKeys)
+                out.push_back(*f);
+        return count;
+    };
+    const std::size_t keyCount = headerFields(*keysLine, keys);
+    const std::size_t valueCount = headerFields(*valuesLine, values);
     if (keys.empty() || !startsWithNoCase(keys.front(), "DataRate"))
         warnings.push_back("TRC line 2 should list the header keys starting with DataRate; it does not");
-    if (keys.size() != values.size())
-        warnings.push_back("TRC header: line 2 has " + std::to_string(keys.size()) + " keys but line 3 has "
-            + std::to_string(values.size()) + " values; using those that pair up");
+    if (keyCount != valueCount)
+        warnings.push_back("TRC header: line 2 has " + std::to_string(keyCount) + " keys but line 3 has "
+            + std::to_string(valueCount) + " values; using those that pair up");
     std::map<std::string, std::string_view> header;
     for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i)
         header[std::string(keys[i])] = values[i];
@@ -91,36 +102,44 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     const std::int64_t namesLineNo = lr.lineNumber();
 
     // Marker names: normally at fields 2, 5, 8, ... (each name followed by two empty fields).
-    // Some writers put them one per field; then take the non-empty fields in order.
-    std::vector<std::string> names;
-    if (tabs) {
-        splitOn(*namesLine, "\t", fields);
-        bool aligned = true;
-        std::size_t lastNamed = 0;
-        for (std::size_t i = 2; i < fields.size(); ++i) {
-            if (trim(fields[i]).empty())
+    // Some writers put them one per field; then take the non-empty fields in order. The line is
+    // read twice field by field (never split into a list: a line of millions of tabs costs nothing).
+    const std::string_view fieldSep = tabs ? std::string_view("\t") : std::string_view();
+    const std::size_t budget = sampleBudget(bytes.size());
+    bool aligned = true;
+    std::size_t lastNamed = 0, nonEmpty = 0;
+    {
+        FieldCursor c(*namesLine, fieldSep);
+        c.skip(2);
+        for (std::size_t i = 2; auto f = c.next(); ++i) {
+            if (trim(*f).empty())
                 continue;
             if ((i - 2) % 3 != 0)
                 aligned = false;
             lastNamed = i;
+            ++nonEmpty;
         }
-        if (aligned) {
-            if (lastNamed >= 2)
-                for (std::size_t i = 2; i <= lastNamed; i += 3)
-                    names.emplace_back(trim(fields[i]));
-        } else {
-            for (std::size_t i = 2; i < fields.size(); ++i)
-                if (!trim(fields[i]).empty())
-                    names.emplace_back(trim(fields[i]));
-        }
-    } else {
-        splitWhitespace(*namesLine, fields);
-        for (std::size_t i = 2; i < fields.size(); ++i)
-            names.emplace_back(fields[i]);
     }
-    const std::size_t budget = sampleBudget(bytes.size());
-    if (names.size() > budget)
+    if (!tabs)
+        aligned = false; // space-separated: every field after Time is a name
+    const std::size_t nameCount = aligned ? (lastNamed >= 2 ? (lastNamed - 2) / 3 + 1 : 0) : nonEmpty;
+    if (nameCount > budget)
         fail(ErrorCode::Malformed, namesLineNo, "too many marker names for the size of the file");
+    trial.markers.reserve(nameCount);
+    {
+        FieldCursor c(*namesLine, fieldSep);
+        c.skip(2);
+        for (std::size_t i = 2; trial.markers.size() < nameCount; ++i) {
+            const auto f = c.next();
+            if (!f)
+                break;
+            const std::string_view name = trim(*f);
+            if (aligned ? (i - 2) % 3 != 0 : name.empty())
+                continue;
+            std::string label = unescapeLabel(name);
+            addMarker(trial.markers, label.empty() ? unlabeledName(trial.markers.size()) : std::move(label));
+        }
+    }
 
     // The X1 Y1 Z1 line, then optional empty lines.
     if (auto axes = lr.peek(); axes && !isBlank(*axes)) {
@@ -134,9 +153,23 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         fail(ErrorCode::Truncated, namesLineNo, std::string("the file ends after the marker names; ") + layout);
     }
 
-    for (std::size_t i = 0; i < names.size(); ++i)
-        addMarker(trial.markers, names[i].empty() ? unlabeledName(i) : names[i]);
-    const std::size_t namedCount = names.size();
+    const std::size_t namedCount = trial.markers.size();
+    // Every trajectory is sized once for the rows the rest of the file can hold (its line ends).
+    const std::size_t rest = bytes.size() - std::min(bytes.size(), lr.position());
+    const char* restData = reinterpret_cast<const char*>(bytes.data()) + (bytes.size() - rest);
+    std::size_t rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\n'));
+    if (rowsAhead == 0)
+        rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\r'));
+    ++rowsAhead;
+    auto reserveRows = [&](Trajectory& t) {
+        const std::size_t n = std::min(rowsAhead, budget / std::max<std::size_t>(1, trial.markers.size()));
+        t.x.reserve(n);
+        t.y.reserve(n);
+        t.z.reserve(n);
+        t.valid.reserve(n);
+    };
+    for (auto& m : trial.markers)
+        reserveRows(m.traj);
 
     std::size_t rows = 0;
     std::int64_t firstFrameNo = 0, lastFrameNo = 0;
@@ -155,36 +188,50 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
             warnings.push_back("TRC: empty line inside the data before line " + std::to_string(ln) + "; skipped");
             blankInside = false;
         }
-        if (tabs)
-            splitOn(*row, "\t", fields);
-        else
-            splitWhitespace(*row, fields);
-        if (fields.size() < 2)
+        FieldCursor cur(*row, fieldSep);
+        const auto f0 = cur.next();
+        const auto f1 = f0 ? cur.next() : std::nullopt;
+        if (!f1)
             fail(ErrorCode::Malformed, ln,
-                "a data row needs Frame#, Time and coordinates; this one has " + std::to_string(fields.size())
-                    + " field");
-        const auto frameNo = parseInteger(fields[0]);
+                "a data row needs Frame#, Time and coordinates; this one has " + std::to_string(f0 ? 1 : 0) + " field");
+        const auto frameNo = parseInteger(*f0);
         if (!frameNo)
-            fail(ErrorCode::Malformed, ln, "the frame number '" + excerpt(fields[0]) + "' is not a whole number");
-        const auto time = parseNumber(fields[1]);
+            fail(ErrorCode::Malformed, ln, "the frame number '" + excerpt(*f0) + "' is not a whole number");
+        const auto time = parseNumber(*f1);
         if (!time)
-            fail(ErrorCode::Malformed, ln, "the time '" + excerpt(fields[1]) + "' is not a number");
-        const std::size_t coords = usedCells(fields, 2) - 2;
+            fail(ErrorCode::Malformed, ln, "the time '" + excerpt(*f1) + "' is not a number");
+        // The coordinate fields: those up to the last non-blank one.
+        const std::size_t used = std::max<std::size_t>(countFields(withoutBlankTail(*row, fieldSep), fieldSep), 2);
+        const std::size_t coords = used - 2;
         const std::size_t triplets = (coords + 2) / 3;
         if (triplets > trial.markers.size()) {
             if (triplets > budget / (rows + 1))
                 fail(ErrorCode::Malformed, ln,
                     "this row holds " + std::to_string(triplets)
                         + " coordinate triplets, too many for the size of the file");
+            trial.markers.reserve(triplets);
             for (std::size_t m = trial.markers.size(); m < triplets; ++m) {
                 addMarker(trial.markers, unlabeledName(m));
+                reserveRows(trial.markers.back().traj);
                 trial.markers.back().traj.resize(rows);
             }
         }
         checkRowBudget(trial.markers.size(), rows, budget, ln, "markers");
         for (std::size_t m = 0; m < trial.markers.size(); ++m) {
             double v[3] = { 0.0, 0.0, 0.0 };
-            const bool ok = m < triplets && readPoint(fields, 2 + 3 * m, ln, "field", true, v);
+            bool ok = m < triplets;
+            for (std::size_t a = 0; ok && a < 3; ++a) {
+                const auto f = cur.next();
+                if (!f || isMissingCell(*f)) {
+                    ok = false; // the cells after a missing one are not looked at
+                    cur.skip(2 - a);
+                    break;
+                }
+                const auto num = parseNumber(*f);
+                if (!num)
+                    failNotNumber(ln, "field", 2 + 3 * m + a, *f);
+                v[a] = *num;
+            }
             appendSample(trial.markers[m].traj, v, ok);
         }
         if (rows == 0) {
@@ -283,6 +330,8 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
 {
     if (!(trial.frameRate > 0) || !std::isfinite(trial.frameRate))
         return makeError(ErrorCode::InvalidArgument, "TRC needs a frame rate (DataRate); this trial has none");
+    if (auto st = checkFrameNumbers(trial, "TRC"); !st)
+        return st;
     const std::size_t frames = trial.frameCount();
     const std::size_t nm = trial.markers.size();
     std::string s;
@@ -312,8 +361,10 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     s += rate + "\t" + rate + "\t" + std::to_string(frames) + "\t" + std::to_string(nm) + "\t" + units + "\t" + rate
         + "\t" + std::to_string(trial.firstFrame) + "\t" + std::to_string(frames) + "\n";
     s += "Frame#\tTime\t";
-    for (std::size_t m = 0; m < nm; ++m)
-        s += trcLabel(trial.markers[m].label, m) + "\t\t\t";
+    for (std::size_t m = 0; m < nm; ++m) {
+        const std::string label = escapeLabel(trial.markers[m].label, "\t");
+        s += (label.empty() ? "Marker" + std::to_string(m + 1) : label) + "\t\t\t";
+    }
     s += "\n\t\t";
     for (std::size_t m = 0; m < nm; ++m) {
         const std::string k = std::to_string(m + 1);
