@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(check_test check_test.cpp)
+target_link_libraries(check_test PRIVATE trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
+gtest_discover_tests(check_test TEST_PREFIX "check." DISCOVERY_TIMEOUT 30)
+
+# The detection table of docs/check.md (not a test: prints recall and false problems for the files given).
+add_executable(check_accuracy check_accuracy.cpp)
+target_link_libraries(check_accuracy PRIVATE trajfill_core trajfill_test_support trajfill_warnings)
