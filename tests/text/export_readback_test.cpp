@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <iostream>
@@ -273,6 +274,25 @@ TEST(TextExportReadBack, FrameNumbersTooLargeToReadBackAreRefusedWithAMessage)
 TEST(TextExportReadBack, EveryFileInTestData)
 {
     everyFileReadsBack(TRAJFILL_TEST_DATA_DIR, std::numeric_limits<std::uintmax_t>::max(), 20);
+}
+
+// The reproduction: the bundled PiG walk (more than 150 markers with its model outputs), saved
+// to .csv and .txt (Mokka text) and read back from disk.
+TEST(TextExportReadBack, BundledSamplesThroughFilesOnDisk)
+{
+    everyFileReadsBack(TRAJFILL_SAMPLES_DIR, std::numeric_limits<std::uintmax_t>::max(), 3);
+    auto src = readTrialFile(std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d");
+    ASSERT_TRUE(src.ok()) << src.error().describe();
+    ASSERT_GT(src->trial.markers.size(), 150u);
+    for (const char* name : { "pig.csv", "pig.txt", "pig.trc" }) {
+        const std::string path = ::testing::TempDir() + "/trajfill-readback-" + name;
+        ASSERT_TRUE(writeTrialFile(src->trial, path).ok()) << path;
+        auto r = readTrialFile(path);
+        ASSERT_TRUE(r.ok()) << name << ": " << r.error().describe();
+        EXPECT_EQ(r->trial.markers.size(), src->trial.markers.size()) << name;
+        EXPECT_EQ(r->trial.frameCount(), src->trial.frameCount()) << name;
+        std::remove(path.c_str());
+    }
 }
 
 TEST(TextExportReadBack, EveryFileInSharedData)
