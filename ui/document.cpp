@@ -24,6 +24,7 @@ void Document::setTrial(Trial trial, const QString& path)
     m_undoStack->clear();
     m_trial = std::make_shared<Trial>(std::move(trial));
     m_hasTrial = true;
+    m_touched.clear();
     m_refusals.clear();
     setPath(path);
     emit markersReset();
@@ -35,6 +36,7 @@ void Document::close()
     m_undoStack->clear();
     m_trial = std::make_shared<Trial>();
     m_hasTrial = false;
+    m_touched.clear();
     m_refusals.clear();
     setPath({});
     emit markersReset();
@@ -69,6 +71,7 @@ void Document::swapPatch(TrajectoryPatch& patch)
     if (m_trial.use_count() > 1)
         m_trial = std::make_shared<Trial>(*m_trial);
     patch.swapWith(*m_trial);
+    m_touched.emplace_back(patch.marker, patch.range);
     emit trajectoryChanged(static_cast<int>(patch.marker), patch.range.begin, patch.range.end);
 }
 

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 class QUndoStack;
 
@@ -46,6 +47,9 @@ public:
 
     /// Exchange the patch with the trial (apply / undo). Emits trajectoryChanged.
     void swapPatch(TrajectoryPatch& patch);
+    /// Every marker frame range an edit has touched since the trial was set (applied or undone):
+    /// the crash-recovery journal saves the samples of these ranges as they are now.
+    const std::vector<std::pair<std::size_t, FrameRange>>& touchedRanges() const { return m_touched; }
 
     /// Why a fill of this gap was refused (empty when none was).
     QString refusal(std::size_t marker, FrameRange range) const;
@@ -82,6 +86,7 @@ private:
     QString m_path;
     QUndoStack* m_undoStack = nullptr;
     std::map<std::pair<std::size_t, std::pair<std::int64_t, std::int64_t>>, QString> m_refusals;
+    std::vector<std::pair<std::size_t, FrameRange>> m_touched;
 };
 
 } // namespace trajfill::ui

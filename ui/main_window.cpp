@@ -12,6 +12,7 @@
 #include "eval/evaluation_window.h"
 #include "fill/fill_controller.h"
 #include "io/file_controller.h"
+#include "io/recovery_controller.h"
 #include "models/gap_table_model.h"
 #include "models/marker_list_model.h"
 #include "plot/trace_plot_widget.h"
@@ -126,6 +127,9 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_document, &Document::propertiesChanged, m_fillPanel, &FillPanel::updateMaxGapLabel);
     connect(m_files, &FileController::loadFinished, this, &MainWindow::loadFinished);
     connect(m_files, &FileController::saveFinished, this, &MainWindow::saveFinished);
+    m_recovery = new RecoveryController(m_document, m_files, this);
+    connect(
+        m_recovery, &RecoveryController::reported, this, [this](const QString& m, bool error) { report(m, error); });
 
     connect(m_document, &Document::markersReset, this, &MainWindow::onTrialReset);
     connect(m_document->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::onHistoryIndexChanged);
@@ -209,6 +213,7 @@ void MainWindow::setInteractive(bool interactive)
 {
     m_interactive = interactive;
     m_files->setInteractive(interactive);
+    m_recovery->setInteractive(interactive);
     m_fillPanel->setInteractive(interactive);
 }
 

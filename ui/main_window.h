@@ -34,6 +34,7 @@ class GapTableModel;
 class FrameLabel;
 class MarkerListModel;
 class NoticeBanner;
+class RecoveryController;
 class TracePlotWidget;
 class View3DDock;
 
@@ -90,6 +91,7 @@ public:
     Document* document() const { return m_document; }
     FillController* fillController() const { return m_fill; }
     FileController* files() const { return m_files; }
+    RecoveryController* recovery() const { return m_recovery; }
     DocumentActions* actions() const { return m_actions; }
     FillPanel* fillPanel() const { return m_fillPanel; }
     MarkerDock* markerDock() const { return m_markerDock; }
@@ -141,6 +143,7 @@ private:
     Document* m_document;
     FillController* m_fill;
     FileController* m_files;
+    RecoveryController* m_recovery;
     MarkerListModel* m_markerModel;
     GapTableModel* m_gapModel;
     DocumentActions* m_actions;

@@ -15,6 +15,7 @@
 #include "eval/evaluation_window.h"
 #include "fill/fill_controller.h"
 #include "io/load_job.h"
+#include "io/recovery_controller.h"
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
 
@@ -64,6 +65,7 @@ int measure(const QStringList& files, const QString& method)
 {
     MainWindow w;
     w.setInteractive(false);
+    w.recovery()->setEnabled(false);
     if (!method.isEmpty())
         w.setMethod(method);
     w.resize(1400, 900);
@@ -212,6 +214,7 @@ int main(int argc, char** argv)
         w.setMethod(method);
     if (!screenshot.isEmpty()) {
         w.setInteractive(false);
+        w.recovery()->setEnabled(false);
         w.resize(size);
         if (files.isEmpty())
             files << MainWindow::findSampleTrial();
@@ -294,6 +297,8 @@ int main(int argc, char** argv)
     }
     w.show();
     if (!files.isEmpty())
-        w.openFile(files.front());
+        w.openFile(files.front()); // a recovery file of that trial is offered when it has loaded
+    else if (screenshot.isEmpty())
+        QTimer::singleShot(0, &w, [&w] { w.recovery()->offerAtStartup(); });
     return app.exec();
 }

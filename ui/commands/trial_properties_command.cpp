@@ -9,8 +9,8 @@
 namespace trajfill::ui {
 
 TrialPropertiesCommand::TrialPropertiesCommand(
-    Document* document, const TrialProperties& before, const TrialProperties& after)
-    : QUndoCommand(QCoreApplication::translate("TrialPropertiesCommand", "Trial properties"))
+    Document* document, const TrialProperties& before, const TrialProperties& after, QUndoCommand* parent)
+    : QUndoCommand(QCoreApplication::translate("TrialPropertiesCommand", "Trial properties"), parent)
     , m_document(document)
     , m_before(before)
     , m_after(after)

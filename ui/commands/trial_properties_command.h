@@ -13,7 +13,8 @@ class Document;
 class TrialPropertiesCommand : public QUndoCommand
 {
 public:
-    TrialPropertiesCommand(Document* document, const TrialProperties& before, const TrialProperties& after);
+    TrialPropertiesCommand(Document* document, const TrialProperties& before, const TrialProperties& after,
+        QUndoCommand* parent = nullptr);
 
     void redo() override;
     void undo() override;

@@ -240,6 +240,7 @@ void FileController::onLoadFinished()
         return;
     }
     const auto readerWarnings = r.outcome->warnings;
+    m_stamp = stampOf(r.path);
     m_document->setTrial(std::move(r.outcome->trial), r.path);
     addRecent(r.path);
     const Trial& t = m_document->trial();
@@ -336,6 +337,14 @@ QDialog* FileController::showReaderWarnings()
 
 // ---- save and export ---------------------------------------------------------------------
 
+FileController::DiskStamp FileController::stampOf(const QString& path)
+{
+    const QFileInfo fi(path);
+    if (!fi.exists())
+        return {};
+    return { fi.size(), fi.lastModified() };
+}
+
 bool FileController::save()
 {
     if (!m_document->hasTrial())
@@ -405,6 +414,28 @@ bool FileController::saveTo(const QString& path, const QString& formatId, bool e
 {
     if (!m_document->hasTrial())
         return false;
+    const bool overDocument = !m_document->path().isEmpty()
+        && QFileInfo(path).absoluteFilePath() == QFileInfo(m_document->path()).absoluteFilePath();
+    if (overDocument && m_stamp.size >= 0 && QFileInfo::exists(path) && !(stampOf(path) == m_stamp)) {
+        // Another program wrote the file since TrajFill read it: saving would silently drop its work.
+        const QString question = tr("%1 has changed on disk since TrajFill read it (another program wrote it).\n"
+                                    "Overwrite it with the trial as it is here? Its new content will be lost.")
+                                     .arg(fileName(path));
+        bool overwrite = false;
+        if (m_interactive)
+            overwrite = QMessageBox::warning(m_window, tr("File changed on disk"), question,
+                            QMessageBox::Save | QMessageBox::Cancel, QMessageBox::Cancel)
+                == QMessageBox::Save;
+        else
+            overwrite = m_changedOnDiskAnswer && m_changedOnDiskAnswer();
+        if (!overwrite) {
+            const QString msg = tr("Not saved: %1 has changed on disk since it was read. Use Save As to keep both.")
+                                    .arg(fileName(path));
+            emit reported(msg, false);
+            emit saveFinished(false, false, msg);
+            return false;
+        }
+    }
     WriteOptions opts;
     const Status st = writeTrialFile(m_document->trial(), path.toStdString(), formatId.toStdString(), opts);
     if (!st.ok()) {
@@ -429,6 +460,7 @@ bool FileController::saveTo(const QString& path, const QString& formatId, bool e
             : tr("Saved %1, but reading it back shows %2").arg(fileName(path), QString::fromStdString(cmp.summary()));
     }
     if (!exportOnly && formatId == QLatin1String("c3d")) {
+        m_stamp = stampOf(path);
         m_document->setPath(path);
         m_document->markSaved();
         addRecent(path);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QDateTime>
 #include <QObject>
 #include <QStringList>
 
@@ -33,6 +34,19 @@ public:
     bool isInteractive() const { return m_interactive; }
     /// Answer for "save changes?" when not interactive (default Discard).
     void setUnsavedAnswer(std::function<int()> answer) { m_unsavedAnswer = std::move(answer); }
+    /// Answer for "the file changed on disk; overwrite it?" when not interactive (default: no).
+    void setChangedOnDiskAnswer(std::function<bool()> answer) { m_changedOnDiskAnswer = std::move(answer); }
+
+    /// Size and modification time of the open document's file when it was read or last saved
+    /// (size -1 when there is none): a save over a file changed since then asks first.
+    struct DiskStamp
+    {
+        qint64 size = -1;
+        QDateTime modified;
+        bool operator==(const DiskStamp&) const = default;
+    };
+    DiskStamp diskStamp() const { return m_stamp; }
+    static DiskStamp stampOf(const QString& path);
 
     /// Start loading a file off the GUI thread; emits loadFinished(). False if refused now
     /// (unsaved changes kept by the user, or a load already running).
@@ -95,6 +109,8 @@ private:
     QString m_pendingPath;
     bool m_interactive = true;
     std::function<int()> m_unsavedAnswer;
+    std::function<bool()> m_changedOnDiskAnswer;
+    DiskStamp m_stamp;
 };
 
 } // namespace trajfill::ui
