@@ -310,3 +310,25 @@ TEST_P(TextReaderMemory, RowsWithLongBlankTailsHoldNothing)
     EXPECT_EQ(m.frames, 2u);
     expectBounded(id + " rows with blank tails", m, s.size());
 }
+
+// An event line of a million times (2 bytes each) would make a million event records of some 140
+// bytes: the reader keeps the first 100,000 and says so.
+TEST(TextReaderMemoryMokka, HugeEventLineIsCut)
+{
+    std::string s = "Frame number,2\nFirst frame,1\nPoint frequency,100\nAnalog frequency,100\n\nFoot Strike";
+    for (int k = 0; k < 1'000'000; ++k)
+        s += ",1";
+    s += "\n\nTime,A,,\ns,mm,mm,mm\n,X,Y,Z\n0,1,2,3\n0.01,1,2,3\n\n";
+    const std::size_t before = g_current.load();
+    g_peak.store(before);
+    auto r = format("mokka").read(asBytes(s), "events", {});
+    const std::size_t peak = g_peak.load() - before;
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    EXPECT_EQ(r->trial.events.size(), 100'000u);
+    EXPECT_TRUE(hasWarningWith(*r, "1000000 event times; only the first 100000 are read"));
+    if (!skipUnderAsan()) {
+        std::cout << "  mokka huge event line: file " << s.size() / 1024 << " KiB, peak " << peak / 1024 << " KiB\n";
+        // The times (8 bytes each) and the kept events, nothing per dropped event.
+        EXPECT_LE(peak, 1'000'000 * sizeof(double) * 2 + 100'000 * (sizeof(Event) + 64) + kFixedAllowance);
+    }
+}

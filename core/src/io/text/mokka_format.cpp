@@ -18,6 +18,9 @@ namespace {
 
 using namespace text;
 
+/// The most events a Mokka text file gives a trial (the rest are skipped with a warning).
+constexpr std::size_t kMaxEvents = 100000;
+
 bool isAlnum(char c)
 {
     return std::isalnum(static_cast<unsigned char>(c)) != 0;
@@ -439,10 +442,20 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
     if (rows == 0)
         warnings.emplace_back("the point block has no data rows");
 
-    // Events.
+    // Events, at most kMaxEvents (each costs a record of some 140 bytes, from as little as 2 bytes of
+    // the file; Mokka writes a handful).
+    std::size_t eventCount = 0;
+    for (const auto& el : eventLines)
+        eventCount += el.times.size();
+    if (eventCount > kMaxEvents)
+        warnings.push_back("the file lists " + std::to_string(eventCount) + " event times; only the first "
+            + std::to_string(kMaxEvents) + " are read");
+    trial.events.reserve(std::min(eventCount, kMaxEvents));
     for (const auto& el : eventLines) {
         const Event proto = parseEventName(el.name);
         for (double t : el.times) {
+            if (trial.events.size() >= kMaxEvents)
+                break;
             Event e = proto;
             e.time = t;
             trial.events.push_back(std::move(e));
