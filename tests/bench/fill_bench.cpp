@@ -172,8 +172,68 @@ void fillLongTrial(benchmark::State& state, const std::string& id)
     state.SetLabel(name);
 }
 
+/// The bundled walk's physical markers copied `copies` times, each copy 20 mm from the last (a
+/// dense marker set: every copy is a candidate donor of every other), gaps included.
+Trial wideTrial(std::size_t copies)
+{
+    const Trial* walk = pigWalk();
+    Trial t = *walk;
+    t.markers.clear();
+    t.c3d.reset();
+    for (std::size_t c = 0; c < copies; ++c)
+        for (const Marker& m : walk->markers) {
+            if (m.role != PointRole::Marker)
+                continue;
+            Marker copy = m;
+            copy.label = m.label + "_" + std::to_string(c);
+            for (auto& x : copy.traj.x)
+                x += 20.0 * static_cast<double>(c);
+            t.markers.push_back(std::move(copy));
+        }
+    return t;
+}
+
+/// Every gap of a wide trial with one method: the time per gap must not grow with the markers.
+void fillWideTrial(benchmark::State& state, const std::string& id)
+{
+    if (!pigWalk()) {
+        state.SkipWithError("cannot read the bundled walk");
+        return;
+    }
+    const Trial t = wideTrial(static_cast<std::size_t>(state.range(0)));
+    BatchFillOptions o;
+    o.method = id;
+    int gaps = 0;
+    for (auto _ : state) {
+        auto r = planBatchFill(t, o);
+        if (!r) {
+            state.SkipWithError(r.error().message.c_str());
+            return;
+        }
+        gaps = static_cast<int>(r->gaps.size());
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["markers"] = static_cast<double>(t.markers.size());
+    state.counters["gaps"] = gaps;
+    state.counters["gaps/s"] = benchmark::Counter(gaps, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 } // namespace
 
+BENCHMARK_CAPTURE(fillWideTrial, pca, std::string("pca"))
+    ->Arg(1)
+    ->Arg(8)
+    ->Arg(32)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(fillWideTrial, auto_choice, std::string("auto"))
+    ->Arg(1)
+    ->Arg(8)
+    ->Arg(32)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(fillLongTrial, pca, std::string("pca"))->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(fillLongTrial, rigid_body, std::string("rigid-body"))
     ->DenseRange(0, 1)

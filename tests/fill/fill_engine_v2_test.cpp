@@ -61,7 +61,54 @@ TEST(FillScaling, WorkPerGapDoesNotGrowWithTrialLength)
             visited[k++] = fillFramesVisited();
         }
         EXPECT_EQ(visited[0], visited[1]) << id;
-        EXPECT_LT(visited[0], 120000u) << id; // bounded: less than the long trial itself
+        EXPECT_LT(visited[0], 8u * 120000u) << id; // bounded: less than the long trial's samples
+    }
+}
+
+TEST(FillScaling, DonorsAndWorkPerGapAreBoundedInTheMarkerCount)
+{
+    // The same 40-frame gap in trials of 40, 400 and 1,600 markers, all near one another (bodies
+    // 15 mm apart, a dense marker set). The inter-marker methods use at most the 64 nearest donors,
+    // so their decompositions stay the same size, and the frames a gap visits grow by one short
+    // distance scan per marker added.
+    auto denseTrial = [](std::size_t bodies) {
+        const Trial one = bodyTrial(3000);
+        Trial t = one;
+        t.markers.clear();
+        for (std::size_t b = 0; b < bodies; ++b)
+            for (const Marker& m : one.markers) {
+                Marker c = m;
+                c.label = m.label + "_" + std::to_string(b);
+                for (auto& x : c.traj.x)
+                    x += 15.0 * static_cast<double>(b % 10);
+                for (auto& y : c.traj.y)
+                    y += 15.0 * static_cast<double>(b / 10);
+                t.markers.push_back(std::move(c));
+            }
+        return t;
+    };
+    for (const char* id : { "pca", "local-pca", "kalman", "rigid-body", "auto" }) {
+        std::uint64_t visited[3] = { 0, 0, 0 };
+        int k = 0;
+        for (const std::size_t bodies : { std::size_t(5), std::size_t(50), std::size_t(200) }) {
+            Trial t = denseTrial(bodies);
+            test::punch(t, 2, 1500, 1540);
+            const FillMethod* m = builtinFillMethods().find(id);
+            ASSERT_NE(m, nullptr) << id;
+            resetFillFramesVisited();
+            auto r = m->fill({ &t, 2, { 1500, 1540 }, {} });
+            ASSERT_TRUE(r) << id << ": " << r.error().message;
+            visited[k++] = fillFramesVisited();
+            EXPECT_LE(r->donors.size(), 64u) << id << " with " << t.markers.size() << " markers";
+            for (const std::size_t d : r->donors) {
+                EXPECT_LT(d, t.markers.size()) << id << ": donors are indexes of the trial";
+                EXPECT_NE(d, 2u) << id;
+            }
+        }
+        // Frames visited per marker added: a short distance scan (at most 100 frames), not a copy or a
+        // statistic over the whole window (thousands of frames).
+        EXPECT_LT(visited[2] - visited[1], 100u * 1200u) << id << ": 1,600 against 400 markers";
+        EXPECT_LT(visited[1], visited[2]) << id;
     }
 }
 

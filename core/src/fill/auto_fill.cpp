@@ -165,10 +165,26 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     const std::int64_t wEnd = std::min(frames, req.gap.end + search + len + ctx);
     // The window copy is kept per thread: its arrays keep their storage from gap to gap.
     thread_local Trial work;
-    windowCopy(trial, wBegin, wEnd, work);
+    // With more physical markers than kMaxDonors, only the target and its nearest donors are
+    // copied (work.markers[i] is trial.markers[pool[i]]), so a gap's cost does not grow with the
+    // marker count; otherwise every point is, at its own index.
+    std::vector<std::size_t> pool;
+    std::size_t target = req.marker;
+    {
+        const std::size_t donors = donorCandidates(trial).size();
+        if (donors > kMaxDonors + (isDonorCandidate(trial.markers[req.marker]) ? 1 : 0)) {
+            pool = nearestDonors(trial, req.marker, req.gap);
+            pool.insert(std::lower_bound(pool.begin(), pool.end(), req.marker), req.marker);
+            target = static_cast<std::size_t>(std::lower_bound(pool.begin(), pool.end(), req.marker) - pool.begin());
+            windowCopy(trial, wBegin, wEnd, pool, work);
+        } else {
+            windowCopy(trial, wBegin, wEnd, work);
+        }
+    }
+    auto orig = [&pool](std::size_t m) { return pool.empty() ? m : pool[m]; };
     const FrameRange gap { req.gap.begin - wBegin, req.gap.end - wBegin };
     const auto wFrames = wEnd - wBegin;
-    Trajectory& wt = work.markers[req.marker].traj;
+    Trajectory& wt = work.markers[target].traj;
 
     // 2. Same-marker test gaps, spread over the window.
     std::vector<TestGap> tests;
@@ -197,7 +213,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         }
         std::sort(chosen.begin(), chosen.end());
         for (const std::int64_t s : chosen)
-            tests.push_back({ req.marker, { s, s + len } });
+            tests.push_back({ target, { s, s + len } });
     }
     const std::size_t sameMarkerTests = tests.size();
 
@@ -211,7 +227,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                 near.push_back(f);
         std::vector<std::pair<double, std::size_t>> cands;
         for (const std::size_t m : physicalMarkers(work)) {
-            if (m == req.marker || !validThroughout(work.markers[m].traj, a, b))
+            if (m == target || !validThroughout(work.markers[m].traj, a, b))
                 continue;
             const auto s = distanceStats(wt, work.markers[m].traj, near);
             cands.push_back({ s.count ? s.mean : std::numeric_limits<double>::infinity(), m });
@@ -236,7 +252,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
             cands.push_back({ method.get(), {}, {}, 0.0 });
     std::vector<bool> out(cands.size(), false);
     auto runTest = [&](const TestGap& tg) {
-        const Trajectory& truth = trial.markers[tg.marker].traj;
+        const Trajectory& truth = trial.markers[orig(tg.marker)].traj;
         for (std::size_t c = 0; c < cands.size(); ++c) {
             if (out[c])
                 continue;
@@ -263,7 +279,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     // donors they will lack in the real gap (the samples blanked are restored afterwards).
     std::vector<std::pair<std::size_t, std::size_t>> coBlanked; // (marker, frame) set missing for the tests
     for (std::size_t m = 0; m < work.markers.size(); ++m) {
-        if (m == req.marker || !isDonorCandidate(work.markers[m]))
+        if (m == target || !isDonorCandidate(work.markers[m]))
             continue;
         auto& valid = work.markers[m].traj.valid;
         for (std::int64_t i = 0; i < len; ++i) {
@@ -310,11 +326,13 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         + (tests.size() > sameMarkerTests ? " (" + std::to_string(tests.size() - sameMarkerTests) + " in neighbours)"
                                           : "");
     auto fillReal = [&](const FillMethod& m) {
-        FillRequest real { &work, req.marker, gap, candidateParams(m) };
+        FillRequest real { &work, target, gap, candidateParams(m) };
         return m.fill(real);
     };
     auto finish = [&](FillOutcome o, const std::string& chosen, std::vector<double> errors, const std::string& how) {
         o.patch.marker = req.marker;
+        for (auto& d : o.donors)
+            d = orig(d);
         o.patch.range = req.gap;
         for (auto& f : o.contextFrames)
             f += wBegin;
@@ -370,8 +388,8 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                     for (std::size_t d = 0; d < 3; ++d)
                         blend[d * n + i] += (cb.heldOut.empty() ? weightAt(cb, k, i) : cb.heldOut[t][k])
                             * cands[cb.members[k]].fills[t][d * n + i];
-            cb.errors.push_back(meanError(
-                blend, trial.markers[tests[t].marker].traj, static_cast<std::size_t>(tests[t].range.begin + wBegin)));
+            cb.errors.push_back(meanError(blend, trial.markers[orig(tests[t].marker)].traj,
+                static_cast<std::size_t>(tests[t].range.begin + wBegin)));
         }
     };
     std::vector<Combo> combos;
@@ -414,7 +432,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
             std::vector<Eigen::MatrixXd> gram(tests.size(), Eigen::MatrixXd::Zero(m, m));
             const auto n = static_cast<std::size_t>(len);
             for (std::size_t t = 0; t < tests.size(); ++t) {
-                const Trajectory& truth = trial.markers[tests[t].marker].traj;
+                const Trajectory& truth = trial.markers[orig(tests[t].marker)].traj;
                 const auto first = static_cast<std::size_t>(tests[t].range.begin + wBegin);
                 Eigen::MatrixXd r(static_cast<Eigen::Index>(3 * n), m);
                 for (Eigen::Index k = 0; k < m; ++k) {

@@ -2,8 +2,11 @@
 #include "fill/fill_util.h"
 
 #include <trajfill/fill/work_count.h>
+#include <trajfill/model/roles.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace trajfill {
 namespace {
@@ -115,15 +118,27 @@ Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end)
 
 void windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end, Trial& work)
 {
-    countFrames(end - begin);
+    thread_local std::vector<std::size_t> all;
+    all.resize(trial.markers.size());
+    for (std::size_t m = 0; m < all.size(); ++m)
+        all[m] = m;
+    windowCopy(trial, begin, end, all, work);
+}
+
+void windowCopy(
+    const Trial& trial, std::int64_t begin, std::int64_t end, const std::vector<std::size_t>& markers, Trial& work)
+{
+    // Frames copied, per marker: the work of a gap must grow neither with the trial's length nor
+    // with its marker count (tests/fill/fill_engine_v2_test.cpp counts it).
+    countFrames((end - begin) * static_cast<std::int64_t>(markers.size()));
     work.frameRate = trial.frameRate;
     work.firstFrame = trial.firstFrame + begin;
     work.units = trial.units;
-    work.markers.resize(trial.markers.size());
+    work.markers.resize(markers.size());
     const auto b = static_cast<std::ptrdiff_t>(begin), e = static_cast<std::ptrdiff_t>(end);
-    for (std::size_t m = 0; m < trial.markers.size(); ++m) {
-        const Marker& src = trial.markers[m];
-        Marker& dst = work.markers[m];
+    for (std::size_t i = 0; i < markers.size(); ++i) {
+        const Marker& src = trial.markers[markers[i]];
+        Marker& dst = work.markers[i];
         dst.label = src.label;
         dst.role = src.role;
         dst.donorUse = src.donorUse;
@@ -186,6 +201,7 @@ Result<std::size_t> markerByLabel(const Trial& trial, const std::string& label)
 DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std::vector<std::int64_t>& frames)
 {
     DistanceStats s;
+    countFrames(static_cast<std::int64_t>(frames.size()));
     double sum = 0.0, sum2 = 0.0;
     for (const std::int64_t f : frames) {
         if (!a.isValid(f) || !b.isValid(f))
@@ -205,6 +221,30 @@ DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std:
         s.sd = std::sqrt(std::max(0.0, sum2 / n - s.mean * s.mean));
     }
     return s;
+}
+
+std::vector<std::size_t> nearestDonors(const Trial& trial, std::size_t target, FrameRange gap, std::size_t max)
+{
+    std::vector<std::size_t> all = donorCandidates(trial);
+    all.erase(std::remove(all.begin(), all.end(), target), all.end());
+    if (all.size() <= max)
+        return all;
+    const Trajectory& t = trial.markers[target].traj;
+    const auto frames = contextWindow(t, gap, 16);
+    std::vector<std::pair<double, std::size_t>> ranked;
+    ranked.reserve(all.size());
+    for (const std::size_t m : all) {
+        const auto s = distanceStats(t, trial.markers[m].traj, frames);
+        ranked.push_back({ s.count ? s.mean : std::numeric_limits<double>::infinity(), m });
+    }
+    countFrames(static_cast<std::int64_t>(frames.size() * all.size()));
+    std::nth_element(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(max), ranked.end());
+    ranked.resize(max);
+    std::vector<std::size_t> out;
+    for (const auto& r : ranked)
+        out.push_back(r.second);
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 std::vector<std::int64_t> contextWindow(const Trajectory& target, FrameRange gap, std::int64_t reach)

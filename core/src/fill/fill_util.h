@@ -50,6 +50,9 @@ Trial workingCopy(const Trial& trial);
 Trial windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end);
 /// The same into `work`, reusing its storage.
 void windowCopy(const Trial& trial, std::int64_t begin, std::int64_t end, Trial& work);
+/// The same for the listed markers only, in that order (work.markers[i] is trial.markers[markers[i]]).
+void windowCopy(
+    const Trial& trial, std::int64_t begin, std::int64_t end, const std::vector<std::size_t>& markers, Trial& work);
 
 /// "needs 3 valid frames before the gap; there is 1" (side = "before"/"after").
 Error notEnoughContext(int need, std::size_t have, const char* side);
@@ -79,6 +82,18 @@ struct DistanceStats
     std::size_t count = 0;
 };
 DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std::vector<std::int64_t>& frames);
+
+/// The most donors an inter-marker fill considers for one gap. With more physical markers than
+/// this (dense marker sets, several subjects), the nearest ones around the gap are used, so the
+/// cost of a gap does not grow with the marker count beyond one cheap distance scan.
+constexpr std::size_t kMaxDonors = 64;
+
+/// Every donor candidate of `target` (donorCandidates() without the target, in index order) when
+/// there are at most `max`; else the `max` nearest by mean distance over up to 16 frames on either
+/// side of the gap where both are seen (candidates never seen with the target there rank last),
+/// returned in index order.
+std::vector<std::size_t> nearestDonors(
+    const Trial& trial, std::size_t target, FrameRange gap, std::size_t max = kMaxDonors);
 
 /// Frames around a gap used to judge donors: up to `reach` frames each side of [gap),
 /// where the target is valid.

@@ -108,9 +108,7 @@ public:
 
         // 1. Markers and training frames.
         std::vector<std::size_t> donors;
-        for (const std::size_t m : physicalMarkers(trial)) {
-            if (m == req.marker)
-                continue;
+        for (const std::size_t m : nearestDonors(trial, req.marker, req.gap)) {
             const Trajectory& d = trial.markers[m].traj;
             for (std::int64_t f = lo; f < hi; ++f)
                 if (d.isValid(f)) {

@@ -257,9 +257,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         bool gapped; // missing somewhere in the gap
     };
     std::vector<Donor> donors;
-    for (const std::size_t m : physicalMarkers(trial)) {
-        if (m == req.marker)
-            continue;
+    for (const std::size_t m : nearestDonors(trial, req.marker, req.gap)) {
         const Trajectory& d = trial.markers[m].traj;
         std::int64_t seen = 0;
         for (std::int64_t f = req.gap.begin; f < req.gap.end; ++f)
