@@ -98,7 +98,7 @@ TEST(Check, RecallInjectedFaultsPig)
 TEST(Check, RecallInjectedFaultsOptiTrack)
 {
     const Trial opti = readSample("walkingOptiTrack.c3d");
-    for (auto kind : { ProblemKind::Spike, ProblemKind::Swap, ProblemKind::Frozen }) {
+    for (auto kind : { ProblemKind::Spike, ProblemKind::Swap, ProblemKind::Frozen, ProblemKind::EdgeJump }) {
         std::vector<std::string> missed;
         const double r = recall(opti, kind, 20, missed);
         EXPECT_GE(r, 0.95) << toString(kind) << " missed: " << (missed.empty() ? "" : missed.front());

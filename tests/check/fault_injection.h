@@ -57,17 +57,22 @@ inline double pathLength(const Trajectory& t, std::int64_t b, std::int64_t e)
     return s;
 }
 
+/// Partners of swaps and edge fragments are at least this far from the marker on average (closer markers,
+/// such as the copies some trials hold, exchange nothing visible).
+inline constexpr double kMinPartnerMm = 30.0;
+
 /// Injects one fault of `kind` (Spike: 20-100 mm over 1-5 frames; Swap: 10-60 frames between a marker and
-/// its nearest neighbour or, half the time, its left/right counterpart; Frozen: 20-60 frames held where the
-/// marker moves at least 30 mm; EdgeJump: a 5-15 frame gap whose 2 frames after it hold the nearest
-/// neighbour's samples). Only physical markers, only where they and their partner are seen around the
-/// fault. nullopt when no place was found in 200 tries.
+/// its nearest neighbour at least kMinPartnerMm away or, half the time, its left/right counterpart; Frozen: 20-60
+/// frames held where the marker moves at least 30 mm; EdgeJump: a 5-15 frame gap whose 2 frames after it hold the
+/// nearest neighbour's samples). Only physical markers, only where they and their partner are seen around the fault.
+/// nullopt when no place was found in 200 tries.
 inline std::optional<InjectedFault> injectFault(Trial& t, ProblemKind kind, std::mt19937_64& rng)
 {
     const auto phys = physicalMarkers(t);
     const auto n = static_cast<std::int64_t>(t.frameCount());
     if (phys.size() < 2 || n < 200)
         return std::nullopt;
+    const double unitMm = t.units == "m" ? 1000.0 : t.units == "cm" ? 10.0 : 1.0;
     auto uni = [&](std::int64_t a, std::int64_t b) { return std::uniform_int_distribution<std::int64_t>(a, b)(rng); };
     for (int attempt = 0; attempt < 200; ++attempt) {
         const std::size_t m = phys[static_cast<std::size_t>(uni(0, static_cast<std::int64_t>(phys.size()) - 1))];
@@ -106,8 +111,8 @@ inline std::optional<InjectedFault> injectFault(Trial& t, ProblemKind kind, std:
             double best = 1e300;
             for (auto b : phys)
                 if (b != m) {
-                    const double d = meanDistance(a, t.markers[b].traj);
-                    if (d < best) {
+                    const double d = meanDistance(a, t.markers[b].traj) * unitMm;
+                    if (d >= kMinPartnerMm && d < best) {
                         best = d;
                         partner = b;
                     }

@@ -180,6 +180,120 @@ double accel(const Vec3& a, const Vec3& b, const Vec3& c)
     return std::hypot(a[0] - 2 * b[0] + c[0], a[1] - 2 * b[1] + c[1], a[2] - 2 * b[2] + c[2]);
 }
 
+/// The excursion of `m` over [s, e) bridged in the position relative to `nb` (the same Hermite bridge as the
+/// spike test): the part of the excursion the neighbour does not share.
+double relativeExcursion(const Track& t, const Track& u, std::int64_t s, std::int64_t e)
+{
+    auto rel = [&](std::int64_t k) {
+        Vec3 r {};
+        for (std::size_t i = 0; i < 3; ++i)
+            r[i] = t.at(k)[i] - u.at(k)[i];
+        return r;
+    };
+    const double span = static_cast<double>(e - s + 1);
+    const Vec3 p0 = rel(s - 1), p1 = rel(e);
+    Vec3 m0 {}, m1 {};
+    for (std::size_t i = 0; i < 3; ++i) {
+        m0[i] = (rel(s - 1)[i] - rel(s - 2)[i]) * span;
+        m1[i] = (rel(e + 1)[i] - rel(e)[i]) * span;
+    }
+    double dev = 0.0;
+    for (std::int64_t k = s; k < e; ++k)
+        dev = std::max(dev, dist(rel(k), hermite(p0, m0, p1, m1, static_cast<double>(k - s + 1) / span)));
+    return dev;
+}
+
+/// A whole cluster that jumps together (a hand hitting something, a body's jolt) is movement, not a spike of
+/// one marker: true when one of the nearest 3 neighbours seen over the window shares most of the excursion.
+bool commonToNeighbours(const Ctx& c, std::size_t m, std::int64_t s, std::int64_t e, double dev)
+{
+    int looked = 0;
+    for (auto nb : c.neighbours[m]) {
+        if (looked == 3)
+            break;
+        const Track& u = c.tracks[nb];
+        bool seen = true;
+        for (std::int64_t k = s - 2; k <= e + 1 && seen; ++k)
+            seen = u.ok(k);
+        if (!seen)
+            continue;
+        ++looked;
+        if (relativeExcursion(c.tracks[m], u, s, e) < 0.5 * dev)
+            return true;
+    }
+    return false;
+}
+
+/// The marker's acceleration limit (spikeMadRatio robust SDs above its median, at least spikeMinAccelMm);
+/// nullopt with fewer than 20 accelerations.
+std::optional<double> accelLimit(const Ctx& c, const Track& t)
+{
+    std::vector<double> all;
+    for (std::int64_t f = 1; f + 1 < c.n; ++f)
+        if (t.ok(f - 1) && t.ok(f) && t.ok(f + 1))
+            all.push_back(accel(t.at(f - 1), t.at(f), t.at(f + 1)));
+    if (all.size() < 20)
+        return std::nullopt;
+    const auto [med, sd] = robust(all);
+    return std::max(c.opt.spikeMinAccelMm, med + c.opt.spikeMadRatio * sd);
+}
+
+/// A fragment of another marker on one edge of a gap that checkGapEdges let pass: the first (or last) 1-3
+/// samples next to the gap leave the line extrapolated from the samples beyond them by spikeMinMm or more,
+/// and the acceleration where they meet those samples is beyond the marker's limit.
+std::optional<Problem> edgeFragment(const Ctx& c, std::size_t m, const Gap& g, int edgeFrames, double limit)
+{
+    const Track& t = c.tracks[m];
+    double bestAcc = limit, bestDev = 0.0;
+    FrameRange best;
+    for (int side = 0; side < 2; ++side) {
+        for (int len = 1; len <= edgeFrames; ++len) {
+            // after the gap: [q, q+len) against q+len.. ; before it: [p-len+1, p] against ..p-len
+            const std::int64_t b = side == 0 ? g.range.end : g.range.begin - len;
+            const std::int64_t e = b + len;
+            const std::int64_t dir = side == 0 ? 1 : -1; // where the reference samples lie
+            const std::int64_t r0 = side == 0 ? e : b - 1; // first reference sample
+            if (!t.ok(r0) || !t.ok(r0 + dir) || !t.ok(r0 + 2 * dir))
+                continue;
+            bool inside = true;
+            for (std::int64_t k = b; k < e; ++k)
+                inside = inside && t.ok(k);
+            if (!inside)
+                continue;
+            const Vec3& a0 = t.at(r0);
+            const Vec3& a1 = t.at(r0 + dir);
+            double dev = 0.0;
+            for (std::int64_t k = b; k < e; ++k) {
+                const double steps = static_cast<double>(std::abs(k - r0));
+                Vec3 x {};
+                for (std::size_t i = 0; i < 3; ++i)
+                    x[i] = a0[i] + (a0[i] - a1[i]) * steps;
+                dev = std::max(dev, dist(t.at(k), x));
+            }
+            const std::int64_t inner = side == 0 ? e - 1 : b; // the fragment's sample next to the reference
+            const double acc = accel(t.at(inner), a0, a1);
+            if (dev >= c.opt.spikeMinMm && acc > bestAcc) {
+                bestAcc = acc;
+                bestDev = dev;
+                best = { b, e };
+            }
+        }
+    }
+    if (best.empty())
+        return std::nullopt;
+    Problem p = makeProblem(c, ProblemKind::EdgeJump, { m }, best);
+    p.measured = bestAcc;
+    p.threshold = limit;
+    p.severity = Severity::Error;
+    p.reason = c.label(m) + " " + c.frames(best) + (best.begin >= g.range.end ? " after" : " before") + " the gap "
+        + c.span(g.range) + " leave its path by " + fmt1(bestDev) + " mm: acceleration " + fmt1(bestAcc)
+        + " mm/frame^2, limit " + fmt1(limit) + " (a fragment of another marker)";
+    p.fix = FixKind::DeleteAndFill;
+    const FrameRange whole { std::min(best.begin, g.range.begin), std::max(best.end, g.range.end) };
+    p.fixText = "delete " + c.label(m) + " " + c.span(best) + " and fill " + c.span(whole);
+    return p;
+}
+
 void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
 {
     const Track& t = c.tracks[m];
@@ -261,6 +375,10 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
                 pick = &w;
         if (!pick || pick->dev < c.opt.spikeMinMm)
             continue;
+        if (commonToNeighbours(c, m, pick->s, pick->e, pick->dev)) {
+            f = pick->e + 1;
+            continue;
+        }
         const std::int64_t s = pick->s, e = pick->e;
         const auto len = e - s;
         const double dev = pick->dev;
@@ -365,12 +483,19 @@ void findEdgeProblems(const Ctx& c, std::vector<Problem>& out)
     so.partners = c.physical;
     so.minJumpMm = c.opt.edgeMinJumpMm;
     for (std::size_t m : c.physical) {
-        for (const Gap& g : findGaps(c.trial.markers[m].traj, m)) {
+        const auto gaps = findGaps(c.trial.markers[m].traj, m);
+        const bool anyInterior = std::any_of(gaps.begin(), gaps.end(), [](const Gap& g) { return g.interior(); });
+        const auto limit = anyInterior ? accelLimit(c, c.tracks[m]) : std::nullopt;
+        for (const Gap& g : gaps) {
             if (!g.interior())
                 continue;
             const auto s = checkGapEdges(c.trial, m, g.range, so);
-            if (!s)
+            if (!s) {
+                if (limit)
+                    if (auto p = edgeFragment(c, m, g, so.edgeFrames, *limit))
+                        out.push_back(std::move(*p));
                 continue;
+            }
             if (s->kind == SuspectKind::Swap && s->partner >= 0) {
                 const auto b = static_cast<std::size_t>(s->partner);
                 // From the gap's end to the end of the marker's valid stretch after it.
