@@ -173,7 +173,8 @@ void fillLongTrial(benchmark::State& state, const std::string& id)
 }
 
 /// The bundled walk's physical markers copied `copies` times, each copy 20 mm from the last (a
-/// dense marker set: every copy is a candidate donor of every other), gaps included.
+/// dense marker set: every copy is a candidate donor of every other), a 30-frame gap in every
+/// fourth marker.
 Trial wideTrial(std::size_t copies)
 {
     const Trial* walk = pigWalk();
@@ -188,6 +189,13 @@ Trial wideTrial(std::size_t copies)
             copy.label = m.label + "_" + std::to_string(c);
             for (auto& x : copy.traj.x)
                 x += 20.0 * static_cast<double>(c);
+            // Every fourth marker gets a 30-frame gap somewhere in the walk.
+            const std::size_t k = t.markers.size();
+            if (k % 4 == 0) {
+                const auto begin = static_cast<std::int64_t>(40 + (k * 37) % (walk->frameCount() - 100));
+                for (std::int64_t f = begin; f < begin + 30; ++f)
+                    copy.traj.clear(f);
+            }
             t.markers.push_back(std::move(copy));
         }
     return t;
@@ -222,15 +230,15 @@ void fillWideTrial(benchmark::State& state, const std::string& id)
 
 BENCHMARK_CAPTURE(fillWideTrial, pca, std::string("pca"))
     ->Arg(1)
-    ->Arg(8)
-    ->Arg(32)
+    ->Arg(4)
+    ->Arg(16)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK_CAPTURE(fillWideTrial, auto_choice, std::string("auto"))
     ->Arg(1)
-    ->Arg(8)
-    ->Arg(32)
+    ->Arg(4)
+    ->Arg(16)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
