@@ -146,3 +146,92 @@ TEST(Check, OnlyPhysicalMarkers)
     ASSERT_GT(judged, 10u);
     EXPECT_TRUE(findProblems(t).empty());
 }
+
+// A head marker knocked 40 mm away from its neighbour RFHD for 40 frames: segment-length drift of a pair
+// learned from the trial (its distance's robust SD is small); nothing for the clean trial.
+TEST(Check, DriftOfALearnedRigidPair)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    CheckOptions o;
+    o.kinds = { ProblemKind::Drift };
+    EXPECT_TRUE(findProblems(t, o).empty());
+    const int m = t.findMarkerByName("LFHD"), r = t.findMarkerByName("RFHD");
+    ASSERT_GE(m, 0);
+    ASSERT_GE(r, 0);
+    auto& tr = t.markers[static_cast<std::size_t>(m)].traj;
+    const auto& rr = t.markers[static_cast<std::size_t>(r)].traj;
+    for (std::size_t f = 230; f < 270; ++f) {
+        const double dx = tr.x[f] - rr.x[f], dy = tr.y[f] - rr.y[f], dz = tr.z[f] - rr.z[f];
+        const double k = 40.0 / std::hypot(dx, dy, dz);
+        tr.set(std::int64_t(f), tr.x[f] + dx * k, tr.y[f] + dy * k, tr.z[f] + dz * k);
+    }
+    const auto ps = findProblems(t, o);
+    ASSERT_FALSE(ps.empty());
+    bool withLpsi = false;
+    for (const auto& p : ps) {
+        EXPECT_EQ(p.kind, ProblemKind::Drift);
+        EXPECT_EQ(p.markers.size(), 2u);
+        EXPECT_EQ(p.fix, FixKind::Inspect);
+        withLpsi = withLpsi || p.markers[0] == std::size_t(m) || p.markers[1] == std::size_t(m);
+        EXPECT_GE(p.frames.begin, 230);
+        EXPECT_LE(p.frames.end, 270);
+    }
+    EXPECT_TRUE(withLpsi);
+}
+
+// The middle of a gap punched into LANK moved to an unlabelled "*99": a fragment to assign to LANK; the same
+// point far from LANK's edges is not.
+TEST(Check, UnlabelledFragmentContinuesAGap)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    const int m = t.findMarkerByName("LANK");
+    ASSERT_GE(m, 0);
+    Marker u;
+    u.label = "*99";
+    u.role = PointRole::Unlabeled;
+    u.traj.resize(t.frameCount());
+    auto& tr = t.markers[static_cast<std::size_t>(m)].traj;
+    for (std::int64_t f = 100; f < 130; ++f) {
+        if (f >= 105 && f < 125)
+            u.traj.set(f, tr.x[std::size_t(f)], tr.y[std::size_t(f)], tr.z[std::size_t(f)]);
+        tr.clear(f);
+    }
+    t.markers.push_back(u);
+    CheckOptions o;
+    o.kinds = { ProblemKind::Fragment };
+    auto ps = findProblems(t, o);
+    ASSERT_EQ(ps.size(), 1u);
+    EXPECT_EQ(ps[0].markers, (std::vector<std::size_t> { std::size_t(m), t.markers.size() - 1 }));
+    EXPECT_EQ(ps[0].frames, (FrameRange { 105, 125 }));
+    EXPECT_EQ(ps[0].fix, FixKind::AssignFragment);
+    EXPECT_NE(ps[0].fixText.find("*99"), std::string::npos);
+    auto& ut = t.markers.back().traj;
+    for (std::int64_t f = 105; f < 125; ++f)
+        ut.set(f, ut.x[std::size_t(f)] + 300.0, ut.y[std::size_t(f)], ut.z[std::size_t(f)]);
+    EXPECT_TRUE(findProblems(t, o).empty());
+}
+
+// Swap not at a gap, between left and right: the reason and fix name both markers and the frames in the
+// file's numbering.
+TEST(Check, LeftRightSwapReported)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    const int a = t.findMarkerByName("LKNE"), b = t.findMarkerByName("RKNE");
+    ASSERT_GE(a, 0);
+    ASSERT_GE(b, 0);
+    auto& ta = t.markers[std::size_t(a)].traj;
+    auto& tb = t.markers[std::size_t(b)].traj;
+    for (std::size_t f = 120; f < 160; ++f) {
+        std::swap(ta.x[f], tb.x[f]);
+        std::swap(ta.y[f], tb.y[f]);
+        std::swap(ta.z[f], tb.z[f]);
+    }
+    CheckOptions o;
+    o.kinds = { ProblemKind::Swap };
+    const auto ps = findProblems(t, o);
+    ASSERT_EQ(ps.size(), 1u);
+    EXPECT_EQ(ps[0].frames, (FrameRange { 120, 160 }));
+    EXPECT_EQ(ps[0].fix, FixKind::SwapRange);
+    EXPECT_EQ(ps[0].fixText,
+        "swap LKNE,RKNE over " + std::to_string(t.firstFrame + 120) + "-" + std::to_string(t.firstFrame + 159));
+}
