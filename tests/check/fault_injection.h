@@ -70,7 +70,7 @@ inline std::optional<InjectedFault> injectFault(Trial& t, ProblemKind kind, std:
 {
     const auto phys = physicalMarkers(t);
     const auto n = static_cast<std::int64_t>(t.frameCount());
-    if (phys.size() < 2 || n < 200)
+    if (phys.size() < 2 || n < 120)
         return std::nullopt;
     const double unitMm = t.units == "m" ? 1000.0 : t.units == "cm" ? 10.0 : 1.0;
     auto uni = [&](std::int64_t a, std::int64_t b) { return std::uniform_int_distribution<std::int64_t>(a, b)(rng); };
