@@ -235,3 +235,34 @@ TEST(Check, LeftRightSwapReported)
     EXPECT_EQ(ps[0].fixText,
         "swap LKNE,RKNE over " + std::to_string(t.firstFrame + 120) + "-" + std::to_string(t.firstFrame + 159));
 }
+
+// Degenerate trials give an empty list, never a crash: no markers, 2 frames, a marker never seen, every other
+// frame missing, a trial in metres (thresholds stay in mm: a 30 mm spike is 0.03 m).
+TEST(Check, DegenerateTrialsAndUnits)
+{
+    EXPECT_TRUE(findProblems(Trial {}).empty());
+    EXPECT_TRUE(findProblems(test::makeHelix(2, 3)).empty());
+    Trial t = test::makeHelix(400, 4);
+    for (std::int64_t f = 0; f < 400; ++f)
+        t.markers[0].traj.clear(f);
+    for (std::int64_t f = 0; f < 400; f += 2)
+        t.markers[1].traj.clear(f);
+    EXPECT_NO_THROW(findProblems(t));
+    Trial pig = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    for (auto& m : pig.markers)
+        for (std::size_t f = 0; f < m.traj.frameCount(); ++f) {
+            m.traj.x[f] /= 1000.0;
+            m.traj.y[f] /= 1000.0;
+            m.traj.z[f] /= 1000.0;
+        }
+    pig.units = "m";
+    EXPECT_TRUE(findProblems(pig).empty());
+    const int m = pig.findMarkerByName("RHEE");
+    ASSERT_GE(m, 0);
+    auto& tr = pig.markers[std::size_t(m)].traj;
+    tr.set(200, tr.x[200], tr.y[200] + 0.03, tr.z[200]);
+    const auto ps = findProblems(pig);
+    ASSERT_EQ(ps.size(), 1u);
+    EXPECT_EQ(ps[0].kind, ProblemKind::Spike);
+    EXPECT_NEAR(ps[0].measured, 60.0, 3.0) << ps[0].reason; // a 30 mm one-frame spike: 2 x 30 mm/frame^2
+}
