@@ -11,6 +11,12 @@ bash scripts/check_format.sh
 cmake --preset ci
 cmake --build --preset ci
 ctest --preset ci
+# Every libFuzzer target for 60 s (scripts/fuzz.sh: the fuzz preset, clang); TRAJFILL_SKIP_FUZZ=1 skips it.
+if [ "${TRAJFILL_SKIP_FUZZ:-0}" = 1 ]; then
+  echo "test.sh: fuzz step skipped (TRAJFILL_SKIP_FUZZ=1)"
+else
+  bash scripts/fuzz.sh
+fi
 if [ "${TRAJFILL_SKIP_ASAN:-0}" = 1 ]; then
   echo "test.sh: ASan/UBSan pass skipped (TRAJFILL_SKIP_ASAN=1)"
   exit 0

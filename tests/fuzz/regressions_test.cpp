@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Replays every input that once crashed or hung a reader (tests/data/fuzz-regressions/<format>/*):
-// each must now give a trial or a clear error.
+// Replays every input that once crashed or hung a fuzz target (tests/data/fuzz-regressions/<target>/*): in a
+// reader's folder (<format>) each must now give a trial or a clear error; in fill/ and roundtrip/ each must pass
+// the checks of fuzz_fill and fuzz_roundtrip (fuzz_checks.h).
+#include "fuzz_checks.h"
+
 #include <trajfill/io/formats.h>
 
 #include <filesystem>
@@ -20,15 +23,25 @@ TEST(FuzzRegressions, EveryRecordedInputReadsOrFailsCleanly)
     for (const auto& dir : fs::directory_iterator(root)) {
         if (!dir.is_directory())
             continue;
-        const TrialFormat* format = builtinFormats().find(dir.path().filename().string());
-        ASSERT_NE(format, nullptr) << "unknown format folder " << dir.path();
+        const std::string target = dir.path().filename().string();
+        const TrialFormat* format = builtinFormats().find(target);
+        ASSERT_TRUE(format || target == "fill" || target == "roundtrip") << "unknown target folder " << dir.path();
         for (const auto& f : fs::directory_iterator(dir.path())) {
             std::ifstream in(f.path(), std::ios::binary);
             std::vector<char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-            auto r = format->read(std::as_bytes(std::span(data.data(), data.size())), f.path().string(), {});
+            const auto bytes = std::as_bytes(std::span(data.data(), data.size()));
+            ++n;
+            if (target == "fill") {
+                EXPECT_EQ(fuzz::fillInputProblem(bytes), "") << f.path();
+                continue;
+            }
+            if (target == "roundtrip") {
+                EXPECT_EQ(fuzz::roundTripInputProblem(bytes), "") << f.path();
+                continue;
+            }
+            auto r = format->read(bytes, f.path().string(), {});
             if (!r)
                 EXPECT_FALSE(r.error().message.empty()) << f.path();
-            ++n;
         }
     }
     RecordProperty("inputs", static_cast<int>(n));
