@@ -4,7 +4,9 @@
 #include "safe_text.h"
 
 #include <CLI/CLI.hpp>
+#include <new>
 #include <ostream>
+#include <stdexcept>
 
 namespace trajfill::cli {
 
@@ -19,7 +21,16 @@ int run(const std::vector<std::string>& args, std::ostream& rawOut, std::ostream
     // Everything printed shows control characters escaped (labels and file names come from the files read).
     SafeTextBuf outBuf(rawOut.rdbuf()), errBuf(rawErr.rdbuf());
     std::ostream out(&outBuf), err(&errBuf);
-    const int status = runSafely(args, out, err);
+    int status = kFailed;
+    try {
+        status = runSafely(args, out, err);
+    } catch (const std::bad_alloc&) {
+        // The readers bound every count by the bytes they hold; what is left is a trial or a fill
+        // larger than this machine's memory.
+        err << "trajfill-cli: not enough memory for this operation; nothing was written\n";
+    } catch (const std::length_error&) {
+        err << "trajfill-cli: not enough memory for this operation; nothing was written\n";
+    }
     out.flush();
     err.flush();
     return status;
@@ -44,6 +55,7 @@ int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostr
     addFillCommand(app, ctx);
     addEvaluateCommand(app, ctx);
     addPaperCommand(app, ctx);
+    addCheckCommand(app, ctx);
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     if (!reversed.empty())

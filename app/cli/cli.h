@@ -31,5 +31,6 @@ void addMethodsCommand(CLI::App& app, Context& ctx); // methods
 void addFillCommand(CLI::App& app, Context& ctx); // fill
 void addEvaluateCommand(CLI::App& app, Context& ctx); // evaluate
 void addPaperCommand(CLI::App& app, Context& ctx); // paper
+void addCheckCommand(CLI::App& app, Context& ctx); // check
 
 } // namespace trajfill::cli

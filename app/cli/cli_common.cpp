@@ -181,8 +181,13 @@ bool writeTrial(
         return false;
     // The arguments were checked: whatever fails now (a trial the format cannot hold, a folder that cannot be
     // written, a symlink or FIFO without --force) is the operation failing, 3.
-    if (auto st = writeTrialFile(t, path, formatId, options); !st)
+    std::vector<std::string> said;
+    WriteOptions o = options;
+    o.warnings = &said;
+    if (auto st = writeTrialFile(t, path, formatId, o); !st)
         return reportError(ctx, st.error(), kFailed);
+    for (const auto& w : said)
+        *ctx.err << "warning: " << path << ": " << w << "\n";
     return true;
 }
 

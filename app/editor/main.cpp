@@ -147,6 +147,8 @@ int measure(const QStringList& files, const QString& method)
 int main(int argc, char** argv)
 {
     trajfill::tuneAllocatorForFills();
+    // A save interrupted by Ctrl+C or a SIGTERM (logout, a killed session) leaves no temporary file.
+    trajfill::installTempFileCleanupOnSignals();
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("TrajFill"));
     QApplication::setApplicationName(QStringLiteral("TrajFill"));

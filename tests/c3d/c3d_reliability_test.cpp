@@ -375,6 +375,35 @@ TEST(C3dFirstFrame, ANegativeFirstFrameKeepsEveryFrame)
     EXPECT_EQ(r->trial.fills[0].range.end, 15);
     for (std::size_t m = 0; m < 2; ++m)
         EXPECT_EQ(r->trial.markers[m].traj.validCount(), 100u);
+
+    // The writer says so when it writes, not only the reader when it reads back.
+    std::vector<std::string> said;
+    WriteOptions o;
+    o.warnings = &said;
+    std::vector<std::byte> out;
+    ASSERT_TRUE(c3d().write(t, out, o).ok());
+    ASSERT_EQ(said.size(), 1u);
+    EXPECT_NE(said[0].find("from -5"), std::string::npos) << said[0];
+    EXPECT_NE(said[0].find("numbered from 1"), std::string::npos) << said[0];
+    said.clear();
+    t.firstFrame = 1;
+    ASSERT_TRUE(c3d().write(t, out, o).ok());
+    EXPECT_TRUE(said.empty());
+}
+
+TEST(C3dWriter, ACoordinateBeyondFloatRangeIsRefusedNotWrittenAsInfinity)
+{
+    Trial t = makeHelix(20, 2);
+    t.markers[1].traj.x[7] = 3.5e38; // a fill between samples near the float limit overshot it
+    std::vector<std::byte> out;
+    const auto st = c3d().write(t, out, {});
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().message.find("M2 at frame 8"), std::string::npos) << st.error().message;
+    t.markers[1].traj.x[7] = 3.0e38; // representable: written
+    EXPECT_TRUE(c3d().write(t, out, {}).ok());
+    t.markers[1].traj.valid[7] = 0; // a missing sample's coordinates do not matter
+    t.markers[1].traj.x[7] = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(c3d().write(t, out, {}).ok());
 }
 
 TEST(C3dFirstFrame, AFirstFrameBeyond32BitsDoesNotWrap)

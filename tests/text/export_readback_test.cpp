@@ -228,6 +228,33 @@ TEST(TextExportReadBack, LabelsWithLineEndsTabsSeparatorsAndControlCharacters)
     }
 }
 
+TEST(TextExportReadBack, AnalogLabelsAndUnitsWithLineEndsAndSeparators)
+{
+    // Analog labels come from the C3D's ANALOG:LABELS; in a damaged file they can hold any byte (the
+    // read-fill-write fuzz target found a line break in one, which cut Mokka's analog header).
+    Trial t = smallTrial(12, { "A", "B" });
+    t.analog.rate = 2.0 * t.frameRate;
+    t.analog.samplesPerFrame = 2;
+    t.analog.labels = { "Fx\n1", "Raw,Pin 2", "tab\there" };
+    t.analog.units = { "N", "V;x", "\x01" };
+    t.analog.channels.assign(3, std::vector<float>(24));
+    for (std::size_t c = 0; c < 3; ++c)
+        for (std::size_t k = 0; k < 24; ++k)
+            t.analog.channels[c][k] = static_cast<float>(c) + 0.25f * static_cast<float>(k);
+    for (const char* sep : { ",", "\t", ";" }) {
+        WriteOptions o;
+        o.separator = sep;
+        std::vector<std::byte> out;
+        ASSERT_TRUE(format("mokka").write(t, out, o).ok()) << sep;
+        const auto r = readTrialBytes(out, "analog.txt");
+        ASSERT_TRUE(r.ok()) << sep << ": " << r.error().describe();
+        EXPECT_EQ(r->trial.analog.labels, t.analog.labels) << sep;
+        EXPECT_EQ(r->trial.analog.units, t.analog.units) << sep;
+        ASSERT_EQ(r->trial.analog.channels.size(), 3u) << sep;
+        EXPECT_EQ(r->trial.analog.channels[2], t.analog.channels[2]) << sep;
+    }
+}
+
 TEST(TextExportReadBack, FirstFramesAtOrBelowZeroAndBeyond32Bits)
 {
     for (std::int64_t first : { std::int64_t { -5 }, std::int64_t { 0 }, std::int64_t { 1 }, std::int64_t { -100 },

@@ -437,6 +437,8 @@ bool FileController::saveTo(const QString& path, const QString& formatId, bool e
         }
     }
     WriteOptions opts;
+    std::vector<std::string> writerWarnings;
+    opts.warnings = &writerWarnings;
     const Status st = writeTrialFile(m_document->trial(), path.toStdString(), formatId.toStdString(), opts);
     if (!st.ok()) {
         const QString msg = tr("Could not save %1:\n%2\nThe document is unchanged.")
@@ -459,6 +461,8 @@ bool FileController::saveTo(const QString& path, const QString& formatId, bool e
             ? tr("Saved and verified %1: %2").arg(fileName(path), QString::fromStdString(cmp.summary()))
             : tr("Saved %1, but reading it back shows %2").arg(fileName(path), QString::fromStdString(cmp.summary()));
     }
+    for (const std::string& w : writerWarnings)
+        msg += QStringLiteral("\n") + tr("Note: %1").arg(QString::fromStdString(w));
     if (!exportOnly && formatId == QLatin1String("c3d")) {
         m_stamp = stampOf(path);
         m_document->setPath(path);

@@ -51,6 +51,9 @@ struct WriteOptions
     std::function<bool(double)> progress;
     /// Write over a symlink, FIFO or device node (see writeFileAtomic's `force`); refused otherwise.
     bool force = false;
+    /// Where a writer says what it had to change to write the trial (e.g. C3D renumbering frames that
+    /// start below 0); nullptr: not collected. The trial itself is never changed.
+    std::vector<std::string>* warnings = nullptr;
 };
 
 /// A file format TrajFill reads and/or writes. Readers parse from memory, never from a path.

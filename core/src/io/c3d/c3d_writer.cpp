@@ -148,8 +148,13 @@ Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const Wri
     std::int64_t first = trial.firstFrame;
     const bool renumbered =
         first < 0 || first > kMaxFrameNumber - std::max<std::int64_t>(0, static_cast<std::int64_t>(nFrames) - 1);
-    if (renumbered)
+    if (renumbered) {
+        if (options.warnings)
+            options.warnings->push_back("C3D cannot number frames from " + std::to_string(trial.firstFrame) + "; the "
+                + std::to_string(nFrames) + " frames are written numbered from 1, the first frame "
+                + std::to_string(trial.firstFrame) + " kept in TRAJFILL:FIRST_FRAME (TrajFill restores it on reading)");
         first = 1;
+    }
     const std::int64_t last = first + static_cast<std::int64_t>(nFrames) - 1;
     const float absScale =
         meta && meta->pointScale != 0.0f && std::isfinite(meta->pointScale) ? std::fabs(meta->pointScale) : 1.0f;
@@ -383,6 +388,20 @@ Status writeC3d(const Trial& trial, const TrialFormat::ByteSink& sink, const Wri
     std::uint8_t* dataOut = block.data();
     std::size_t blockStart = 0; // first frame of `block`
 
+    // C3D stores coordinates as 32-bit floats: a valid sample beyond their range would be written
+    // as infinity and read back as missing. Refused before anything is written.
+    constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+    for (std::size_t m = 0; m < nMarkers; ++m) {
+        const Trajectory& t = trial.markers[m].traj;
+        for (std::size_t f = 0; f < nFrames; ++f)
+            if (t.valid[f]
+                && !(
+                    std::fabs(t.x[f]) <= kFloatMax && std::fabs(t.y[f]) <= kFloatMax && std::fabs(t.z[f]) <= kFloatMax))
+                return makeError(ErrorCode::InvalidArgument,
+                    "marker " + trial.markers[m].label + " at frame "
+                        + std::to_string(trial.firstFrame + static_cast<std::int64_t>(f))
+                        + " has a coordinate C3D cannot store (beyond the 32-bit float range, or not a number)");
+    }
     const double invScale = 1.0 / static_cast<double>(absScale);
     auto encodeFrames = [&](std::size_t f0, std::size_t f1) {
         constexpr std::size_t kChunk = 256;

@@ -498,13 +498,13 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
         splitOn(lines[start], sep, cells);
         const std::size_t channels = usedCells(cells, 1) - 1;
         for (std::size_t c = 0; c < channels; ++c)
-            an.labels.emplace_back(trim(cells[1 + c]));
+            an.labels.push_back(unescapeLabel(trim(cells[1 + c])));
         i = start + 1;
         if (i < lines.size() && !isBlank(lines[i])) {
             splitOn(lines[i], sep, cells);
             if (!parseNumber(cells[0])) {
                 for (std::size_t c = 0; c < channels; ++c)
-                    an.units.emplace_back(1 + c < cells.size() ? trim(cells[1 + c]) : std::string_view {});
+                    an.units.push_back(unescapeLabel(1 + c < cells.size() ? trim(cells[1 + c]) : std::string_view {}));
                 ++i;
             }
         }
@@ -684,11 +684,12 @@ Status MokkaFormat::write(const Trial& trial, std::vector<std::byte>& out, const
         for (const auto& c : an.channels)
             samples = std::min(samples, c.size());
         s += "Time";
+        // Labels and units escaped like the markers' (a line break or separator in one would cut the row).
         for (const auto& l : an.labels)
-            s += S + l;
+            s += S + escapeLabel(l, S);
         s += "\ns";
         for (std::size_t c = 0; c < an.channelCount(); ++c)
-            s += S + (c < an.units.size() ? an.units[c] : std::string());
+            s += S + (c < an.units.size() ? escapeLabel(an.units[c], S) : std::string());
         s += '\n';
         const double spf = an.samplesPerFrame > 0 ? an.samplesPerFrame : 1;
         for (std::size_t k = 0; k < samples; ++k) {
