@@ -34,10 +34,9 @@ bin=build/fuzz/tests/fuzz
 seeds=(tests/data)
 [ -d ../shared/data ] && seeds+=(../shared/data)
 targets=(fuzz_c3d fuzz_trc fuzz_mokka fuzz_nexus_csv fuzz_csv fuzz_fill fuzz_roundtrip)
-# Targets whose findings are reported (log and input kept) without failing the script, while the losses they
-# find are open: fuzz_roundtrip finds Mokka exports that do not read back (issue 10, point 6). Empty the list
-# (TRAJFILL_FUZZ_ADVISORY= bash scripts/fuzz.sh) to make every target fatal.
-advisory=" ${TRAJFILL_FUZZ_ADVISORY-fuzz_roundtrip} "
+# Targets whose findings are reported (log and input kept) without failing the script: none. While a loss a
+# target found is being fixed, TRAJFILL_FUZZ_ADVISORY="fuzz_roundtrip" bash scripts/fuzz.sh reports it only.
+advisory=" ${TRAJFILL_FUZZ_ADVISORY-} "
 work=build/fuzz/fuzz-run
 rm -rf "$work"
 mkdir -p "$work"
