@@ -112,7 +112,8 @@ public:
     {
         const std::size_t n = count(sizeof(T));
         std::vector<T> v(n);
-        std::memcpy(v.data(), m_bytes.data() + m_pos, n * sizeof(T));
+        if (n > 0) // an empty vector's data() may be null, which memcpy must not get
+            std::memcpy(v.data(), m_bytes.data() + m_pos, n * sizeof(T));
         m_pos += n * sizeof(T);
         return v;
     }
