@@ -235,18 +235,9 @@ void CsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         addMarker(trial.markers, std::move(nm));
     // Every trajectory is sized once for the rows the rest of the file can hold (its line ends).
     {
-        const std::size_t rest = bytes.size() - std::min(bytes.size(), lr.position());
-        const char* restData = reinterpret_cast<const char*>(bytes.data()) + (bytes.size() - rest);
-        std::size_t rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\n'));
-        if (rowsAhead == 0)
-            rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\r'));
-        rowsAhead = std::min(rowsAhead + 1, budget / std::max<std::size_t>(1, n));
-        for (auto& m : trial.markers) {
-            m.traj.x.reserve(rowsAhead);
-            m.traj.y.reserve(rowsAhead);
-            m.traj.z.reserve(rowsAhead);
-            m.traj.valid.reserve(rowsAhead);
-        }
+        const std::size_t rowsAhead = std::min(lr.linesAhead(), budget / std::max<std::size_t>(1, n));
+        for (auto& m : trial.markers)
+            reserveRows(m.traj, rowsAhead);
     }
 
     std::size_t rows = 0;

@@ -366,12 +366,8 @@ void MokkaFormat::parse(std::span<const std::byte> bytes, const ReadOptions& opt
     while (i + rowsAhead < lines.size() && !isBlank(lines[i + rowsAhead]) && !startsWithTimeWord(lines[i + rowsAhead]))
         ++rowsAhead;
     rowsAhead = std::min(rowsAhead, budget / std::max<std::size_t>(1, n));
-    for (auto& m : trial.markers) {
-        m.traj.x.reserve(rowsAhead);
-        m.traj.y.reserve(rowsAhead);
-        m.traj.z.reserve(rowsAhead);
-        m.traj.valid.reserve(rowsAhead);
-    }
+    for (auto& m : trial.markers)
+        reserveRows(m.traj, rowsAhead);
     for (; i < lines.size() && !isBlank(lines[i]) && !startsWithTimeWord(lines[i]); ++i) {
         progress.update(endOf(i), lineNo(i));
         FieldCursor cur(lines[i], sep);

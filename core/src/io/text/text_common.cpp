@@ -78,6 +78,23 @@ std::optional<std::string_view> LineReader::peek()
     return l;
 }
 
+std::size_t LineReader::linesAhead() const
+{
+    const std::string_view rest = m_text.substr(std::min(m_pos, m_text.size()));
+    std::size_t ends = static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '\n'));
+    if (ends == 0)
+        ends = static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '\r'));
+    return ends + 1;
+}
+
+void reserveRows(Trajectory& t, std::size_t rows)
+{
+    t.x.reserve(rows);
+    t.y.reserve(rows);
+    t.z.reserve(rows);
+    t.valid.reserve(rows);
+}
+
 void Progress::update(std::size_t position, std::int64_t line)
 {
     if (!m_options.progress || position < m_next)

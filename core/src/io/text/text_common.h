@@ -82,12 +82,19 @@ public:
     std::size_t position() const { return m_pos; }
     std::size_t size() const { return m_text.size(); }
     bool atEnd() const { return m_pos >= m_text.size(); }
+    /// An upper bound of the lines still to come: the line ends left (LF, or lone CR when there is
+    /// no LF) plus one. Readers size their arrays once with it.
+    std::size_t linesAhead() const;
 
 private:
     std::string_view m_text;
     std::size_t m_pos = 0;
     std::int64_t m_line = 0;
 };
+
+/// Reserve `rows` samples in every coordinate and valid array of the trajectory (sized once, so
+/// a long file does not regrow them).
+void reserveRows(Trajectory& trajectory, std::size_t rows);
 
 /// Calls ReadOptions::progress now and then; fails with Cancelled when it returns false.
 class Progress

@@ -155,21 +155,12 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
 
     const std::size_t namedCount = trial.markers.size();
     // Every trajectory is sized once for the rows the rest of the file can hold (its line ends).
-    const std::size_t rest = bytes.size() - std::min(bytes.size(), lr.position());
-    const char* restData = reinterpret_cast<const char*>(bytes.data()) + (bytes.size() - rest);
-    std::size_t rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\n'));
-    if (rowsAhead == 0)
-        rowsAhead = static_cast<std::size_t>(std::count(restData, restData + rest, '\r'));
-    ++rowsAhead;
-    auto reserveRows = [&](Trajectory& t) {
-        const std::size_t n = std::min(rowsAhead, budget / std::max<std::size_t>(1, trial.markers.size()));
-        t.x.reserve(n);
-        t.y.reserve(n);
-        t.z.reserve(n);
-        t.valid.reserve(n);
+    const std::size_t rowsAhead = lr.linesAhead();
+    auto reserveFor = [&](Trajectory& t) {
+        reserveRows(t, std::min(rowsAhead, budget / std::max<std::size_t>(1, trial.markers.size())));
     };
     for (auto& m : trial.markers)
-        reserveRows(m.traj);
+        reserveFor(m.traj);
 
     std::size_t rows = 0;
     std::int64_t firstFrameNo = 0, lastFrameNo = 0;
@@ -212,7 +203,7 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
             trial.markers.reserve(triplets);
             for (std::size_t m = trial.markers.size(); m < triplets; ++m) {
                 addMarker(trial.markers, unlabeledName(m));
-                reserveRows(trial.markers.back().traj);
+                reserveFor(trial.markers.back().traj);
                 trial.markers.back().traj.resize(rows);
             }
         }
