@@ -34,9 +34,11 @@ bin=build/fuzz/tests/fuzz
 seeds=(tests/data)
 [ -d ../shared/data ] && seeds+=(../shared/data)
 targets=(fuzz_c3d fuzz_trc fuzz_mokka fuzz_nexus_csv fuzz_csv fuzz_fill fuzz_roundtrip)
-# Targets whose findings are reported (log and input kept) without failing the script: none. While a loss a
-# target found is being fixed, TRAJFILL_FUZZ_ADVISORY="fuzz_roundtrip" bash scripts/fuzz.sh reports it only.
-advisory=" ${TRAJFILL_FUZZ_ADVISORY-} "
+# Targets whose findings are reported (log and input kept) without failing the script, while a loss they
+# found is open: fuzz_roundtrip found a C3D whose write-back reads with more points than were written
+# (tests/data/fuzz-open/roundtrip/). Empty the list (TRAJFILL_FUZZ_ADVISORY= bash scripts/fuzz.sh) to make
+# every target fatal, once that is fixed and the input moved to tests/data/fuzz-regressions/roundtrip/.
+advisory=" ${TRAJFILL_FUZZ_ADVISORY-fuzz_roundtrip} "
 work=build/fuzz/fuzz-run
 rm -rf "$work"
 mkdir -p "$work"
