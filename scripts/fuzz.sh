@@ -2,8 +2,8 @@
 # Build the libFuzzer targets (the fuzz preset: clang, libFuzzer, ASan and UBSan; only trajfill_core and the
 # fuzz targets are built) and run each one for TRAJFILL_FUZZ_SECONDS (default 60) seconds, two at a time,
 # seeded from tests/data and ../shared/data (when it exists). A target that crashes, hangs or aborts on a
-# check fails the script; its input is copied to tests/data/fuzz-regressions/<target>/ so it can be fixed,
-# and, once fixed, committed there (tests/fuzz/regressions_test.cpp replays every folder).
+# check fails the script; its input is kept in build/fuzz/findings/<target>/ so it can be fixed, and, once
+# fixed, committed under tests/data/fuzz-regressions/<target>/ (tests/fuzz/regressions_test.cpp replays those).
 #   TRAJFILL_FUZZ_SECONDS=10 bash scripts/fuzz.sh     # a quicker local run
 #   TRAJFILL_FUZZ_BUILD_JOBS=1 bash scripts/fuzz.sh   # build on one core (default 2)
 set -euo pipefail
@@ -34,11 +34,6 @@ bin=build/fuzz/tests/fuzz
 seeds=(tests/data)
 [ -d ../shared/data ] && seeds+=(../shared/data)
 targets=(fuzz_c3d fuzz_trc fuzz_mokka fuzz_nexus_csv fuzz_csv fuzz_fill fuzz_roundtrip)
-# Targets whose findings are reported (log and input kept) without failing the script, while a loss they
-# found is open: fuzz_roundtrip found a C3D whose write-back reads with more points than were written
-# (tests/data/fuzz-open/roundtrip/). Empty the list (TRAJFILL_FUZZ_ADVISORY= bash scripts/fuzz.sh) to make
-# every target fatal, once that is fixed and the input moved to tests/data/fuzz-regressions/roundtrip/.
-advisory=" ${TRAJFILL_FUZZ_ADVISORY-fuzz_roundtrip} "
 work=build/fuzz/fuzz-run
 rm -rf "$work"
 mkdir -p "$work"
@@ -56,10 +51,6 @@ run_one() {
   else
     echo "fuzz.sh: $t FAILED (log: $work/$t/log)"
     tail -n 40 "$work/$t/log"
-    if [[ "$advisory" == *" $t "* ]]; then
-      echo "fuzz.sh: $t is advisory (a known open loss): reported, not failing"
-      return 0
-    fi
     return 1
   fi
 }
@@ -77,20 +68,22 @@ for t in "${targets[@]}"; do
 done
 for p in "${pids[@]}"; do wait "$p" || failed=1; done
 
-# Copy what crashed into the regression folders (named like the readers' format ids, or fill / roundtrip).
+# Keep what crashed under build/fuzz/findings/<folder>/ (named like the readers' format ids, or fill /
+# roundtrip), outside the source tree: tests/fuzz/regressions_test.cpp replays tests/data/fuzz-regressions/,
+# and an input copied there before its fix would fail the next test pass of the same run.
 for t in "${targets[@]}"; do
   folder="${t#fuzz_}"
   [ "$folder" = nexus_csv ] && folder=nexus-csv
   # crash-, timeout-, oom- and leak- files are findings; slow-unit- files only notes.
   for f in "$work/$t"/artifacts/{crash,timeout,oom,leak}-*; do
     [ -e "$f" ] || continue
-    mkdir -p "tests/data/fuzz-regressions/$folder"
-    cp "$f" "tests/data/fuzz-regressions/$folder/"
-    echo "fuzz.sh: $t: input kept as tests/data/fuzz-regressions/$folder/$(basename "$f")"
+    mkdir -p "build/fuzz/findings/$folder"
+    cp "$f" "build/fuzz/findings/$folder/"
+    echo "fuzz.sh: $t: input kept as build/fuzz/findings/$folder/$(basename "$f")"
   done
 done
 echo "fuzz.sh: done in $(($(date +%s) - start)) s (build $((built - start)) s)"
 if ((failed)); then
-  echo "fuzz.sh: a fuzz target failed; fix the code, then commit its input under tests/data/fuzz-regressions/"
+  echo "fuzz.sh: a fuzz target failed; fix the code, then move its input from build/fuzz/findings/ to tests/data/fuzz-regressions/"
   exit 1
 fi

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <set>
 #include <trial_builders.h>
 #include <unistd.h>
 
@@ -245,6 +246,61 @@ TEST(C3dWriter, TrialFromAnotherFormatBecomesAValidC3d)
     EXPECT_EQ(b.analog.channels[1], t.analog.channels[1]);
     for (const char* g : { "POINT", "ANALOG", "TRIAL", "EVENT" })
         EXPECT_NE(findGroupIdForTest(*b.c3d, g), 0) << g;
+}
+
+// A damaged file can hold a group with id -128 (read as 128) and no POINT group at all: the writer's own
+// POINT group must take a free id, not the 127 the out-of-range group is written with (found by fuzz_roundtrip:
+// the written file read back with the POINT group twice and the wrong point count).
+TEST(C3dWriter, GroupIdsFromADamagedFileNeverCollideWithTheWritersGroups)
+{
+    Trial t = makeHelix(40, 3);
+    t.c3d.emplace();
+    C3dMeta::Item odd;
+    odd.isGroup = true;
+    odd.groupId = 128;
+    odd.name = "ODD";
+    C3dMeta::Item vendor = odd;
+    vendor.groupId = 1;
+    vendor.name = "VENDOR";
+    C3dMeta::Item gain;
+    gain.groupId = 1;
+    gain.name = "GAIN";
+    gain.type = 2;
+    gain.data = { std::uint8_t { 7 }, std::uint8_t { 0 } };
+    t.c3d->items = { odd, vendor, gain };
+    const auto o = readBack(writeOk(t));
+    for (const auto& w : o.warnings)
+        ADD_FAILURE() << w;
+    ASSERT_EQ(o.trial.markers.size(), 3u);
+    EXPECT_EQ(o.trial.frameCount(), 40u);
+    std::set<int> ids;
+    for (const auto& it : o.trial.c3d->items)
+        if (it.isGroup) {
+            EXPECT_TRUE(ids.insert(it.groupId).second) << it.name << " shares id " << it.groupId;
+        }
+    EXPECT_NE(findGroupIdForTest(*o.trial.c3d, "ODD"), 0);
+    EXPECT_EQ(intelU16(param(o.trial, "VENDOR", "GAIN")), 7u);
+}
+
+// With every one of the 127 ids taken by the source file's groups, the writer makes room for POINT.
+TEST(C3dWriter, AllGroupIdsTakenStillWritesThePoints)
+{
+    Trial t = makeHelix(30, 2);
+    t.c3d.emplace();
+    for (int id = 1; id <= 127; ++id) {
+        C3dMeta::Item g;
+        g.isGroup = true;
+        g.groupId = id;
+        g.name = "G" + std::to_string(id);
+        t.c3d->items.push_back(g);
+    }
+    const auto o = readBack(writeOk(t));
+    for (const auto& w : o.warnings)
+        ADD_FAILURE() << w;
+    ASSERT_EQ(o.trial.markers.size(), 2u);
+    EXPECT_EQ(o.trial.frameCount(), 30u);
+    EXPECT_NE(findGroupIdForTest(*o.trial.c3d, "POINT"), 0);
+    EXPECT_NE(findGroupIdForTest(*o.trial.c3d, "G1"), 0);
 }
 
 TEST(C3dWriter, MoreThan255MarkersWriteLabels2)

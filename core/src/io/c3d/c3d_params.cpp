@@ -4,11 +4,14 @@
 #include "io/c3d/c3d_numbers.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
+#include <optional>
 
 namespace trajfill::io::c3d {
 
@@ -293,16 +296,63 @@ std::vector<FillRecord> decodeFills(const Items& items, std::int64_t firstFrame)
     return out;
 }
 
+namespace {
+
+constexpr int kMaxGroupId = 127; // a group's id is stored as a signed byte, negated
+
+std::optional<int> lowestFreeGroupId(const Items& items)
+{
+    std::array<bool, kMaxGroupId + 1> used {};
+    for (const auto& it : items)
+        if (it.groupId >= 1 && it.groupId <= kMaxGroupId)
+            used[static_cast<std::size_t>(it.groupId)] = true;
+    for (int id = 1; id <= kMaxGroupId; ++id)
+        if (!used[static_cast<std::size_t>(id)])
+            return id;
+    return std::nullopt;
+}
+
+} // namespace
+
+ParamEditor::ParamEditor(Items& items)
+    : m_items(items)
+{
+    std::map<int, int> moved;
+    for (auto& it : m_items) {
+        if (it.groupId >= 1 && it.groupId <= kMaxGroupId)
+            continue;
+        auto m = moved.find(it.groupId);
+        if (m == moved.end()) {
+            const auto id = lowestFreeGroupId(m_items);
+            if (!id)
+                break; // no id left: the items keep theirs and the writer clamps them
+            m = moved.emplace(it.groupId, *id).first;
+        }
+        it.groupId = m->second;
+    }
+}
+
 int ParamEditor::ensureGroup(std::string_view group, std::string_view description)
 {
     if (const int g = findGroupId(m_items, group))
         return g;
-    int maxId = 0;
-    for (const auto& it : m_items)
-        maxId = std::max(maxId, it.groupId);
+    auto id = lowestFreeGroupId(m_items);
+    if (!id) {
+        // 127 groups from the source file and one more needed: the writer's own groups come first.
+        static constexpr std::string_view kWritten[] = { "POINT", "ANALOG", "TRIAL", "EVENT", "TRAJFILL",
+            "FORCE_PLATFORM" };
+        const auto victim = std::find_if(m_items.rbegin(), m_items.rend(), [&](const Item& it) {
+            return it.isGroup && std::none_of(std::begin(kWritten), std::end(kWritten), [&](std::string_view w) {
+                return sameName(it.name, w);
+            });
+        });
+        id = victim != m_items.rend() ? victim->groupId : kMaxGroupId;
+        if (victim != m_items.rend())
+            std::erase_if(m_items, [g = *id](const Item& x) { return x.groupId == g; });
+    }
     Item g;
     g.isGroup = true;
-    g.groupId = std::min(127, maxId + 1);
+    g.groupId = *id;
     g.name = std::string(group);
     g.description = std::string(description);
     m_items.push_back(std::move(g));

@@ -49,12 +49,13 @@ std::vector<FillRecord> decodeFills(const Items& items, std::int64_t firstFrame)
 class ParamEditor
 {
 public:
-    explicit ParamEditor(Items& items)
-        : m_items(items)
-    {
-    }
+    /// Ids outside 1..127 (a damaged file's group -128 reads as 128) move to free ids, so
+    /// that every item written keeps its own group and no new group takes an id in use.
+    explicit ParamEditor(Items& items);
 
-    /// Id of the group, created (at the end, next free id) when absent.
+    /// Id of the group, created (at the end, with the lowest id no item uses) when absent.
+    /// When all 127 ids are taken, the last group this editor did not create or find is
+    /// dropped with its parameters to make room.
     int ensureGroup(std::string_view group, std::string_view description = {});
     /// Replace the value of GROUP:NAME in place, or add it after the group's last item.
     void set(std::string_view group, std::string_view name, std::int8_t type, std::vector<std::uint8_t> dims,
