@@ -443,6 +443,14 @@ Status writeFileAtomic(
     std::random_device rd;
     int fd = -1;
     std::string tmp;
+    // SIGINT, SIGTERM and SIGHUP wait until the new file is registered for removal: one arriving
+    // between its creation and its registration would leave it behind.
+    sigset_t cleanupSignals;
+    sigset_t previousMask;
+    sigemptyset(&cleanupSignals);
+    for (const int sig : { SIGINT, SIGTERM, SIGHUP })
+        sigaddset(&cleanupSignals, sig);
+    ::pthread_sigmask(SIG_BLOCK, &cleanupSignals, &previousMask);
     for (int attempt = 0; attempt < 8 && fd < 0; ++attempt) {
         std::string tmpName(".");
         tmpName += target.filename().string();
@@ -454,12 +462,16 @@ Status writeFileAtomic(
         if (fd < 0 && errno != EEXIST)
             break;
     }
-    if (fd < 0)
-        return makeError(
-            ErrorCode::Io, path + ": cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+    if (fd < 0) {
+        const int openErrno = errno;
+        ::pthread_sigmask(SIG_SETMASK, &previousMask, nullptr);
+        return makeError(ErrorCode::Io,
+            path + ": cannot create a temporary file in " + dir.string() + ": " + std::strerror(openErrno));
+    }
     // From here on the temporary file is removed on every way out but the final rename (an error, an
     // exception from `produce`, a signal once installTempFileCleanupOnSignals ran).
     TempFileGuard guard(tmp);
+    ::pthread_sigmask(SIG_SETMASK, &previousMask, nullptr);
     struct FdCloser
     {
         int& fd;
