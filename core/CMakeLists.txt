@@ -21,6 +21,7 @@ trajfill_core_lib(trajfill_io DIRS io DEPS trajfill_c3d trajfill_text)
 trajfill_core_lib(trajfill_fill DIRS fill eval DEPS trajfill_model Eigen3::Eigen)
 trajfill_core_lib(trajfill_scene DIRS scene DEPS trajfill_model)
 trajfill_core_lib(trajfill_check DIRS check DEPS trajfill_model trajfill_fill trajfill_scene)
+trajfill_core_lib(trajfill_edit DIRS edit DEPS trajfill_model trajfill_c3d)
 
 # The built-in marker sets (resources/markersets/*.markerset) are compiled into trajfill_scene,
 # so the core needs no files at run time. Editing or adding a definition re-runs CMake.
@@ -47,4 +48,4 @@ configure_file(${_ms_out}.tmp ${_ms_out} COPYONLY)
 target_sources(trajfill_scene PRIVATE ${_ms_out})
 
 add_library(trajfill_core INTERFACE)
-target_link_libraries(trajfill_core INTERFACE trajfill_io trajfill_fill trajfill_scene trajfill_check)
+target_link_libraries(trajfill_core INTERFACE trajfill_io trajfill_fill trajfill_scene trajfill_check trajfill_edit)
