@@ -56,6 +56,7 @@ int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostr
     addEvaluateCommand(app, ctx);
     addPaperCommand(app, ctx);
     addCheckCommand(app, ctx);
+    addEditCommand(app, ctx);
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     if (!reversed.empty())

@@ -32,5 +32,6 @@ void addFillCommand(CLI::App& app, Context& ctx); // fill
 void addEvaluateCommand(CLI::App& app, Context& ctx); // evaluate
 void addPaperCommand(CLI::App& app, Context& ctx); // paper
 void addCheckCommand(CLI::App& app, Context& ctx); // check
+void addEditCommand(CLI::App& app, Context& ctx); // edit
 
 } // namespace trajfill::cli

@@ -5,3 +5,9 @@ gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
 # The signal tests run the real executable (a kill during a write must leave no temporary file).
 add_dependencies(cli_test trajfill-cli)
 target_compile_definitions(cli_test PRIVATE TRAJFILL_CLI_EXE="$<TARGET_FILE:trajfill-cli>")
+# trajfill-cli edit, run as the real executable (tests/cli/edit_cli_test.cpp).
+add_executable(edit_cli_test edit_cli_test.cpp)
+target_link_libraries(edit_cli_test PRIVATE trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
+add_dependencies(edit_cli_test trajfill-cli)
+target_compile_definitions(edit_cli_test PRIVATE TRAJFILL_CLI_EXE="$<TARGET_FILE:trajfill-cli>")
+gtest_discover_tests(edit_cli_test TEST_PREFIX "edit." DISCOVERY_TIMEOUT 30)
