@@ -573,3 +573,93 @@ TEST(Edit, EditRecordsSurviveAC3dWriteAndRead)
         undo(t, *it);
     expectIdentical(before, t, "all edits undone");
 }
+
+namespace {
+
+class CropRealFile : public ::testing::TestWithParam<std::string>
+{
+};
+
+Trial readAny(const std::string& name)
+{
+    const std::string p = name.find('/') == std::string::npos
+        ? std::string(TRAJFILL_TEST_DATA_DIR) + "/c3d/" + name
+        : std::string(TRAJFILL_SAMPLES_DIR) + "/" + name.substr(2);
+    auto r = readTrialFile(p);
+    EXPECT_TRUE(r.ok()) << p << ": " << (r ? "" : r.error().describe());
+    return r ? std::move(r->trial) : Trial {};
+}
+
+} // namespace
+
+// Committed real C3D files (int16 and float, Intel, DEC and MIPS, header events and EVENT groups, an analog-only file,
+// a first frame of 0, 12 and 33) cropped to their middle half, written and read back: the original's slice.
+TEST_P(CropRealFile, WrittenAndReadBackIsTheOriginalsSlice)
+{
+    const Trial orig = readAny(GetParam());
+    const auto n = static_cast<std::int64_t>(orig.frameCount());
+    ASSERT_GT(n, 8);
+    const FrameRange keep { n / 4, 3 * n / 4 };
+    Trial t = orig;
+    ASSERT_TRUE(cropTrial(t, keep).ok());
+    const Trial back = c3dRoundTrip(t);
+    EXPECT_EQ(back.firstFrame, orig.firstFrame + keep.begin);
+    ASSERT_EQ(back.frameCount(), static_cast<std::size_t>(keep.size()));
+    ASSERT_EQ(back.markers.size(), orig.markers.size());
+    for (std::size_t m = 0; m < orig.markers.size(); ++m) {
+        const Trajectory& o = orig.markers[m].traj;
+        const Trajectory& b = back.markers[m].traj;
+        for (std::size_t i = 0; i < b.frameCount(); ++i) {
+            const std::size_t f = i + static_cast<std::size_t>(keep.begin);
+            ASSERT_EQ(b.valid[i], o.valid[f]) << orig.markers[m].label << " frame " << orig.toFileFrame(f);
+            if (o.valid[f]) {
+                ASSERT_NEAR(b.x[i], o.x[f], 1e-4 + 1e-6 * std::fabs(o.x[f])) << orig.markers[m].label;
+                ASSERT_NEAR(b.z[i], o.z[f], 1e-4 + 1e-6 * std::fabs(o.z[f])) << orig.markers[m].label;
+            }
+        }
+    }
+    const auto spf = static_cast<std::size_t>(std::max(0, orig.analog.samplesPerFrame));
+    ASSERT_EQ(back.analog.channelCount(), orig.analog.channelCount());
+    for (std::size_t c = 0; c < orig.analog.channelCount(); ++c) {
+        const auto& o = orig.analog.channels[c];
+        const std::vector<float> slice(
+            o.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(keep.begin) * spf),
+            o.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(keep.end) * spf));
+        EXPECT_TRUE(back.analog.channels[c] == slice) << orig.analog.labels[c];
+    }
+    std::size_t inside = 0;
+    for (const Event& e : orig.events) {
+        const double frame = e.time * orig.frameRate + 1.0;
+        if (frame >= static_cast<double>(back.firstFrame) - 0.5
+            && frame < static_cast<double>(back.firstFrame + keep.size()) - 0.5) {
+            ASSERT_LT(inside, back.events.size());
+            EXPECT_EQ(back.events[inside].label, e.label);
+            EXPECT_NEAR(back.events[inside].time, e.time, 1e-5);
+            ++inside;
+        }
+    }
+    EXPECT_EQ(back.events.size(), inside);
+}
+
+INSTANTIATE_TEST_SUITE_P(Committed, CropRealFile,
+    ::testing::Values("Eb015pi.c3d", "Eb015sr.c3d", "Eb015vi.c3d", "pc_int.c3d", "dec_real.c3d", "gait-raw.c3d",
+        "kyowadengyo.c3d", "emgwl.c3d", "16_07.c3d", "s/561xxa01_anonym.C3D"),
+    test::FileParamName {});
+
+// CMU's 16_07 names its 330 points in POINT:LABELS and LABELS2: deleting one in the first list keeps both lists
+// right.
+TEST(Edit, DeleteMarkerKeepsLabels2Consistent)
+{
+    Trial t = readAny("16_07.c3d");
+    ASSERT_GT(t.markers.size(), 255u);
+    const std::string gone = t.markers[10].label;
+    ASSERT_TRUE(deleteMarker(t, 10).ok());
+    const Trial back = c3dRoundTrip(t);
+    ASSERT_EQ(back.markers.size(), t.markers.size());
+    for (std::size_t m = 0; m < t.markers.size(); ++m)
+        ASSERT_EQ(back.markers[m].label, t.markers[m].label) << m;
+    EXPECT_LT(back.findMarker(gone), 0);
+    const auto l1 = charList(test::findItem(*back.c3d, "POINT", "LABELS"));
+    const auto l2 = charList(test::findItem(*back.c3d, "POINT", "LABELS2"));
+    EXPECT_EQ(l1.size() + l2.size(), t.markers.size());
+}
