@@ -54,13 +54,17 @@ TEST(CheckCli, ProblemsExitFour)
 {
     const CheckRun r = runCheck(kSamples + "/walkingOptiTrack.c3d");
     EXPECT_EQ(r.code, 4) << r.err;
-    EXPECT_NE(r.out.find(": error: swap: Foot_Marker3 and Foot_Marker5 exchange at frame 1952"), std::string::npos)
+    // A one-frame exchange (the two land on each other's positions at 1952 and are back at 1953): the swap back
+    // is judged on the exchanged history, so the fix is that one frame, not the rest of the trial.
+    EXPECT_NE(r.out.find(": error: swap: Foot_Marker3 and Foot_Marker5 exchange at frame 1952 and back at frame 1953"),
+        std::string::npos)
         << r.out;
-    EXPECT_NE(r.out.find("[fix: swap Foot_Marker3,Foot_Marker5 over 1952-"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("[fix: swap Foot_Marker3,Foot_Marker5 over 1952]"), std::string::npos) << r.out;
     const CheckRun j = runCheck(kSamples + "/walkingOptiTrack.c3d --json");
     EXPECT_EQ(j.code, 4);
     for (const char* key : { "\"problems\":[", "\"kind\":\"swap\"", "\"severity\":\"error\"",
-             "\"markers\":[\"Foot_Marker3\",\"Foot_Marker5\"]", "\"first_frame\":1952", "\"fix\":\"swap-range\"" })
+             "\"markers\":[\"Foot_Marker3\",\"Foot_Marker5\"]", "\"first_frame\":1952", "\"last_frame\":1952",
+             "\"fix\":\"swap-range\"" })
         EXPECT_NE(j.out.find(key), std::string::npos) << key << "\n" << j.out;
     const CheckRun k = runCheck(kSamples + "/walkingOptiTrack.c3d --kinds frozen,fragment");
     EXPECT_EQ(k.code, 0) << k.out;

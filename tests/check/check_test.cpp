@@ -266,3 +266,195 @@ TEST(Check, DegenerateTrialsAndUnits)
     EXPECT_EQ(ps[0].kind, ProblemKind::Spike);
     EXPECT_NEAR(ps[0].measured, 60.0, 3.0) << ps[0].reason; // a 30 mm one-frame spike: 2 x 30 mm/frame^2
 }
+
+namespace {
+
+/// The physical markers of `t` nearest to `m` by median distance, nearest first.
+std::vector<std::size_t> nearestMarkers(const Trial& t, std::size_t m)
+{
+    std::vector<std::pair<double, std::size_t>> ds;
+    const auto& a = t.markers[m].traj;
+    for (auto b : physicalMarkers(t)) {
+        if (b == m)
+            continue;
+        const auto& u = t.markers[b].traj;
+        std::vector<double> d;
+        for (std::size_t f = 0; f < a.frameCount(); ++f)
+            if (a.valid[f] && u.valid[f])
+                d.push_back(std::hypot(a.x[f] - u.x[f], a.y[f] - u.y[f], a.z[f] - u.z[f]));
+        if (d.empty())
+            continue;
+        std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+        ds.emplace_back(d[d.size() / 2], b);
+    }
+    std::sort(ds.begin(), ds.end());
+    std::vector<std::size_t> r;
+    for (const auto& [d, b] : ds)
+        r.push_back(b);
+    return r;
+}
+
+void shift(Trajectory& t, std::int64_t b, std::int64_t e, double dx, double dy, double dz)
+{
+    for (std::int64_t f = b; f < e; ++f) {
+        const auto i = static_cast<std::size_t>(f);
+        t.set(f, t.x[i] + dx, t.y[i] + dy, t.z[i] + dz);
+    }
+}
+
+std::size_t countKind(const std::vector<Problem>& ps, ProblemKind k)
+{
+    return static_cast<std::size_t>(std::count_if(ps.begin(), ps.end(), [&](const Problem& p) { return p.kind == k; }));
+}
+
+} // namespace
+
+// A whole body that jolts for 3 frames (as both feet of CMU 16_07 do landing from a jump, frames 312-319: each
+// foot marker leaves its path by 15-30 mm, its neighbours by 20-30 mm, in directions that differ as the foot
+// rotates) is movement, not 9 spikes: the neighbours' own excursions share it (spikeSharedNeighbours).
+TEST(Check, WholeClusterJoltIsNotASpike)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    std::size_t i = 0;
+    for (auto m : physicalMarkers(t)) {
+        const double angle = 2.39996 * static_cast<double>(i++); // the golden angle: neighbours differ
+        shift(t.markers[m].traj, 150, 153, 30.0 * std::cos(angle), 30.0 * std::sin(angle), 0.0);
+    }
+    CheckOptions o;
+    o.kinds = { ProblemKind::Spike };
+    for (const auto& p : findProblems(t, o))
+        ADD_FAILURE() << p.reason;
+    CheckOptions before = o; // the detector before the shared-excursion check
+    before.spikeSharedNeighbours = 0;
+    before.spikeMinRelativeMm = 0.0;
+    EXPECT_GT(findProblems(t, before).size(), 5u);
+    // A spike of one marker at the same frames is still found: its neighbours do not share it.
+    Trial one = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    const int m = one.findMarkerByName("LANK");
+    ASSERT_GE(m, 0);
+    shift(one.markers[std::size_t(m)].traj, 150, 153, 30.0, 0.0, 0.0);
+    const auto ps = findProblems(one, o);
+    ASSERT_EQ(ps.size(), 1u);
+    EXPECT_EQ(ps[0].markers.front(), std::size_t(m));
+}
+
+// A marker whose excursion its nearest neighbour half shares (18 mm against the neighbour's 8 mm: 10 mm
+// relative, as T10 of PiG_Motion-FlatFoot-One leaves its path by 17 mm at the trial's last frames while its
+// neighbours move with it) is jitter against the neighbour, not a spike (spikeMinRelativeMm).
+TEST(Check, ExcursionSharedWithTheNearestNeighbourIsNotASpike)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    const int m = t.findMarkerByName("RHEE");
+    ASSERT_GE(m, 0);
+    const auto near = nearestMarkers(t, std::size_t(m));
+    ASSERT_FALSE(near.empty());
+    shift(t.markers[std::size_t(m)].traj, 150, 153, 18.0, 0.0, 0.0);
+    shift(t.markers[near.front()].traj, 150, 153, 8.0, 0.0, 0.0);
+    CheckOptions o;
+    o.kinds = { ProblemKind::Spike };
+    for (const auto& p : findProblems(t, o))
+        ADD_FAILURE() << p.reason;
+    o.spikeMinRelativeMm = 0.0; // before: only "less than half the excursion" counted as shared
+    EXPECT_EQ(countKind(findProblems(t, o), ProblemKind::Spike), 1u);
+}
+
+// The distance of two markers that seldom moves changes smoothly by 30 mm over 60 frames (at most 1.6 mm per
+// frame, as an elbow flexing: CMU 16_07 RR6-RHUM6 changes 27 mm at under 2 mm per frame over 245-264): a joint,
+// not a drift (driftMinStepMm). The same change as a step (DriftOfALearnedRigidPair) is one.
+TEST(Check, SmoothDistanceChangeIsNotADrift)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    const int m = t.findMarkerByName("LFHD"), r = t.findMarkerByName("RFHD");
+    ASSERT_GE(m, 0);
+    ASSERT_GE(r, 0);
+    auto& tr = t.markers[static_cast<std::size_t>(m)].traj;
+    const auto& rr = t.markers[static_cast<std::size_t>(r)].traj;
+    for (std::size_t f = 200; f < 260; ++f) {
+        const double dx = tr.x[f] - rr.x[f], dy = tr.y[f] - rr.y[f], dz = tr.z[f] - rr.z[f];
+        const double k = 30.0 * std::sin(3.14159265 * static_cast<double>(f - 200) / 60.0) / std::hypot(dx, dy, dz);
+        tr.set(std::int64_t(f), tr.x[f] + dx * k, tr.y[f] + dy * k, tr.z[f] + dz * k);
+    }
+    CheckOptions o;
+    o.kinds = { ProblemKind::Drift };
+    for (const auto& p : findProblems(t, o))
+        ADD_FAILURE() << p.reason;
+    o.driftMinStepMm = 0.0; // before
+    EXPECT_FALSE(findProblems(t, o).empty());
+}
+
+// A swap in a dense cluster: LANK with LTOE while 8 extra markers sit 4-18 mm around each, so neither is among
+// the other's 6 nearest (CMU 16_07's hand: LTB2 swapped with LFI8, its 27th nearest). Found through swapCandidates.
+TEST(Check, SwapInADenseCluster)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    const int a = t.findMarkerByName("LANK"), b = t.findMarkerByName("LTOE");
+    ASSERT_GE(a, 0);
+    ASSERT_GE(b, 0);
+    for (const int around : { a, b })
+        for (int k = 0; k < 8; ++k) {
+            Marker c = t.markers[std::size_t(around)];
+            c.label += "C" + std::to_string(k);
+            const double angle = 0.785 * k, r = 4.0 + 2.0 * k;
+            shift(c.traj, 0, static_cast<std::int64_t>(c.traj.frameCount()), r * std::cos(angle), r * std::sin(angle),
+                0.0);
+            t.markers.push_back(c);
+        }
+    const auto near = nearestMarkers(t, std::size_t(a));
+    ASSERT_GT(std::find(near.begin(), near.end(), std::size_t(b)) - near.begin(), 6);
+    auto& ta = t.markers[std::size_t(a)].traj;
+    auto& tb = t.markers[std::size_t(b)].traj;
+    for (std::size_t f = 120; f < 160; ++f) {
+        std::swap(ta.x[f], tb.x[f]);
+        std::swap(ta.y[f], tb.y[f]);
+        std::swap(ta.z[f], tb.z[f]);
+    }
+    CheckOptions o;
+    o.kinds = { ProblemKind::Swap };
+    const auto ps = findProblems(t, o);
+    ASSERT_EQ(ps.size(), 1u);
+    EXPECT_EQ(ps[0].frames, (FrameRange { 120, 160 }));
+    EXPECT_EQ(ps[0].markers, (std::vector<std::size_t> { std::size_t(a), std::size_t(b) }));
+    o.swapCandidates = 0; // before
+    EXPECT_TRUE(findProblems(t, o).empty());
+}
+
+// At 50 Hz (the Plug-in Gait walk with every other frame) the accelerations of a foot marker are bimodal (still
+// in stance, fast in swing): median + 12 robust SDs lies above every acceleration of the clean trial, so a 20 mm
+// spike over 5 frames passed (OpenSim subject01_walk1, 60 Hz: R.Midfoot.Sup, its limit 29.6 mm/frame^2 over a
+// largest acceleration of 7.4). The limit is capped at 3 x the 90th percentile, and the excursion's own 5 frames
+// are reported, not a 2-frame window on one of its edges (here on the heel and ankle at frame 60, in stance).
+TEST(Check, SpikeAtALowFrameRate)
+{
+    const Trial full = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    Trial t = full;
+    for (auto& mk : t.markers) {
+        Trajectory half;
+        half.resize(full.frameCount() / 2);
+        for (std::size_t f = 0; f < half.frameCount(); ++f)
+            if (mk.traj.valid[2 * f])
+                half.set(std::int64_t(f), mk.traj.x[2 * f], mk.traj.y[2 * f], mk.traj.z[2 * f]);
+        mk.traj = half;
+    }
+    t.frameRate = full.frameRate / 2;
+    CheckOptions o;
+    o.kinds = { ProblemKind::Spike };
+    for (const auto& p : findProblems(t, o))
+        ADD_FAILURE() << "clean: " << p.reason;
+    std::size_t found = 0, foundUncapped = 0, tried = 0;
+    for (const char* name : { "RHEE", "RANK" }) {
+        const int m = t.findMarkerByName(name);
+        ASSERT_GE(m, 0);
+        Trial s = t;
+        shift(s.markers[std::size_t(m)].traj, 60, 65, 0.0, 0.0, 20.0);
+        ++tried;
+        const auto ps = findProblems(s, o);
+        for (const auto& p : ps)
+            if (p.markers.front() == std::size_t(m) && p.frames == FrameRange { 60, 65 })
+                ++found;
+        o.spikeQuantileRatio = 0.0; // before
+        foundUncapped += countKind(findProblems(s, o), ProblemKind::Spike);
+        o.spikeQuantileRatio = CheckOptions {}.spikeQuantileRatio;
+    }
+    EXPECT_EQ(found, tried);
+    EXPECT_EQ(foundUncapped, 0u);
+}

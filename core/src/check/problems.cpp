@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 #include <set>
+#include <tuple>
 #include <utility>
 
 namespace trajfill {
@@ -95,6 +96,7 @@ struct Ctx
     std::vector<std::size_t> physical;
     std::vector<Track> tracks; ///< per marker index (empty for points that are not judged)
     std::vector<std::vector<std::size_t>> neighbours; ///< per marker index: nearest physical markers
+    std::vector<std::vector<std::size_t>> swapCandidates; ///< per marker index: the nearest swapCandidates
     std::vector<int> counterpart; ///< per marker index: left/right counterpart or -1
 
     std::string frames(FrameRange r) const
@@ -134,6 +136,7 @@ void findNeighbours(Ctx& c)
 {
     const std::size_t count = c.trial.markers.size();
     c.neighbours.assign(count, {});
+    c.swapCandidates.assign(count, {});
     c.counterpart.assign(count, -1);
     // Median distance over at most 200 frames spread over the trial: the cost does not grow with its length.
     std::vector<std::int64_t> sample;
@@ -156,6 +159,8 @@ void findNeighbours(Ctx& c)
         std::sort(ds.begin(), ds.end());
         for (std::size_t i = 0; i < ds.size() && i < c.opt.neighbours; ++i)
             c.neighbours[a].push_back(ds[i].second);
+        for (std::size_t i = 0; i < ds.size() && i < c.opt.swapCandidates; ++i)
+            c.swapCandidates[a].push_back(ds[i].second);
         const int lr = leftRightCounterpart(c.trial, a);
         if (lr >= 0 && phys.count(static_cast<std::size_t>(lr)))
             c.counterpart[a] = lr;
@@ -180,34 +185,54 @@ double accel(const Vec3& a, const Vec3& b, const Vec3& c)
     return std::hypot(a[0] - 2 * b[0] + c[0], a[1] - 2 * b[1] + c[1], a[2] - 2 * b[2] + c[2]);
 }
 
-/// The excursion of `m` over [s, e) bridged in the position relative to `nb` (the same Hermite bridge as the
-/// spike test): the part of the excursion the neighbour does not share.
-double relativeExcursion(const Track& t, const Track& u, std::int64_t s, std::int64_t e)
+/// The largest distance over [s, e) of pos(k) from the Hermite bridge of pos between s-1 and e (tangents from
+/// s-2, s-1 and e, e+1): the same bridge as the spike test.
+template <typename Pos>
+double bridgeExcursion(Pos pos, std::int64_t s, std::int64_t e)
 {
-    auto rel = [&](std::int64_t k) {
-        Vec3 r {};
-        for (std::size_t i = 0; i < 3; ++i)
-            r[i] = t.at(k)[i] - u.at(k)[i];
-        return r;
-    };
     const double span = static_cast<double>(e - s + 1);
-    const Vec3 p0 = rel(s - 1), p1 = rel(e);
+    const Vec3 p0 = pos(s - 1), p1 = pos(e);
+    const Vec3 b0 = pos(s - 2), b1 = pos(e + 1);
     Vec3 m0 {}, m1 {};
     for (std::size_t i = 0; i < 3; ++i) {
-        m0[i] = (rel(s - 1)[i] - rel(s - 2)[i]) * span;
-        m1[i] = (rel(e + 1)[i] - rel(e)[i]) * span;
+        m0[i] = (p0[i] - b0[i]) * span;
+        m1[i] = (b1[i] - p1[i]) * span;
     }
     double dev = 0.0;
     for (std::int64_t k = s; k < e; ++k)
-        dev = std::max(dev, dist(rel(k), hermite(p0, m0, p1, m1, static_cast<double>(k - s + 1) / span)));
+        dev = std::max(dev, dist(pos(k), hermite(p0, m0, p1, m1, static_cast<double>(k - s + 1) / span)));
     return dev;
 }
 
-/// A whole cluster that jumps together (a hand hitting something, a body's jolt) is movement, not a spike of
-/// one marker: true when one of the nearest 3 neighbours seen over the window shares most of the excursion.
+/// The excursion of `t` over [s, e) bridged in its position relative to `u`: the part of the excursion the
+/// neighbour does not share.
+double relativeExcursion(const Track& t, const Track& u, std::int64_t s, std::int64_t e)
+{
+    return bridgeExcursion(
+        [&](std::int64_t k) {
+            Vec3 r {};
+            for (std::size_t i = 0; i < 3; ++i)
+                r[i] = t.at(k)[i] - u.at(k)[i];
+            return r;
+        },
+        s, e);
+}
+
+/// The excursion of `u` itself over [s, e).
+double ownExcursion(const Track& u, std::int64_t s, std::int64_t e)
+{
+    return bridgeExcursion([&](std::int64_t k) { return u.at(k); }, s, e);
+}
+
+/// Movement, not a spike of one marker, judged against the nearest 3 neighbours seen over the window:
+/// - one of them shares the excursion: the marker's position relative to it leaves the bridge by less than
+///   half the excursion, or by less than spikeMinRelativeMm (a marker that only jitters against it);
+/// - or at least spikeSharedNeighbours of them make an excursion of their own of at least spikeSharedRatio of
+///   the marker's over the same frames (a whole cluster that jolts: a foot landing from a jump, a hand
+///   hitting something; their positions relative to each other change too when the segment rotates).
 bool commonToNeighbours(const Ctx& c, std::size_t m, std::int64_t s, std::int64_t e, double dev)
 {
-    int looked = 0;
+    int looked = 0, shared = 0;
     for (auto nb : c.neighbours[m]) {
         if (looked == 3)
             break;
@@ -218,14 +243,43 @@ bool commonToNeighbours(const Ctx& c, std::size_t m, std::int64_t s, std::int64_
         if (!seen)
             continue;
         ++looked;
-        if (relativeExcursion(c.tracks[m], u, s, e) < 0.5 * dev)
+        if (relativeExcursion(c.tracks[m], u, s, e) < std::max(0.5 * dev, c.opt.spikeMinRelativeMm))
             return true;
+        if (ownExcursion(u, s, e) >= c.opt.spikeSharedRatio * dev)
+            ++shared;
     }
-    return false;
+    return c.opt.spikeSharedNeighbours > 0 && shared >= c.opt.spikeSharedNeighbours;
 }
 
-/// The marker's acceleration limit (spikeMadRatio robust SDs above its median, at least spikeMinAccelMm);
-/// nullopt with fewer than 20 accelerations.
+/// A marker's acceleration limit and where it comes from.
+struct AccelLimit
+{
+    double med = 0.0, sd = 0.0; ///< median and robust SD of the accelerations
+    double q90 = 0.0; ///< their 90th percentile
+    double value = 0.0;
+    bool capped = false; ///< spikeQuantileRatio x q90 set it (below the robust-SD limit)
+};
+
+/// spikeMadRatio robust SDs above the median, at most spikeQuantileRatio x the 90th percentile, at least
+/// spikeMinAccelMm.
+AccelLimit makeAccelLimit(const CheckOptions& o, const std::vector<double>& all)
+{
+    AccelLimit l;
+    std::tie(l.med, l.sd) = robust(all);
+    std::vector<double> v = all;
+    const auto at = v.begin() + static_cast<std::ptrdiff_t>(static_cast<double>(v.size() - 1) * 0.9);
+    std::nth_element(v.begin(), at, v.end());
+    l.q90 = *at;
+    l.value = l.med + o.spikeMadRatio * l.sd;
+    if (o.spikeQuantileRatio > 0 && o.spikeQuantileRatio * l.q90 < l.value) {
+        l.value = o.spikeQuantileRatio * l.q90;
+        l.capped = true;
+    }
+    l.value = std::max(o.spikeMinAccelMm, l.value);
+    return l;
+}
+
+/// The marker's acceleration limit (makeAccelLimit); nullopt with fewer than 20 accelerations.
 std::optional<double> accelLimit(const Ctx& c, const Track& t)
 {
     std::vector<double> all;
@@ -234,8 +288,7 @@ std::optional<double> accelLimit(const Ctx& c, const Track& t)
             all.push_back(accel(t.at(f - 1), t.at(f), t.at(f + 1)));
     if (all.size() < 20)
         return std::nullopt;
-    const auto [med, sd] = robust(all);
-    return std::max(c.opt.spikeMinAccelMm, med + c.opt.spikeMadRatio * sd);
+    return makeAccelLimit(c.opt, all).value;
 }
 
 /// A fragment of another marker on one edge of a gap that checkGapEdges let pass: the first (or last) 1-3
@@ -307,8 +360,8 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
         }
     if (all.size() < 20)
         return;
-    const auto [med, sd] = robust(all);
-    const double limit = std::max(c.opt.spikeMinAccelMm, med + c.opt.spikeMadRatio * sd);
+    const AccelLimit lim = makeAccelLimit(c.opt, all);
+    const double limit = lim.value, med = lim.med, sd = lim.sd;
     const int maxLen = std::max(1, c.opt.spikeMaxFrames);
     for (std::int64_t f = 1; f + 1 < n; ++f) {
         if (acc[static_cast<std::size_t>(f)] <= limit)
@@ -319,6 +372,7 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
         {
             std::int64_t s, e;
             double worst, dev;
+            double ends; ///< the smaller deviation of the window's first and last sample
         };
         std::vector<Window> windows;
         for (int len = 1; len <= maxLen; ++len) {
@@ -339,11 +393,16 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
                     m1[k] = (t.at(e + 1)[k] - t.at(e)[k]) * span;
                 }
                 std::vector<Vec3> q;
-                double dev = 0.0;
+                double dev = 0.0, first = 0.0, last = 0.0;
                 for (std::int64_t k = s - 2; k <= e + 1; ++k) {
                     if (k >= s && k < e) {
                         const Vec3 b = hermite(p0, m0, p1, m1, static_cast<double>(k - s + 1) / span);
-                        dev = std::max(dev, dist(b, t.at(k)));
+                        const double d = dist(b, t.at(k));
+                        dev = std::max(dev, d);
+                        if (k == s)
+                            first = d;
+                        if (k == e - 1)
+                            last = d;
                         q.push_back(b);
                     } else {
                         q.push_back(t.at(k));
@@ -357,7 +416,7 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
                     if (k >= 1 && k + 1 < n && acc[static_cast<std::size_t>(k)] >= 0)
                         worst = std::max(worst, acc[static_cast<std::size_t>(k)]);
                 if (worst <= limit)
-                    windows.push_back({ s, e, worst, dev });
+                    windows.push_back({ s, e, worst, dev, std::min(first, last) });
             }
         }
         if (windows.empty())
@@ -367,12 +426,20 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
         double minWorst = limit;
         for (const auto& w : windows)
             minWorst = std::min(minWorst, w.worst);
+        // A short window on one edge of a longer excursion also smooths that edge's step (most at 60 Hz,
+        // where the limit is high) but leaves the excursion: when the shortest leaves the path by less than
+        // spikeMinMm, the shortest of those that leave it by spikeMinMm with their first and last samples
+        // both at least half that far off (the excursion's own frames, not a ramp into it).
         const Window* pick = nullptr;
-        for (const auto& w : windows)
-            if (w.worst <= minWorst + med + 3.0 * sd
-                && (!pick || w.e - w.s < pick->e - pick->s
-                    || (w.e - w.s == pick->e - pick->s && w.worst < pick->worst)))
-                pick = &w;
+        for (int pass = 0; pass < 2 && (!pick || pick->dev < c.opt.spikeMinMm); ++pass) {
+            pick = nullptr;
+            for (const auto& w : windows)
+                if (w.worst <= minWorst + med + 3.0 * sd
+                    && (pass == 0 || (w.dev >= c.opt.spikeMinMm && w.ends >= 0.5 * w.dev))
+                    && (!pick || w.e - w.s < pick->e - pick->s
+                        || (w.e - w.s == pick->e - pick->s && w.worst < pick->worst)))
+                    pick = &w;
+        }
         if (!pick || pick->dev < c.opt.spikeMinMm)
             continue;
         if (commonToNeighbours(c, m, pick->s, pick->e, pick->dev)) {
@@ -391,7 +458,9 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
         p.severity = dev >= 50.0 ? Severity::Error : Severity::Warning;
         p.reason = c.label(m) + " leaves its path by " + fmt1(dev) + " mm over " + std::to_string(len)
             + (len == 1 ? " frame" : " frames") + ": acceleration " + fmt1(peak) + " mm/frame^2, limit " + fmt1(limit)
-            + " (median " + fmt1(med) + " + " + fmt1(c.opt.spikeMadRatio) + " x robust SD " + fmt1(sd) + ")";
+            + (lim.capped
+                    ? " (" + fmt1(c.opt.spikeQuantileRatio) + " x the 90th percentile " + fmt1(lim.q90) + ")"
+                    : " (median " + fmt1(med) + " + " + fmt1(c.opt.spikeMadRatio) + " x robust SD " + fmt1(sd) + ")");
         p.fix = FixKind::DeleteAndFill;
         p.fixText = "delete " + c.label(m) + " " + c.span({ s, e }) + " and fill";
         out.push_back(std::move(p));
@@ -403,26 +472,32 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
 
 /// The sums of the two markers' jumps at f as they are (keep) and exchanged from f on (swapped); false when
 /// a sample is missing.
-bool jumps(const Track& a, const Track& b, std::int64_t f, double& keep, double& swapped, double& ja, double& jb)
+/// The markers are taken as already exchanged from frame `from` on (by default never), so that the swap
+/// back of a one-frame exchange is judged on the repaired history.
+bool jumps(const Track& ta, const Track& tb, std::int64_t f, double& keep, double& swapped, double& ja, double& jb,
+    std::int64_t from = std::numeric_limits<std::int64_t>::max())
 {
-    if (!a.ok(f - 2) || !a.ok(f - 1) || !a.ok(f) || !b.ok(f - 2) || !b.ok(f - 1) || !b.ok(f))
+    if (!ta.ok(f - 2) || !ta.ok(f - 1) || !ta.ok(f) || !tb.ok(f - 2) || !tb.ok(f - 1) || !tb.ok(f))
         return false;
+    const auto a = [&](std::int64_t k) -> const Vec3& { return k >= from ? tb.at(k) : ta.at(k); };
+    const auto b = [&](std::int64_t k) -> const Vec3& { return k >= from ? ta.at(k) : tb.at(k); };
     Vec3 pa {}, pb {};
     for (std::size_t k = 0; k < 3; ++k) {
-        pa[k] = 2 * a.at(f - 1)[k] - a.at(f - 2)[k];
-        pb[k] = 2 * b.at(f - 1)[k] - b.at(f - 2)[k];
+        pa[k] = 2 * a(f - 1)[k] - a(f - 2)[k];
+        pb[k] = 2 * b(f - 1)[k] - b(f - 2)[k];
     }
-    ja = dist(a.at(f), pa);
-    jb = dist(b.at(f), pb);
+    ja = dist(a(f), pa);
+    jb = dist(b(f), pb);
     keep = ja + jb;
-    swapped = dist(b.at(f), pa) + dist(a.at(f), pb);
+    swapped = dist(b(f), pa) + dist(a(f), pb);
     return true;
 }
 
-bool swapAt(const Ctx& c, const Track& a, const Track& b, std::int64_t f, double& keep, double& swapped)
+bool swapAt(const Ctx& c, const Track& a, const Track& b, std::int64_t f, double& keep, double& swapped,
+    std::int64_t from = std::numeric_limits<std::int64_t>::max())
 {
     double ja = 0, jb = 0;
-    if (!jumps(a, b, f, keep, swapped, ja, jb))
+    if (!jumps(a, b, f, keep, swapped, ja, jb, from))
         return false;
     return swapped <= c.opt.swapRatio * keep && keep - swapped >= c.opt.swapMinMm && ja >= c.opt.swapMinMm / 2
         && jb >= c.opt.swapMinMm / 2;
@@ -437,6 +512,26 @@ void findSwaps(const Ctx& c, std::vector<Problem>& out)
         if (c.counterpart[a] >= 0) {
             const auto b = static_cast<std::size_t>(c.counterpart[a]);
             pairs.insert({ std::min(a, b), std::max(a, b) });
+        }
+    }
+    // In a dense cluster (a hand of 20 markers) the partner may be farther than the nearest few: at each frame
+    // where a marker jumps, the nearer swapCandidates markers are tried too.
+    for (std::size_t ia : c.physical) {
+        const Track& a = c.tracks[ia];
+        for (std::int64_t f = 2; f < c.n; ++f) {
+            if (!a.ok(f - 2) || !a.ok(f - 1) || !a.ok(f))
+                continue;
+            Vec3 pa {};
+            for (std::size_t k = 0; k < 3; ++k)
+                pa[k] = 2 * a.at(f - 1)[k] - a.at(f - 2)[k];
+            if (dist(a.at(f), pa) < c.opt.swapMinMm / 2)
+                continue;
+            for (auto ib : c.swapCandidates[ia]) {
+                const std::pair<std::size_t, std::size_t> key { std::min(ia, ib), std::max(ia, ib) };
+                double keep = 0, swapped = 0;
+                if (!pairs.count(key) && swapAt(c, a, c.tracks[ib], f, keep, swapped))
+                    pairs.insert(key);
+            }
         }
     }
     for (const auto& [ia, ib] : pairs) {
@@ -454,7 +549,7 @@ void findSwaps(const Ctx& c, std::vector<Problem>& out)
                 if (!a.ok(g) || !b.ok(g))
                     break;
                 double k2 = 0, s2 = 0;
-                if (swapAt(c, a, b, g, k2, s2)) {
+                if (swapAt(c, a, b, g, k2, s2, f)) {
                     back = true;
                     break;
                 }
@@ -620,6 +715,14 @@ void findDrift(const Ctx& c, std::vector<Problem>& out)
             }
             if (f - s < c.opt.driftMinFrames)
                 continue;
+            double step = 0.0;
+            for (std::int64_t k = std::max<std::int64_t>(1, s - 2); k < f; ++k) {
+                const double d0 = d[static_cast<std::size_t>(k - 1)], d1 = d[static_cast<std::size_t>(k)];
+                if (d0 >= 0 && d1 >= 0)
+                    step = std::max(step, std::abs(d1 - d0));
+            }
+            if (step < c.opt.driftMinStepMm)
+                continue;
             Problem p = makeProblem(c, ProblemKind::Drift, { ia, ib }, { s, f });
             p.measured = worst;
             p.threshold = tol;
@@ -739,7 +842,7 @@ bool shares(const Problem& a, const Problem& b)
 std::vector<Problem> findProblems(const Trial& trial, const CheckOptions& options)
 {
     std::vector<Problem> out;
-    Ctx c { trial, options, 0, {}, {}, {}, {} };
+    Ctx c { trial, options, 0, {}, {}, {}, {}, {} };
     c.n = static_cast<std::int64_t>(trial.frameCount());
     if (c.n < 3)
         return out;

@@ -67,8 +67,20 @@ struct CheckOptions
     double spikeMadRatio = 12.0;
     /// ...and beyond this absolute value, so a quiet marker's noise does not count.
     double spikeMinAccelMm = 8.0;
+    /// ...and at most this many times the 90th percentile of those accelerations: a marker whose accelerations
+    /// are bimodal (still in stance, fast in swing, at 60 Hz) has a MAD that puts median + 12 robust SDs above
+    /// every acceleration of its clean trial; 0 = no cap.
+    double spikeQuantileRatio = 3.0;
     int spikeMaxFrames = 5; ///< longest excursion called a spike
-    double spikeMinMm = 15.0; ///< the excursion must leave the bridged path by this much
+    double spikeMinMm = 15.0; ///< the excursion must leave the bridged path by this much...
+    /// ...and by this much (and by half the excursion) in the marker's position relative to each of its 3
+    /// nearest neighbours (else it is movement the neighbour shares, or jitter against it); 0 = only half.
+    double spikeMinRelativeMm = 15.0;
+    /// An excursion that at least spikeSharedNeighbours of those 3
+    /// make on their own too (each at least spikeSharedRatio of the marker's, over the same frames) is a
+    /// whole cluster's movement (a foot landing from a jump), not a spike; 0 = never.
+    int spikeSharedNeighbours = 2;
+    double spikeSharedRatio = 0.5;
 
     // edge jump and swap at a gap (checkGapEdges)
     /// SuspectOptions::minJumpMm for the check: lower than the fill's default (40), so a fragment of a
@@ -82,6 +94,10 @@ struct CheckOptions
     /// ...by at least this much (mm).
     double swapMinMm = 20.0;
     std::int64_t swapMaxFrames = 100000; ///< a swap with no swap back within this many frames runs to the end
+    /// Besides the neighbours and the counterpart, at each frame where a marker jumps (by swapMinMm / 2 from
+    /// its extrapolated position) its nearest this many markers are tried as partners (a dense hand cluster
+    /// has more than `neighbours` markers nearer than the one it swaps with); 0 = only the neighbours.
+    std::size_t swapCandidates = 24;
 
     // frozen
     double frozenStepMm = 0.02; ///< a frame-to-frame step below this is "not moving"
@@ -92,7 +108,12 @@ struct CheckOptions
     double driftStableSdMm = 2.0; ///< a pair is one rigid segment when its distance's robust SD is below this
     double driftToleranceMm = 20.0; ///< a change of the distance beyond this (from its median)...
     double driftSdRatio = 8.0; ///< ...and beyond this many robust SDs...
-    int driftMinFrames = 8; ///< ...for at least this many frames is a drift
+    int driftMinFrames = 8; ///< ...for at least this many frames is a drift...
+    /// ...that starts or holds a step: the distance changes by at least this much from one frame to the next
+    /// within the stretch or the 2 frames before it. A distance that changes smoothly (1-4 mm per frame at
+    /// 120 Hz) is a joint that flexes between two markers that seldom move (elbow, ankle), not a marker that
+    /// moved; 0 = no step needed.
+    double driftMinStepMm = 6.0;
     double driftMinValidShare = 0.5; ///< pairs seen together in less of the trial are not learned
 
     // fragment
