@@ -568,6 +568,17 @@ TEST(Edit, EditRecordsSurviveAC3dWriteAndRead)
     }
     EXPECT_TRUE(b2.markers[rank].traj.valid[9]);
     EXPECT_TRUE(b2.markers[rank].traj.valid[20]);
+    // A rename, written and read back: the new label, its record, and the marker's earlier records follow it.
+    Trial renamed = edited;
+    ASSERT_TRUE(renameMarker(renamed, lank, "L_ANKLE").ok());
+    const Trial b3 = c3dRoundTrip(renamed);
+    EXPECT_LT(b3.findMarker("LANK"), 0);
+    ASSERT_EQ(b3.findMarker("L_ANKLE"), static_cast<int>(lank));
+    ASSERT_EQ(b3.fills.size(), edited.fills.size() + 1);
+    EXPECT_EQ(b3.fills[0].marker, "L_ANKLE"); // the edit-delete of LANK
+    EXPECT_EQ(b3.fills.back().method, "edit-rename");
+    EXPECT_EQ(b3.fills.back().params.at("from"), "LANK");
+    EXPECT_TRUE(b3.markers[lank].traj.valid == edited.markers[lank].traj.valid);
     // Undo all in reverse order: the trial read from the sample, bit for bit.
     for (auto it = done.rbegin(); it != done.rend(); ++it)
         undo(t, *it);
