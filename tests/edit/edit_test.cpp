@@ -657,6 +657,24 @@ INSTANTIATE_TEST_SUITE_P(Committed, CropRealFile,
         "kyowadengyo.c3d", "emgwl.c3d", "16_07.c3d", "s/561xxa01_anonym.C3D"),
     test::FileParamName {});
 
+// Deleting every point a model-output list names leaves the list empty, and the file still reads.
+TEST(Edit, DeletingEveryPointOfAModelOutputList)
+{
+    Trial t = readSample("PiG_Motion-FlatFoot-Hole.c3d");
+    const auto forces = charList(test::findItem(*t.c3d, "POINT", "FORCES"));
+    ASSERT_FALSE(forces.empty());
+    for (const auto& label : forces) {
+        const int m = t.findMarker(label);
+        ASSERT_GE(m, 0) << label;
+        ASSERT_TRUE(deleteMarker(t, static_cast<std::size_t>(m)).ok());
+    }
+    const Trial back = c3dRoundTrip(t);
+    ASSERT_EQ(back.markers.size(), t.markers.size());
+    EXPECT_TRUE(charList(test::findItem(*back.c3d, "POINT", "FORCES")).empty());
+    for (std::size_t m = 0; m < t.markers.size(); ++m)
+        EXPECT_EQ(back.markers[m].role, t.markers[m].role) << t.markers[m].label;
+}
+
 // CMU's 16_07 names its 330 points in POINT:LABELS and LABELS2: deleting one in the first list keeps both lists
 // right.
 TEST(Edit, DeleteMarkerKeepsLabels2Consistent)
