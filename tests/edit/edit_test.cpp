@@ -8,8 +8,11 @@
 #include <trajfill/io/formats.h>
 #include <trajfill/model/compare.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -691,4 +694,71 @@ TEST(Edit, DeleteMarkerKeepsLabels2Consistent)
     const auto l1 = charList(test::findItem(*back.c3d, "POINT", "LABELS"));
     const auto l2 = charList(test::findItem(*back.c3d, "POINT", "LABELS2"));
     EXPECT_EQ(l1.size() + l2.size(), t.markers.size());
+}
+
+// Every C3D of the shared data set (../shared/data, 85 files from eight sources): cropped to its middle half and,
+// separately, with two points deleted (the middle one and the last), written and read back as what was kept.
+TEST(Edit, EveryC3dOfTheSharedDataCropsAndDeletesPointsCleanly)
+{
+    namespace fs = std::filesystem;
+    if (!fs::exists(TRAJFILL_SHARED_DATA_DIR))
+        GTEST_SKIP() << "shared data folder " << TRAJFILL_SHARED_DATA_DIR << " is not on this machine";
+    std::vector<fs::path> files;
+    for (const auto& e : fs::recursive_directory_iterator(TRAJFILL_SHARED_DATA_DIR)) {
+        std::string ext = e.path().extension().string();
+        for (char& c : ext)
+            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (e.is_regular_file() && ext == ".c3d")
+            files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    std::size_t cropped = 0, deleted = 0;
+    for (const fs::path& p : files) {
+        auto r = readTrialFile(p.string());
+        if (!r)
+            continue; // the damaged files of the set
+        const Trial& orig = r->trial;
+        const std::string who = p.lexically_relative(TRAJFILL_SHARED_DATA_DIR).string();
+        const auto n = static_cast<std::int64_t>(orig.frameCount());
+        if (n >= 8) {
+            Trial t = orig;
+            const FrameRange keep { n / 4, 3 * n / 4 };
+            ASSERT_TRUE(cropTrial(t, keep).ok()) << who;
+            const Trial back = c3dRoundTrip(t);
+            EXPECT_EQ(back.firstFrame, orig.firstFrame + keep.begin) << who;
+            ASSERT_EQ(back.frameCount(), static_cast<std::size_t>(keep.size())) << who;
+            ASSERT_EQ(back.markers.size(), orig.markers.size()) << who;
+            for (std::size_t m = 0; m < orig.markers.size(); ++m)
+                for (std::size_t i = 0; i < back.frameCount(); ++i) {
+                    const std::size_t f = i + static_cast<std::size_t>(keep.begin);
+                    ASSERT_EQ(back.markers[m].traj.valid[i], orig.markers[m].traj.valid[f]) << who;
+                }
+            const auto spf = static_cast<std::size_t>(std::max(0, orig.analog.samplesPerFrame));
+            ASSERT_EQ(back.analog.channelCount(), orig.analog.channelCount()) << who;
+            for (std::size_t c = 0; c < orig.analog.channelCount(); ++c) {
+                const auto& o = orig.analog.channels[c];
+                if (o.size() != static_cast<std::size_t>(n) * spf)
+                    continue;
+                const std::vector<float> slice(o.begin() + keep.begin * static_cast<std::ptrdiff_t>(spf),
+                    o.begin() + keep.end * static_cast<std::ptrdiff_t>(spf));
+                EXPECT_TRUE(back.analog.channels[c] == slice) << who << " " << orig.analog.labels[c];
+            }
+            ++cropped;
+        }
+        if (orig.markers.size() >= 2) {
+            Trial t = orig;
+            ASSERT_TRUE(deleteMarker(t, t.markers.size() / 2).ok()) << who;
+            ASSERT_TRUE(deleteMarker(t, t.markers.size() - 1).ok()) << who;
+            const Trial back = c3dRoundTrip(t);
+            ASSERT_EQ(back.markers.size(), t.markers.size()) << who;
+            for (std::size_t m = 0; m < t.markers.size(); ++m) {
+                EXPECT_EQ(back.markers[m].label, t.markers[m].label) << who;
+                EXPECT_EQ(back.markers[m].description, t.markers[m].description) << who;
+                EXPECT_EQ(back.markers[m].role, t.markers[m].role) << who << " " << t.markers[m].label;
+            }
+            ++deleted;
+        }
+    }
+    EXPECT_GE(cropped, 80u); // measured: 85 of the 87 files read (two are damaged beyond reading)
+    EXPECT_GE(deleted, 80u); // measured: 83 have two points or more
 }
