@@ -258,6 +258,7 @@ struct AccelLimit
     double q90 = 0.0; ///< their 90th percentile
     double value = 0.0;
     bool capped = false; ///< spikeQuantileRatio x q90 set it (below the robust-SD limit)
+    bool floored = false; ///< spikeMinAccelMm set it
 };
 
 /// spikeMadRatio robust SDs above the median, at most spikeQuantileRatio x the 90th percentile, at least
@@ -275,6 +276,7 @@ AccelLimit makeAccelLimit(const CheckOptions& o, const std::vector<double>& all)
         l.value = o.spikeQuantileRatio * l.q90;
         l.capped = true;
     }
+    l.floored = l.value < o.spikeMinAccelMm;
     l.value = std::max(o.spikeMinAccelMm, l.value);
     return l;
 }
@@ -458,9 +460,11 @@ void findSpikes(const Ctx& c, std::size_t m, std::vector<Problem>& out)
         p.severity = dev >= 50.0 ? Severity::Error : Severity::Warning;
         p.reason = c.label(m) + " leaves its path by " + fmt1(dev) + " mm over " + std::to_string(len)
             + (len == 1 ? " frame" : " frames") + ": acceleration " + fmt1(peak) + " mm/frame^2, limit " + fmt1(limit)
-            + (lim.capped
-                    ? " (" + fmt1(c.opt.spikeQuantileRatio) + " x the 90th percentile " + fmt1(lim.q90) + ")"
-                    : " (median " + fmt1(med) + " + " + fmt1(c.opt.spikeMadRatio) + " x robust SD " + fmt1(sd) + ")");
+            + (lim.floored ? " (the least limit; median " : " (median ") + fmt1(med) + " + " + fmt1(c.opt.spikeMadRatio)
+            + " x robust SD " + fmt1(sd)
+            + (lim.capped ? ", at most " + fmt1(c.opt.spikeQuantileRatio) + " x the 90th percentile " + fmt1(lim.q90)
+                          : std::string {})
+            + ")";
         p.fix = FixKind::DeleteAndFill;
         p.fixText = "delete " + c.label(m) + " " + c.span({ s, e }) + " and fill";
         out.push_back(std::move(p));
