@@ -64,7 +64,7 @@ void GapTableModel::rebuild()
             }
             const std::string& label = t.markers[m].label;
             for (const FillRecord& rec : t.fills) {
-                if (rec.marker != label)
+                if (rec.marker != label || rec.isEdit())
                     continue;
                 Row r;
                 r.marker = m;

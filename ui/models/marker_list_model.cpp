@@ -30,7 +30,7 @@ MarkerListModel::Row MarkerListModel::computeRow(std::size_t marker) const
     r.donorUse = t.markers[marker].donorUse;
     const std::string& label = t.markers[marker].label;
     for (const auto& rec : t.fills)
-        if (rec.marker == label)
+        if (rec.marker == label && !rec.isEdit())
             r.filledSamples += static_cast<std::size_t>(rec.range.size());
     return r;
 }

@@ -59,7 +59,7 @@ void TraceSeries::rebuildTraces()
     const std::size_t n = tr.frameCount();
     std::vector<std::uint8_t> filled(n, 0);
     for (const FillRecord& rec : t.fills) {
-        if (rec.marker != mk.label)
+        if (rec.marker != mk.label || rec.isEdit())
             continue;
         m_fillBands.push_back(rec.range);
         for (std::int64_t f = std::max<std::int64_t>(0, rec.range.begin);

@@ -32,7 +32,7 @@ void FillIndex::rebuild(const Trial& trial)
         byLabel.emplace(trial.markers[m].label, m);
     for (const FillRecord& rec : trial.fills) {
         const auto it = byLabel.find(rec.marker);
-        if (it != byLabel.end() && !rec.range.empty())
+        if (it != byLabel.end() && !rec.range.empty() && !rec.isEdit())
             m_ranges[it->second].push_back(rec.range);
     }
     for (auto& r : m_ranges)

@@ -192,7 +192,7 @@ void filterPass(const std::vector<Section>& sections, std::vector<double>& v)
 
 bool isEditRecord(const FillRecord& record)
 {
-    return record.method.rfind("edit-", 0) == 0;
+    return record.isEdit();
 }
 
 std::size_t butterworthPadding(std::size_t samples, double rateHz, ButterworthOptions options)

@@ -64,6 +64,10 @@ struct FillRecord
     double estimatedErrorMm = 0.0;
     double estimatedErrorSdMm = 0.0;
     int estimateTests = 0;
+
+    /// A repair edit's record (method "edit-delete", "edit-swap", ... from trajfill/edit), not a fill:
+    /// views that show filled samples skip it.
+    bool isEdit() const { return method.rfind("edit-", 0) == 0; }
 };
 
 /// A motion-capture trial: everything a reader found, in one value.
