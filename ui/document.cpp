@@ -27,6 +27,7 @@ void Document::setTrial(Trial trial, const QString& path)
     m_touched.clear();
     m_refusals.clear();
     setPath(path);
+    emit trialOpened();
     emit markersReset();
     emit modifiedChanged(false);
 }
@@ -39,6 +40,7 @@ void Document::close()
     m_touched.clear();
     m_refusals.clear();
     setPath({});
+    emit trialOpened();
     emit markersReset();
     emit modifiedChanged(false);
 }
@@ -73,6 +75,18 @@ void Document::swapPatch(TrajectoryPatch& patch)
     patch.swapWith(*m_trial);
     m_touched.emplace_back(patch.marker, patch.range);
     emit trajectoryChanged(static_cast<int>(patch.marker), patch.range.begin, patch.range.end);
+}
+
+void Document::swapTrial(Trial& other)
+{
+    auto next = std::make_shared<Trial>(std::move(other));
+    other = m_trial.use_count() > 1 ? Trial(*m_trial) : std::move(*m_trial);
+    m_trial = std::move(next);
+    // The refusal notes and the touched ranges name markers and frames of the old layout.
+    m_refusals.clear();
+    m_touched.clear();
+    emit markersReset();
+    emit notesChanged();
 }
 
 void Document::setProperties(const TrialProperties& properties)
@@ -116,7 +130,7 @@ const FillRecord* Document::fillRecordFor(std::size_t marker, FrameRange range) 
         return nullptr;
     const std::string& label = m_trial->markers[marker].label;
     for (auto it = m_trial->fills.rbegin(); it != m_trial->fills.rend(); ++it) {
-        if (it->marker == label && it->range.overlaps(range))
+        if (it->marker == label && !it->isEdit() && it->range.overlaps(range))
             return &*it;
     }
     return nullptr;

@@ -57,6 +57,11 @@ public:
     /// Forget every refusal note (the batch fill that made them was undone).
     void clearRefusals();
 
+    /// Exchange the whole trial with `other` (a structural edit: rename, delete a marker, crop;
+    /// TrialEditCommand does it, so it is an undo step; calling it twice restores the trial).
+    /// The undo history stays; emits markersReset().
+    void swapTrial(Trial& other);
+
     /// Set the trial's frame rate, units and first frame (TrialPropertiesCommand does it, so
     /// it is an undo step). Emits propertiesChanged().
     void setProperties(const TrialProperties& properties);
@@ -72,7 +77,11 @@ public:
 
 signals:
     void trajectoryChanged(int marker, qint64 begin, qint64 end);
+    /// The markers changed as a whole: a trial was set or closed (trialOpened() came first), or a
+    /// structural edit (swapTrial) renamed, removed or cropped them.
     void markersReset();
+    /// Another trial (or none) was set: what belonged to the file before (its reader warnings) goes.
+    void trialOpened();
     void donorUseChanged(int marker);
     void notesChanged();
     /// The frame rate, units or first frame changed: times, frame numbers and ms change.

@@ -8,6 +8,8 @@ enum class CommandId {
     ApplyFill = 1,
     BatchFill,
     TrialProperties,
+    EditSamples,
+    TrialEdit,
 };
 
 } // namespace trajfill::ui

@@ -92,7 +92,7 @@ FileController::FileController(Document* document, QMainWindow* window)
             m_progress->setValue(permille);
     });
     // Warnings belong to the file they came with: a new trial starts without.
-    connect(document, &Document::markersReset, this, [this] { setWarnings({}); });
+    connect(document, &Document::trialOpened, this, [this] { setWarnings({}); });
     updateRecentMenu();
 }
 

@@ -28,6 +28,7 @@ const QColor kErrorBand(220, 0, 0, 75);
 const QColor kGapBand(255, 120, 120, 55);
 const QColor kFilledBand(80, 130, 255, 40);
 const QColor kSelectedBand(255, 200, 0, 90);
+const QColor kRangeBand(40, 110, 220, 60); // the Shift+drag frame range
 QVector<QCPGraphData> graphData(const SeriesCurve& s)
 {
     QVector<QCPGraphData> d(static_cast<qsizetype>(s.size()));
@@ -62,6 +63,8 @@ TracePlotWidget::TracePlotWidget(Document* document, QWidget* parent)
     connect(document, &Document::markersReset, this, [this] {
         updateAxisLabels();
         m_marker = -1;
+        m_range = {};
+        m_rangeAnchor = -1;
         m_series = TraceSeries();
         m_cursor = -1;
         rebuildAll();
@@ -88,6 +91,11 @@ TracePlotWidget::TracePlotWidget(Document* document, QWidget* parent)
     connect(m_plot, &QCustomPlot::mousePress, this, &TracePlotWidget::onMousePress);
     connect(m_plot, &QCustomPlot::mouseRelease, this, &TracePlotWidget::onMouseRelease);
     connect(m_plot, &QCustomPlot::mouseMove, this, &TracePlotWidget::onMouseMove);
+    m_plot->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(m_plot, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
+        const std::int64_t f = m_document->hasTrial() ? frameAtX(pos.x()) : -1;
+        emit contextMenuRequested(m_plot->mapToGlobal(pos), f);
+    });
     rebuildAll();
 }
 
@@ -314,6 +322,37 @@ void TracePlotWidget::rebuildBands()
         if (m_series.selection())
             m_bands.push_back(addBand(rect, *m_series.selection(), kSelectedBand));
     }
+    rebuildRangeBands();
+}
+
+void TracePlotWidget::rebuildRangeBands()
+{
+    for (auto* b : m_rangeBands)
+        m_plot->removeItem(b);
+    m_rangeBands.clear();
+    if (m_range.empty() || !m_document->hasTrial())
+        return;
+    for (QCPAxisRect* rect : m_rects)
+        m_rangeBands.push_back(addBand(rect, m_range, kRangeBand));
+}
+
+void TracePlotWidget::setSelectedRange(FrameRange range)
+{
+    const auto n = m_document->hasTrial() ? static_cast<std::int64_t>(m_document->trial().frameCount()) : 0;
+    range = range.intersect({ 0, n });
+    if (range == m_range)
+        return;
+    m_range = range;
+    rebuildRangeBands();
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+    emit rangeSelected(m_range);
+}
+
+std::int64_t TracePlotWidget::frameAtX(int x) const
+{
+    const auto n = static_cast<std::int64_t>(m_document->trial().frameCount());
+    return std::clamp<std::int64_t>(
+        indexAt(m_rects[0]->axis(QCPAxis::atBottom)->pixelToCoord(x)), 0, std::max<std::int64_t>(0, n - 1));
 }
 
 void TracePlotWidget::rebuildStrip()
@@ -760,6 +799,16 @@ void TracePlotWidget::resizeEvent(QResizeEvent* event)
 void TracePlotWidget::onMousePress(QMouseEvent* event)
 {
     m_pressPos = event->pos();
+    // Shift+drag over the plots selects frames (the plain drag pans).
+    if (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier) && m_document->hasTrial()
+        && m_document->trial().frameCount() > 0 && std::any_of(m_rects.begin(), m_rects.end(), [&](QCPAxisRect* r) {
+               return r->rect().contains(event->pos());
+           })) {
+        m_plot->setInteraction(QCP::iRangeDrag, false);
+        m_rangeAnchor = frameAtX(event->pos().x());
+        setSelectedRange({ m_rangeAnchor, m_rangeAnchor + 1 });
+        return;
+    }
     m_scrubbing =
         event->button() == Qt::LeftButton && m_document->hasTrial() && m_stripRect->rect().contains(event->pos());
     if (m_scrubbing)
@@ -768,11 +817,9 @@ void TracePlotWidget::onMousePress(QMouseEvent* event)
 
 void TracePlotWidget::scrubTo(int x)
 {
-    const auto n = static_cast<std::int64_t>(m_document->trial().frameCount());
-    if (n == 0)
+    if (m_document->trial().frameCount() == 0)
         return;
-    const std::int64_t f =
-        std::clamp<std::int64_t>(indexAt(m_rects[0]->axis(QCPAxis::atBottom)->pixelToCoord(x)), 0, n - 1);
+    const std::int64_t f = frameAtX(x);
     if (f != m_cursor)
         setCursorFrame(f);
 }
@@ -781,6 +828,13 @@ void TracePlotWidget::onMouseRelease(QMouseEvent* event)
 {
     if (std::exchange(m_scrubbing, false))
         return;
+    if (m_rangeAnchor >= 0) {
+        const std::int64_t f = frameAtX(event->pos().x());
+        setSelectedRange({ std::min(m_rangeAnchor, f), std::max(m_rangeAnchor, f) + 1 });
+        m_rangeAnchor = -1;
+        m_plot->setInteraction(QCP::iRangeDrag, true);
+        return;
+    }
     if ((event->pos() - m_pressPos).manhattanLength() > 4 || event->button() != Qt::LeftButton)
         return;
     if (!m_document->hasTrial())
@@ -812,6 +866,10 @@ void TracePlotWidget::onMouseMove(QMouseEvent* event)
         return;
     if (m_scrubbing && (event->buttons() & Qt::LeftButton))
         scrubTo(event->pos().x());
+    if (m_rangeAnchor >= 0 && (event->buttons() & Qt::LeftButton)) {
+        const std::int64_t f = frameAtX(event->pos().x());
+        setSelectedRange({ std::min(m_rangeAnchor, f), std::max(m_rangeAnchor, f) + 1 });
+    }
     const double key = m_rects[0]->axis(QCPAxis::atBottom)->pixelToCoord(event->pos().x());
     emit hoverFrame(indexAt(key));
 }

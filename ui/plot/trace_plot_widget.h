@@ -108,6 +108,11 @@ public:
     /// The data area of plot `axis` (0 x, 1 y, 2 z) in the plot widget's pixels; its y axis
     /// and tick labels are just left of it.
     QRect plotRectOf(int axis) const;
+    /// The frame range the user selected with Shift+drag over the plots (0-based, half-open;
+    /// empty when none): what Delete, Swap, Smooth and Crop act on.
+    FrameRange selectedRange() const { return m_range; }
+    void setSelectedRange(FrameRange range);
+    void clearSelectedRange() { setSelectedRange({}); }
     /// The missing-marker strip (plotWidget() coordinates): a drag in it scrubs the cursor.
     QRect stripRect() const;
     // Counts of what is drawn, read from series() (older tests use them).
@@ -136,6 +141,10 @@ protected:
 
 signals:
     void gapClicked(int marker, qint64 begin, qint64 end);
+    /// The Shift+drag range selection changed (empty range: cleared).
+    void rangeSelected(trajfill::FrameRange range);
+    /// A right click over the plots, at this frame (0-based; -1 outside the trial).
+    void contextMenuRequested(const QPoint& globalPos, qint64 frame);
     void hoverFrame(qint64 index);
     void cursorFrameChanged(qint64 index);
 
@@ -159,6 +168,9 @@ private:
     void fitTicks();
     /// Move the time cursor to the frame under x (a drag in the strip).
     void scrubTo(int x);
+    /// The frame under widget column x, clamped to the trial.
+    std::int64_t frameAtX(int x) const;
+    void rebuildRangeBands();
     /// "x (mm)": the trial's units on the y axes.
     void updateAxisLabels();
     /// As many legend columns as the widest entry allows, so no name is clipped.
@@ -195,6 +207,9 @@ private:
     bool m_yManual = false;
     QPoint m_pressPos;
     bool m_scrubbing = false; ///< a left drag that began in the missing strip moves the cursor
+    FrameRange m_range; ///< the Shift+drag selection
+    std::int64_t m_rangeAnchor = -1; ///< >= 0 while a Shift+drag selects: the frame it began at
+    std::vector<QCPItemRect*> m_rangeBands;
 };
 
 } // namespace trajfill::ui
