@@ -15,9 +15,7 @@
 
 namespace trajfill::ui {
 
-namespace {
-
-QAction* makeAction(QWidget* window, const char* name, const QString& text, const QList<QKeySequence>& keys = {})
+QAction* makeAction(QWidget* window, const char* name, const QString& text, const QList<QKeySequence>& keys)
 {
     auto* a = new QAction(text, window);
     a->setObjectName(QLatin1String(name));
@@ -25,6 +23,8 @@ QAction* makeAction(QWidget* window, const char* name, const QString& text, cons
     window->addAction(a);
     return a;
 }
+
+namespace {
 
 QAction* checkable(QAction* a)
 {
@@ -135,6 +135,7 @@ void DocumentActions::addMenusAndToolBar(QMainWindow* window, QMenu* recent, con
     file->addAction(quit);
 
     QMenu* edit = window->menuBar()->addMenu(tr("&Edit"));
+    edit->setObjectName(QStringLiteral("editMenu"));
     edit->addActions({ undo, redo });
 
     QMenu* trial = window->menuBar()->addMenu(tr("&Trial"));
@@ -173,9 +174,15 @@ void DocumentActions::updateFromDocument()
         a->setEnabled(has);
 }
 
+void DocumentActions::setOtherPreviewShown(bool shown)
+{
+    m_otherPreview = shown;
+    updateFromPreview();
+}
+
 void DocumentActions::updateFromPreview()
 {
-    apply->setEnabled(m_fill->preview() != nullptr);
+    apply->setEnabled(m_fill->preview() != nullptr || m_otherPreview);
 }
 
 } // namespace trajfill::ui

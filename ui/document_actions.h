@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QKeySequence>
 #include <QList>
 #include <QObject>
 
@@ -12,6 +13,10 @@ class QWidget;
 namespace trajfill::ui {
 
 class Document;
+
+/// An action of the window: its object name (actionOpen, ...), text and shortcuts; added to
+/// `window`, so its shortcuts work wherever the focus is in it.
+QAction* makeAction(QWidget* window, const char* name, const QString& text, const QList<QKeySequence>& keys = {});
 class FillController;
 
 /// Every command of the editor window as a QAction, with its text, shortcut and object name
@@ -51,10 +56,13 @@ public:
     /// The action of this object name, or nullptr.
     QAction* find(const QString& objectName) const;
 
-    /// The window's menus (File, Edit, Trial, Fill, View) and its main tool bar, in the editor's order.
+    /// The window's menus (File, Edit (object name editMenu), Trial, Fill, View) and its main tool bar,
+    /// in the editor's order.
     /// `recent` goes under File > Open; the View menu ends with `toggles` (the docks').
     void addMenusAndToolBar(QMainWindow* window, QMenu* recent, const QList<QAction*>& toggles) const;
 
+    /// While another preview (a repair fix) is shown, Apply (Enter) is enabled for it.
+    void setOtherPreviewShown(bool shown);
     /// Whether the open file gave reader warnings.
     void setHasReaderWarnings(bool has);
 
@@ -64,6 +72,7 @@ private:
 
     Document* m_document;
     FillController* m_fill;
+    bool m_otherPreview = false;
 };
 
 } // namespace trajfill::ui

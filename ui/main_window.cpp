@@ -16,6 +16,8 @@
 #include "models/gap_table_model.h"
 #include "models/marker_list_model.h"
 #include "plot/trace_plot_widget.h"
+#include "repair/problems_dock.h"
+#include "repair/repair_controller.h"
 #include "view3d/view3d_dock.h"
 #include "welcome_page.h"
 #include "widgets/frame_label.h"
@@ -27,6 +29,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
+#include <QMenu>
 #include <QMessageBox>
 #include <QResizeEvent>
 #include <QScrollArea>
@@ -109,9 +112,25 @@ MainWindow::MainWindow(QWidget* parent)
     addDockWidget(Qt::RightDockWidgetArea, m_view3d);
     splitDockWidget(m_fillDock, m_view3d, Qt::Vertical);
 
+    // Trajectory repair: the Problems dock (below the plots, shown by Check for Problems) and the edits.
+    m_repair = new RepairController(m_document, m_selection, m_plot, this);
+    addDockWidget(Qt::BottomDockWidgetArea, m_repair->dock());
+    m_repair->dock()->hide();
+    connect(m_repair->checkProblems, &QAction::triggered, m_repair->dock(), &QWidget::show);
+    connect(m_repair, &RepairController::reported, this, [this](const QString& m, bool error) { report(m, error); });
+    connect(m_repair, &RepairController::fixPreviewChanged, this, [this](bool shown) {
+        if (shown)
+            m_fill->clearGap(); // Enter applies the fix, not a fill previewed before it
+        m_actions->setOtherPreviewShown(shown);
+    });
+
     m_actions->addMenusAndToolBar(this, m_files->recentMenu(),
         { m_markerDock->toggleViewAction(), m_gapDock->toggleViewAction(), m_fillDock->toggleViewAction(),
-            m_view3d->toggleViewAction(), m_compareDock->toggleViewAction() });
+            m_view3d->toggleViewAction(), m_compareDock->toggleViewAction(), m_repair->dock()->toggleViewAction() });
+    if (auto* edit = findChild<QMenu*>(QStringLiteral("editMenu"))) {
+        edit->addSeparator();
+        m_repair->addToMenu(edit);
+    }
     connectActions();
 
     statusBar()->addPermanentWidget(m_files->warningsButton());
@@ -215,6 +234,7 @@ void MainWindow::setInteractive(bool interactive)
     m_files->setInteractive(interactive);
     m_recovery->setInteractive(interactive);
     m_fillPanel->setInteractive(interactive);
+    m_repair->setInteractive(interactive);
 }
 
 void MainWindow::readSettings()
@@ -332,6 +352,8 @@ void MainWindow::onPreviewChanged()
 
 bool MainWindow::applyPreview()
 {
+    if (m_repair->hasFixPreview())
+        return m_repair->applyFix();
     if (!m_fill->preview())
         return false;
     const std::size_t marker = m_fill->gapMarker();

@@ -35,6 +35,7 @@ class FrameLabel;
 class MarkerListModel;
 class NoticeBanner;
 class RecoveryController;
+class RepairController;
 class TracePlotWidget;
 class View3DDock;
 
@@ -92,6 +93,7 @@ public:
     FillController* fillController() const { return m_fill; }
     FileController* files() const { return m_files; }
     RecoveryController* recovery() const { return m_recovery; }
+    RepairController* repair() const { return m_repair; }
     DocumentActions* actions() const { return m_actions; }
     FillPanel* fillPanel() const { return m_fillPanel; }
     MarkerDock* markerDock() const { return m_markerDock; }
@@ -144,6 +146,7 @@ private:
     FillController* m_fill;
     FileController* m_files;
     RecoveryController* m_recovery;
+    RepairController* m_repair = nullptr;
     MarkerListModel* m_markerModel;
     GapTableModel* m_gapModel;
     DocumentActions* m_actions;

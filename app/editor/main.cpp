@@ -2,7 +2,7 @@
 // The TrajFill editor.
 //   trajfill [FILE]                          open FILE (or offer the bundled sample)
 //   trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate] [--punch LABEL:FIRST:COUNT]
-//            [--gap LABEL:N] [--size WxH] [FILE]
+//            [--gap LABEL:N] [--problems] [--fix] [--size WxH] [FILE]
 //                                            open FILE (default: the sample), select the first
 //                                            interior gap (or the N-th gap of LABEL), preview it,
 //                                            save the window as a PNG, quit
@@ -18,6 +18,9 @@
 #include "io/recovery_controller.h"
 #include "main_window.h"
 #include "plot/trace_plot_widget.h"
+#include "repair/problems_dock.h"
+#include "repair/problems_model.h"
+#include "repair/repair_controller.h"
 
 #include <trajfill/gaps/gaps.h>
 #include <trajfill/io/formats.h>
@@ -157,6 +160,8 @@ int main(int argc, char** argv)
     QStringList args = QApplication::arguments().mid(1);
     QString screenshot;
     bool compare = false;
+    bool problems = false;
+    bool fix = false;
     bool measureMode = false;
     bool evaluate = false;
     QString punch;
@@ -179,6 +184,11 @@ int main(int argc, char** argv)
             gapChoice = args[++i];
         } else if (a == QLatin1String("--compare")) {
             compare = true;
+        } else if (a == QLatin1String("--problems")) {
+            problems = true;
+        } else if (a == QLatin1String("--fix")) {
+            problems = true;
+            fix = true;
         } else if (a == QLatin1String("--synthetic") && i + 1 < args.size()) {
             synthetic = args[++i].toLongLong();
         } else if (a == QLatin1String("--measure")) {
@@ -190,7 +200,7 @@ int main(int argc, char** argv)
         } else if (a == QLatin1String("--help") || a == QLatin1String("-h")) {
             std::printf(
                 "usage: trajfill [FILE]\n       trajfill --screenshot OUT.png [--method ID] [--compare] [--evaluate]\n"
-                "                [--punch LABEL:FIRST:COUNT] [--gap LABEL:N] [--size WxH] [FILE]\n"
+                "                [--punch LABEL:FIRST:COUNT] [--gap LABEL:N] [--problems] [--fix] [--size WxH] [FILE]\n"
                 "       trajfill --measure [--method ID] [--synthetic FRAMES] [FILE...]\n");
             return 0;
         } else {
@@ -269,6 +279,27 @@ int main(int argc, char** argv)
             }
             if (compare)
                 w.showCompare(true);
+            if (problems) {
+                // The Problems dock with the trial's check done, its first error (else first problem)
+                // selected and, with --fix, that problem's fix previewed.
+                auto* repair = w.repair();
+                QEventLoop wait;
+                QObject::connect(repair, &trajfill::ui::RepairController::problemsChecked, &wait, &QEventLoop::quit);
+                repair->checkProblems->trigger();
+                if (repair->isChecking())
+                    wait.exec();
+                const auto& list = repair->problemsModel()->problems();
+                auto first = std::find_if(list.begin(), list.end(), [](const trajfill::Problem& p) {
+                    return p.severity == trajfill::Severity::Error && p.fix != trajfill::FixKind::Inspect;
+                });
+                if (first == list.end())
+                    first = list.begin();
+                if (first != list.end()) {
+                    repair->dock()->selectProblem(static_cast<int>(first - list.begin()));
+                    if (fix)
+                        repair->previewFix(*first);
+                }
+            }
             QWidget* target = &w;
             if (evaluate) {
                 auto* ev = w.openEvaluation();

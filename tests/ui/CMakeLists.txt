@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # QtTest binaries for the editor, run offscreen. One ctest entry per binary.
-foreach(name models_test undo_test main_window_test compare_test trial_compare_test auto_preview_test plot_test recovery_test)
+foreach(name models_test undo_test main_window_test compare_test trial_compare_test auto_preview_test plot_test recovery_test repair_test)
   add_executable(ui_${name} ${name}.cpp)
   set_target_properties(ui_${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(ui_${name} PRIVATE trajfill_ui trajfill_test_support trajfill_warnings Qt6::Test)
