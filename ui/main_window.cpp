@@ -116,7 +116,13 @@ MainWindow::MainWindow(QWidget* parent)
     m_repair = new RepairController(m_document, m_selection, m_plot, this);
     addDockWidget(Qt::BottomDockWidgetArea, m_repair->dock());
     m_repair->dock()->hide();
-    connect(m_repair->checkProblems, &QAction::triggered, m_repair->dock(), &QWidget::show);
+    connect(m_repair->checkProblems, &QAction::triggered, this, [this] {
+        if (m_repair->dock()->isVisible())
+            return;
+        // A list a few rows high under the plots, which keep their height.
+        m_repair->dock()->show();
+        resizeDocks({ m_repair->dock() }, { 170 }, Qt::Vertical);
+    });
     connect(m_repair, &RepairController::reported, this, [this](const QString& m, bool error) { report(m, error); });
     connect(m_repair, &RepairController::fixPreviewChanged, this, [this](bool shown) {
         if (shown)

@@ -16,7 +16,7 @@ class ProblemsModel : public QAbstractTableModel
 {
     Q_OBJECT
 public:
-    enum Column { Severity, Kind, Markers, Frames, Reason, Fix, ColumnCount };
+    enum Column { Severity, Kind, Markers, Frames, Fix, Reason, ColumnCount };
     static constexpr int SortRole = Qt::UserRole + 1;
 
     explicit ProblemsModel(QObject* parent = nullptr);

@@ -50,6 +50,15 @@ std::vector<TraceOverlay> overlaysOf(const std::vector<TrajectoryPatch>& patches
     return out;
 }
 
+/// "1 problem (1 error)", "12 problems (3 errors)", "2 problems".
+QString problemCountText(int count, int errors)
+{
+    QString text = count == 1 ? QObject::tr("1 problem") : QObject::tr("%1 problems").arg(count);
+    if (errors > 0)
+        text += errors == 1 ? QObject::tr(" (1 error)") : QObject::tr(" (%1 errors)").arg(errors);
+    return text;
+}
+
 } // namespace
 
 RepairController::RepairController(Document* document, SelectionSync* selection, TracePlotWidget* plot, QWidget* window)
@@ -107,9 +116,7 @@ RepairController::RepairController(Document* document, SelectionSync* selection,
         const int count = static_cast<int>(problems.size());
         m_model->setProblems(std::move(problems));
         m_outOfDate = false;
-        m_dock->setStatus(count == 0
-                ? tr("No problems found")
-                : tr("%n problem(s)", nullptr, count) + tr(" (%n error(s))", nullptr, static_cast<int>(errors)));
+        m_dock->setStatus(count == 0 ? tr("No problems found") : problemCountText(count, static_cast<int>(errors)));
         m_dock->checkButton()->setEnabled(true);
         emit problemsChecked(count);
     });
