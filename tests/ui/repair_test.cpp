@@ -216,7 +216,7 @@ private slots:
         w.tracePlot()->setSelectedRange({ 100, 200 });
         QUndoStack* undo = w.document()->undoStack();
 
-        w.repair()->setSwapPartnerAnswer([] { return QStringLiteral("M3"); });
+        w.repair()->setPartnerAnswer([] { return QStringLiteral("M3"); });
         press(w, Qt::Key_W, Qt::ControlModifier | Qt::ShiftModifier);
         QCOMPARE(undo->count(), 1);
         QCOMPARE(w.document()->trial().markers[0].traj.x[150], original.markers[2].traj.x[150]);
@@ -224,6 +224,29 @@ private slots:
         QCOMPARE(w.document()->trial().markers[0].traj.x[99], original.markers[0].traj.x[99]);
         undo->undo();
         QVERIFY(sameTrial(w.document()->trial(), original));
+
+        // Assign (Ctrl+Shift+A): M1's frames 100-199 move to M2, missing there; M1 is missing there after.
+        test::punch(noisy, 1, 100, 200);
+        w.document()->setTrial(noisy, QStringLiteral("synthetic"));
+        const Trial withGap = w.document()->trial();
+        w.selection()->selectMarker(0);
+        w.tracePlot()->setSelectedRange({ 100, 200 });
+        w.repair()->setPartnerAnswer([] { return QStringLiteral("M2"); });
+        press(w, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(undo->count(), 1);
+        QCOMPARE(w.document()->trial().markers[1].traj.x[150], withGap.markers[0].traj.x[150]);
+        QVERIFY(!w.document()->trial().markers[0].traj.valid[150]);
+        QVERIFY(w.document()->trial().markers[0].traj.valid[99]);
+        undo->undo();
+        QVERIFY(sameTrial(w.document()->trial(), withGap));
+        // M3 is not missing there: not offered, nothing changes.
+        w.repair()->setPartnerAnswer([] { return QStringLiteral("M3"); });
+        press(w, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(undo->count(), 1);
+        QCOMPARE(undo->index(), 0);
+        w.document()->setTrial(original, QStringLiteral("synthetic"));
+        w.selection()->selectMarker(0);
+        w.tracePlot()->setSelectedRange({ 100, 200 });
 
         w.repair()->setSmoothAnswer([] {
             edit::ButterworthOptions o;

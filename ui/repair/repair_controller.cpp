@@ -68,6 +68,8 @@ RepairController::RepairController(Document* document, SelectionSync* selection,
     , deleteFrames(makeAction(window, "actionDeleteFrames", tr("&Delete Selected Frames"), { QKeySequence::Delete }))
     , swapFrames(makeAction(window, "actionSwapFrames", tr("S&wap Selected Frames With..."),
           { QKeySequence(QStringLiteral("Ctrl+Shift+W")) }))
+    , assignFrames(makeAction(window, "actionAssignFrames", tr("&Assign Selected Frames To..."),
+          { QKeySequence(QStringLiteral("Ctrl+Shift+A")) }))
     , smoothFrames(makeAction(window, "actionSmoothFrames", tr("&Smooth Selected Frames..."),
           { QKeySequence(QStringLiteral("Ctrl+Shift+M")) }))
     , cropTrial(makeAction(window, "actionCropTrial", tr("C&rop Trial to Selected Frames"),
@@ -88,6 +90,7 @@ RepairController::RepairController(Document* document, SelectionSync* selection,
     connect(checkProblems, &QAction::triggered, this, &RepairController::runCheck);
     connect(deleteFrames, &QAction::triggered, this, &RepairController::onDeleteFrames);
     connect(swapFrames, &QAction::triggered, this, &RepairController::onSwapFrames);
+    connect(assignFrames, &QAction::triggered, this, &RepairController::onAssignFrames);
     connect(smoothFrames, &QAction::triggered, this, &RepairController::onSmoothFrames);
     connect(cropTrial, &QAction::triggered, this, &RepairController::onCropTrial);
     connect(renameMarker, &QAction::triggered, this, &RepairController::onRenameMarker);
@@ -149,12 +152,13 @@ RepairController::~RepairController()
 
 QList<QAction*> RepairController::actions() const
 {
-    return { checkProblems, deleteFrames, swapFrames, smoothFrames, cropTrial, renameMarker, deleteMarker };
+    return { checkProblems, deleteFrames, swapFrames, assignFrames, smoothFrames, cropTrial, renameMarker, deleteMarker,
+        cancelFixAction };
 }
 
 void RepairController::addToMenu(QMenu* menu) const
 {
-    menu->addActions({ deleteFrames, swapFrames, smoothFrames, cropTrial });
+    menu->addActions({ deleteFrames, swapFrames, assignFrames, smoothFrames, cropTrial });
     menu->addSeparator();
     menu->addActions({ renameMarker, deleteMarker });
     menu->addSeparator();
@@ -169,6 +173,7 @@ void RepairController::updateActions()
     checkProblems->setEnabled(has);
     deleteFrames->setEnabled(range);
     swapFrames->setEnabled(range && m_document->trial().markers.size() > 1);
+    assignFrames->setEnabled(range && m_document->trial().markers.size() > 1);
     smoothFrames->setEnabled(range);
     cropTrial->setEnabled(has && !m_plot->selectedRange().empty());
     renameMarker->setEnabled(marker);
@@ -373,38 +378,73 @@ void RepairController::onDeleteFrames()
     pushPatches(std::move(patches).value(), tr("Delete %1 %2").arg(label(m), frames(r)));
 }
 
+std::optional<std::size_t> RepairController::choosePartner(
+    std::size_t marker, FrameRange range, bool missingOnly, const QString& title, const QString& prompt)
+{
+    const Trial& t = m_document->trial();
+    QStringList candidates;
+    for (std::size_t i = 0; i < t.markers.size(); ++i) {
+        if (i == marker)
+            continue;
+        const Trajectory& tr = t.markers[i].traj;
+        bool missing = true;
+        for (std::int64_t f = range.begin; f < range.end && missing; ++f)
+            missing = !tr.valid[static_cast<std::size_t>(f)];
+        if (!missingOnly || missing)
+            candidates << label(i);
+    }
+    if (candidates.isEmpty()) {
+        emit reported(tr("%1: no marker is missing over frames %2").arg(title, frames(range)), true);
+        return std::nullopt;
+    }
+    QString chosen;
+    if (m_interactive) {
+        bool ok = false;
+        chosen = QInputDialog::getItem(m_window, title, prompt, candidates, 0, false, &ok);
+        if (!ok)
+            return std::nullopt;
+    } else if (m_partnerAnswer) {
+        chosen = m_partnerAnswer();
+    }
+    if (!candidates.contains(chosen))
+        return std::nullopt;
+    return static_cast<std::size_t>(t.findMarkerByName(chosen.toStdString()));
+}
+
 void RepairController::onSwapFrames()
 {
     std::size_t m = 0;
     FrameRange r;
     if (!currentRange(m, r))
         return;
-    const Trial& t = m_document->trial();
-    QStringList others;
-    for (std::size_t i = 0; i < t.markers.size(); ++i)
-        if (i != m)
-            others << label(i);
-    QString partner;
-    if (m_interactive) {
-        bool ok = false;
-        partner = QInputDialog::getItem(m_window, tr("Swap Frames"),
-            tr("Swap %1 over frames %2 with:").arg(label(m), frames(r)), others, 0, false, &ok);
-        if (!ok)
-            return;
-    } else if (m_swapAnswer) {
-        partner = m_swapAnswer();
-    }
-    const auto at = std::find_if(t.markers.begin(), t.markers.end(),
-        [&](const Marker& mk) { return QString::fromStdString(mk.label) == partner; });
-    if (partner.isEmpty() || at == t.markers.end())
+    const auto b =
+        choosePartner(m, r, false, tr("Swap Frames"), tr("Swap %1 over frames %2 with:").arg(label(m), frames(r)));
+    if (!b)
         return;
-    const auto b = static_cast<std::size_t>(at - t.markers.begin());
-    auto patches = edit::swapRange(t, m, b, r);
+    auto patches = edit::swapRange(m_document->trial(), m, *b, r);
     if (!patches) {
         emit reported(QString::fromStdString(patches.error().message), true);
         return;
     }
-    pushPatches(std::move(patches).value(), tr("Swap %1 and %2 %3").arg(label(m), partner, frames(r)));
+    pushPatches(std::move(patches).value(), tr("Swap %1 and %2 %3").arg(label(m), label(*b), frames(r)));
+}
+
+void RepairController::onAssignFrames()
+{
+    std::size_t m = 0;
+    FrameRange r;
+    if (!currentRange(m, r))
+        return;
+    const auto to = choosePartner(m, r, true, tr("Assign Frames"),
+        tr("Move the samples of %1 over frames %2 to (markers missing there):").arg(label(m), frames(r)));
+    if (!to)
+        return;
+    auto patches = edit::assignRange(m_document->trial(), m, *to, r);
+    if (!patches) {
+        emit reported(QString::fromStdString(patches.error().message), true);
+        return;
+    }
+    pushPatches(std::move(patches).value(), tr("Assign %1 %2 to %3").arg(label(m), frames(r), label(*to)));
 }
 
 void RepairController::onSmoothFrames()

@@ -31,7 +31,8 @@ class TracePlotWidget;
 
 /// Trajectory repair in the editor: the problems check (off the GUI thread) behind the Problems
 /// dock, its Fix previews, and the edits of the Edit menu and the plots' context menu: delete the
-/// selected frames of the current marker, swap them with another marker, smooth them (previewed
+/// selected frames of the current marker, swap them with another marker, move them to a marker
+/// missing there (split and assign a fragment, an unlabelled *n included), smooth them (previewed
 /// red over the measured green before it is applied), rename or delete the marker, crop the trial.
 /// Every edit is one undo step (sample edits as patches, structural ones as a trial exchange).
 class RepairController : public QObject
@@ -47,6 +48,7 @@ public:
     QAction* const checkProblems;
     QAction* const deleteFrames;
     QAction* const swapFrames;
+    QAction* const assignFrames; ///< split: the selected frames move to a marker missing there
     QAction* const smoothFrames;
     QAction* const cropTrial;
     QAction* const renameMarker;
@@ -58,7 +60,8 @@ public:
 
     /// Off: no dialogs; the answers below are used instead (none set: the edit is not made).
     void setInteractive(bool interactive) { m_interactive = interactive; }
-    void setSwapPartnerAnswer(std::function<QString()> answer) { m_swapAnswer = std::move(answer); }
+    /// The marker chosen for Swap and Assign (its label).
+    void setPartnerAnswer(std::function<QString()> answer) { m_partnerAnswer = std::move(answer); }
     void setRenameAnswer(std::function<QString()> answer) { m_renameAnswer = std::move(answer); }
     void setSmoothAnswer(std::function<std::optional<edit::ButterworthOptions>()> answer)
     {
@@ -101,7 +104,12 @@ private:
     /// Apply a structural edit to a copy of the trial and push it as one undo step.
     bool pushTrialEdit(const std::function<Status(Trial&)>& edit, const QString& text, int selectAfter);
     void onDeleteFrames();
+    /// The other marker of a swap or an assign, asked for (or the test's answer); with missingOnly,
+    /// only markers missing over all of `range` are offered.
+    std::optional<std::size_t> choosePartner(
+        std::size_t marker, FrameRange range, bool missingOnly, const QString& title, const QString& prompt);
     void onSwapFrames();
+    void onAssignFrames();
     void onSmoothFrames();
     void onCropTrial();
     void onRenameMarker();
@@ -125,7 +133,7 @@ private:
     bool m_applying = false;
     std::optional<Pending> m_pending;
     bool m_interactive = true;
-    std::function<QString()> m_swapAnswer;
+    std::function<QString()> m_partnerAnswer;
     std::function<QString()> m_renameAnswer;
     std::function<std::optional<edit::ButterworthOptions>()> m_smoothAnswer;
 };
