@@ -5,6 +5,7 @@
 #include <trajfill/io/formats.h>
 #include <trajfill/model/roles.h>
 
+#include <cstring>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
@@ -108,6 +109,32 @@ TEST(PointRoles, UnlabelledTrajectoriesInATrc)
     const Trial t = load(rolesDir() + "Knee.trc");
     EXPECT_EQ(ruleOf("*Unnamed_58"), "unlabeled");
     EXPECT_EQ(roleOf(t, "*Unnamed_58"), PointRole::Unlabeled);
+}
+
+// A TRC whose data rows hold more markers than its header names: the readers name the extra ones Unlabel#N,
+// and they are unlabelled points (not donors, not judged by the check), as in BTKData's Gait.trc.
+TEST(PointRoles, ColumnsWithoutANameAreUnlabelled)
+{
+    EXPECT_EQ(ruleOf("Unlabel#34"), "unlabeled");
+    EXPECT_EQ(ruleOf("Unlabel#"), "");
+    EXPECT_EQ(ruleOf("Unlabel#3a"), "");
+    std::string trc =
+        "PathFileType\t4\t(X/Y/Z)\tx.trc\n"
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n"
+        "100\t100\t20\t1\tmm\t100\t1\t20\n"
+        "Frame#\tTime\tLANK\t\t\n"
+        "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\n";
+    for (int f = 0; f < 20; ++f)
+        trc += std::to_string(f + 1) + "\t" + std::to_string(f * 0.01) + "\t" + std::to_string(f) + "\t1\t2\t"
+            + std::to_string(2 * f) + "\t3\t4\n";
+    std::vector<std::byte> bytes(trc.size());
+    std::memcpy(bytes.data(), trc.data(), trc.size());
+    auto r = readTrialBytes(bytes, "unnamed.trc", {});
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_EQ(r->trial.markers.size(), 2u);
+    EXPECT_EQ(r->trial.markers[0].role, PointRole::Marker);
+    EXPECT_EQ(r->trial.markers[1].label, "Unlabel#2");
+    EXPECT_EQ(r->trial.markers[1].role, PointRole::Unlabeled);
 }
 
 TEST(PointRoles, NameRulesWithoutABundledFile)

@@ -121,8 +121,16 @@ bool pigBoneWithSiblings(std::string_view l, const LabelSet* labels)
 const std::vector<Rule>& rules()
 {
     static const std::vector<Rule> table {
-        { { "unlabeled", PointRole::Unlabeled, "unlabelled trajectory: '*' followed by a number (\"*12\")" },
-            [](std::string_view l, const LabelSet*) { return l.size() > 1 && l[0] == '*'; } },
+        { { "unlabeled", PointRole::Unlabeled,
+              "unlabelled trajectory: '*' followed by a number (\"*12\"), or Unlabel#N, the name TrajFill's text "
+              "readers give a column without a name" },
+            [](std::string_view l, const LabelSet*) {
+                constexpr std::string_view unnamed = "Unlabel#";
+                if (l.size() > unnamed.size() && l.substr(0, unnamed.size()) == unnamed)
+                    return std::all_of(l.begin() + static_cast<std::ptrdiff_t>(unnamed.size()), l.end(),
+                        [](char c) { return c >= '0' && c <= '9'; });
+                return l.size() > 1 && l[0] == '*';
+            } },
         { { "vicon-model-output", PointRole::ModelOutput,
               "Vicon model outputs: names containing Angle, Force, Moment, Power, GRF or Reaction (\"LKneeAngles\")" },
             [](std::string_view l, const LabelSet*) {
