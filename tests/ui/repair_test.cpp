@@ -15,6 +15,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QContextMenuEvent>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QTableView>
@@ -115,6 +116,22 @@ private slots:
         QVERIFY(sameTrial(w.document()->trial(), before));
         press(w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
         QVERIFY(!w.document()->trial().markers[1].traj.valid[std::size_t(sel.begin)]);
+
+        // A right click inside the selection keeps it; outside it, the frame under the mouse is selected
+        // (the menu itself is not opened in a non-interactive window).
+        QSignalSpy menus(w.tracePlot(), &TracePlotWidget::contextMenuRequested);
+        auto rightClick = [&](std::int64_t frame) {
+            const QPoint at = w.tracePlot()->pixelOf(frame, 1);
+            QContextMenuEvent e(QContextMenuEvent::Mouse, at, plot->mapToGlobal(at));
+            QApplication::sendEvent(plot, &e);
+        };
+        rightClick((sel.begin + sel.end) / 2);
+        QCOMPARE(menus.count(), 1);
+        QCOMPARE(w.tracePlot()->selectedRange(), sel);
+        rightClick(60);
+        QCOMPARE(menus.count(), 2);
+        const FrameRange one = w.tracePlot()->selectedRange();
+        QVERIFY2(one.size() == 1 && std::abs(one.begin - 60) <= 1, qPrintable(QString::number(one.begin)));
     }
 
     // The Problems dock finds an injected spike on a real walk; a click on it shows the frames, Fix
