@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Trajectory repair in the editor, used the way a person does: Shift+drag over the plots, the
 // Delete key and the edit shortcuts, the Problems dock's Check / Fix / Apply buttons, and undo.
+#include "commands/apply_fill_command.h"
 #include "document.h"
 #include "fill/fill_controller.h"
 #include "main_window.h"
@@ -177,6 +178,16 @@ private slots:
         QVERIFY(w.repair()->hasFixPreview());
         QVERIFY(dock->applyButton()->isVisible());
         QCOMPARE(w.document()->undoStack()->count(), 0); // a preview changes nothing
+        // Another change of the trial (here an edit of another marker, then its undo) drops the preview, so
+        // patches computed from the old samples are never applied.
+        w.document()->undoStack()->push(new ApplyFillCommand(
+            w.document(), TrajectoryPatch::filled(0, { 10, 11 }, { 1.0 }, { 2.0 }, { 3.0 }), QStringLiteral("other")));
+        QVERIFY(!w.repair()->hasFixPreview());
+        press(w, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.document()->undoStack()->index(), 0);
+        QVERIFY(sameTrial(w.document()->trial(), spiked));
+        QTest::mouseClick(dock->fixButton(), Qt::LeftButton);
+        QVERIFY(w.repair()->hasFixPreview());
         // Esc cancels the preview; Fix again, and Enter applies it (as Apply fix would).
         press(w, Qt::Key_Escape);
         QVERIFY(!w.repair()->hasFixPreview());

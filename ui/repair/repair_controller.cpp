@@ -135,7 +135,15 @@ RepairController::RepairController(Document* document, SelectionSync* selection,
         m_outOfDate = true;
         m_dock->setStatus(m_dock->statusText() + tr(" - the trial changed since: Check again"));
     };
-    connect(m_document, &Document::trajectoryChanged, this, stale);
+    // A previewed fix was computed from the samples as they were: any other change (an undo, a fill)
+    // drops it, so a stale patch is never applied.
+    connect(m_document, &Document::trajectoryChanged, this, [this, stale] {
+        if (m_pending && !m_applying) {
+            cancelFix();
+            emit reported(tr("The fix preview was dropped: the trial changed"), false);
+        }
+        stale();
+    });
     connect(m_document, &Document::markersReset, this, [this, stale] {
         if (m_pending && !m_applying)
             cancelFix();
@@ -408,7 +416,11 @@ std::optional<std::size_t> RepairController::choosePartner(
     }
     if (!candidates.contains(chosen))
         return std::nullopt;
-    return static_cast<std::size_t>(t.findMarkerByName(chosen.toStdString()));
+    // The trial of before the dialog may be gone (copy on write): look the marker up in today's.
+    const int chosenIndex = m_document->trial().findMarkerByName(chosen.toStdString());
+    if (chosenIndex < 0)
+        return std::nullopt;
+    return static_cast<std::size_t>(chosenIndex);
 }
 
 void RepairController::onSwapFrames()
@@ -453,13 +465,15 @@ void RepairController::onSmoothFrames()
     FrameRange r;
     if (!currentRange(m, r))
         return;
-    const Trial& t = m_document->trial();
+    // The preview works on a snapshot (the trial may change while the dialog is open, e.g. a deferred
+    // fill landing); the edit itself is made from the trial as it is when the user says Smooth.
+    const std::shared_ptr<const Trial> shown = m_document->snapshot();
     std::optional<edit::ButterworthOptions> options;
     if (m_interactive) {
-        SmoothDialog dialog(t.frameRate, m_window);
+        SmoothDialog dialog(shown->frameRate, m_window);
         // The result is previewed red over the measured green as the user changes the filter.
         auto preview = [&] {
-            auto p = edit::smoothRange(t, m, r, dialog.options());
+            auto p = edit::smoothRange(*shown, m, r, dialog.options());
             dialog.setError(p ? QString() : QString::fromStdString(p.error().message));
             m_plot->setOverlays(p ? overlaysOf(*p, m) : std::vector<TraceOverlay> {});
         };
@@ -475,7 +489,7 @@ void RepairController::onSmoothFrames()
     }
     if (!options)
         return;
-    auto patches = edit::smoothRange(t, m, r, *options);
+    auto patches = edit::smoothRange(m_document->trial(), m, r, *options);
     if (!patches) {
         emit reported(QString::fromStdString(patches.error().message), true);
         return;
