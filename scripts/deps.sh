@@ -3,8 +3,9 @@
 set -euo pipefail
 PKGS=(cmake ninja-build g++ pkgconf
       qt6-base-dev libqcustomplot-dev libqcustomplot2.1-qt6 libeigen3-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-      xvfb xauth x11-utils fonts-dejavu-core locales clang-format)
+      libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev parallel
+      xvfb xauth x11-utils fonts-dejavu-core locales clang-format
+      dpkg-dev desktop-file-utils shared-mime-info)
 missing=()
 for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
