@@ -134,3 +134,41 @@ TEST(BatchFill, DescribesFramesInTheFilesNumbering)
     EXPECT_EQ(describeFrames(t, { 0, 5 }, true), "frames 143-147 (50 ms)");
     EXPECT_EQ(describeFrames(t, { 2, 3 }), "frame 145");
 }
+
+TEST(BatchFill, PolicyRulesChooseTheMethodAndParametersByGapLength)
+{
+    const Trial t = gappy();
+    BatchFillOptions o;
+    o.method = "linear"; // gaps no rule matches
+    MethodRule shortGaps;
+    shortGaps.maxFrames = 4;
+    shortGaps.method = "cubic-spline";
+    MethodRule longGaps;
+    longGaps.minFrames = 25;
+    longGaps.maxFrames = 40;
+    longGaps.method = "lagrange";
+    longGaps.params.set("degree", "5");
+    o.rules = { shortGaps, longGaps };
+    auto r = planBatchFill(t, o);
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_EQ(r->gaps.size(), 5u);
+    EXPECT_EQ(r->gaps[1].method, "cubic-spline"); // 4 frames
+    EXPECT_EQ(r->gaps[2].method, "lagrange"); // 30 frames
+    EXPECT_EQ(r->gaps[4].method, "cubic-spline"); // 1 frame
+    ASSERT_EQ(r->patches.size(), 3u);
+    EXPECT_EQ(r->patches[1].records[0].method, "lagrange");
+    EXPECT_EQ(r->patches[1].records[0].params.at("degree"), "5");
+    // The first matching rule wins; a gap no rule matches takes the default method.
+    o.rules = { longGaps };
+    r = planBatchFill(t, o);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->gaps[1].method, "linear");
+    EXPECT_EQ(r->gaps[2].method, "lagrange");
+    // A rule naming an unknown method is refused before anything is filled.
+    MethodRule bad;
+    bad.method = "no-such-method";
+    o.rules = { bad };
+    r = planBatchFill(t, o);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("no-such-method"), std::string::npos);
+}

@@ -66,12 +66,25 @@ FillRecord recordFor(const Trial& trial, std::size_t marker, FrameRange range, c
 
 } // namespace
 
+MethodRule ruleForGap(const BatchFillOptions& options, std::int64_t gapFrames)
+{
+    for (const MethodRule& r : options.rules)
+        if (r.matches(gapFrames))
+            return r;
+    MethodRule r;
+    r.method = options.method;
+    r.params = options.params;
+    return r;
+}
+
 Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions& options)
 {
     const FillRegistry& reg = options.registry ? *options.registry : builtinFillMethods();
-    const FillMethod* method = reg.find(options.method);
-    if (!method)
+    if (!reg.find(options.method))
         return makeError(ErrorCode::InvalidArgument, "unknown fill method '" + options.method + "'");
+    for (const MethodRule& r : options.rules)
+        if (!reg.find(r.method))
+            return makeError(ErrorCode::InvalidArgument, "unknown fill method '" + r.method + "'");
     if (options.maxGapFrames < 0)
         return makeError(ErrorCode::InvalidArgument, "the maximum gap length cannot be negative");
     std::vector<std::size_t> markers = options.markers;
@@ -116,8 +129,10 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
             Pending& p = pending[gi];
             if (options.checkSuspect)
                 p.suspect = checkGapEdges(trial, g.marker, g.range, suspectOptions);
-            if (!p.suspect || options.fillSuspect)
-                p.result = method->fill({ &trial, g.marker, g.range, options.params });
+            if (!p.suspect || options.fillSuspect) {
+                const MethodRule rule = ruleForGap(options, g.length());
+                p.result = reg.find(rule.method)->fill({ &trial, g.marker, g.range, rule.params });
+            }
         };
         auto worker = [&] {
             for (std::size_t i; !cancel && (i = next++) < todo.size();) {
@@ -183,10 +198,11 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
             ++out.held;
         } else {
             const std::optional<SuspectGap>& sus = pending[gi].suspect;
+            const MethodRule rule = ruleForGap(options, g.length());
             r.suspect = sus;
             if (sus && !options.fillSuspect) {
                 r.status = GapFillStatus::Suspect;
-                r.method = options.method;
+                r.method = rule.method;
                 r.message = sus->reason;
                 ++out.suspect;
                 out.gaps.push_back(std::move(r));
@@ -195,21 +211,22 @@ Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions
             auto& res = *pending[gi].result;
             if (!res) {
                 r.status = GapFillStatus::Refused;
-                r.method = options.method;
+                r.method = rule.method;
                 r.message = res.error().message;
                 ++out.refused;
             } else {
                 FillOutcome& o = res.value();
                 r.status = GapFillStatus::Filled;
-                r.method = o.chosenMethod.empty() ? options.method : o.chosenMethod;
+                r.method = o.chosenMethod.empty() ? rule.method : o.chosenMethod;
                 r.message = o.note;
+                r.estimate = o.estimate;
                 if (sus) {
                     r.message = "suspect: " + sus->reason + (o.note.empty() ? "" : "; " + o.note);
                     ++out.suspectFilled;
                 }
-                ParamValues recorded = options.params;
-                if (r.method != options.method)
-                    recorded.set("chosen-by", options.method);
+                ParamValues recorded = rule.params;
+                if (r.method != rule.method)
+                    recorded.set("chosen-by", rule.method);
                 FillRecord rec = recordFor(trial, g.marker, g.range, r.method, recorded, sus ? r.message : o.note);
                 if (o.estimate) {
                     rec.estimatedErrorMm = o.estimate->meanMm;

@@ -19,10 +19,26 @@
 
 namespace trajfill {
 
+/// A fill policy's rule: gaps of minFrames..maxFrames frames are filled by `method` with `params`.
+struct MethodRule
+{
+    std::int64_t minFrames = 1;
+    std::int64_t maxFrames = 0; ///< 0 = no upper limit
+    std::string method; ///< registry id
+    ParamValues params;
+    bool matches(std::int64_t gapFrames) const
+    {
+        return gapFrames >= minFrames && (maxFrames <= 0 || gapFrames <= maxFrames);
+    }
+};
+
 struct BatchFillOptions
 {
-    std::string method = "linear"; ///< registry id
+    std::string method = "linear"; ///< registry id; the method of gaps no rule matches
     ParamValues params;
+    /// Per gap length, the first rule that matches chooses method and parameters instead of
+    /// method/params (a policy: "linear up to 10 frames, pca up to 60, auto beyond").
+    std::vector<MethodRule> rules;
     std::vector<std::size_t> markers; ///< empty = every marker
     std::int64_t maxGapFrames = 0; ///< longer gaps are left missing; 0 = no limit
     /// Gaps touching the trial's first or last frame are left missing unless this is set;
@@ -60,6 +76,7 @@ struct GapFillResult
     std::string message; ///< note of the fill or reason it was not filled
     int patchIndex = -1; ///< into BatchFillResult::patches, or -1
     std::optional<SuspectGap> suspect; ///< what the edge check found (also when filled by fillSuspect)
+    std::optional<FillEstimate> estimate; ///< the fill's error measured on test gaps (auto), when known
 };
 
 struct BatchFillResult
@@ -71,9 +88,14 @@ struct BatchFillResult
     int suspectFilled = 0; ///< found suspect but filled (fillSuspect); also counted in `filled`
 };
 
+/// The rule of `options` that fills a gap of this many frames: the first matching rule, else
+/// one made of options.method and options.params.
+MethodRule ruleForGap(const BatchFillOptions& options, std::int64_t gapFrames);
+
 /// Plan the fills of every gap of the chosen markers. All fills are computed on the trial as
 /// given (a fill does not see another fill of the same batch), so the result does not depend
-/// on gap order. Errors: InvalidArgument (unknown method, marker out of range), Cancelled.
+/// on gap order. Errors: InvalidArgument (unknown method in options or a rule, marker out of range),
+/// Cancelled.
 Result<BatchFillResult> planBatchFill(const Trial& trial, const BatchFillOptions& options);
 
 /// Apply patches in order (each swapWith appends its FillRecord to trial.fills). Calling it
