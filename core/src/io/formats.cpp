@@ -171,6 +171,8 @@ const TrialFormat* FormatRegistry::writerForPath(const std::string& path) const
     const std::string ext = lowerExtension(path);
     if (ext == "txt" || ext == "csv")
         return find("mokka");
+    if (ext == "tsv")
+        return find("qtm-tsv");
     for (const auto& f : m_formats) {
         if (!f->canWrite())
             continue;
@@ -188,6 +190,8 @@ void registerBuiltinFormats(FormatRegistry& registry)
     registry.add(makeMokkaFormat());
     registry.add(makeNexusCsvFormat());
     registry.add(makeCsvFormat());
+    registry.add(makeQtmTsvFormat());
+    registry.add(makeMotiveCsvFormat());
 }
 
 const FormatRegistry& builtinFormats()
@@ -208,7 +212,9 @@ Result<ReadOutcome> readTrialBytes(
     const TrialFormat* format = builtinFormats().detect(bytes, name);
     if (!format)
         return makeError(ErrorCode::UnknownFormat,
-            name + ": not a file TrajFill can read (not C3D, TRC, Mokka text, Nexus CSV or numeric CSV)");
+            name
+                + ": not a file TrajFill can read (not C3D, TRC, Mokka text, Nexus CSV, numeric CSV, Qualisys QTM TSV "
+                  "or OptiTrack Motive CSV)");
     auto r = format->read(bytes, name, options);
     if (r) {
         r->trial.source.format = format->id();
@@ -509,7 +515,7 @@ Status writeTrialFile(
         formatId.empty() ? builtinFormats().writerForPath(path) : builtinFormats().find(formatId);
     if (!format)
         return makeError(ErrorCode::InvalidArgument,
-            path + ": cannot tell which format to write; use .c3d, .trc, .txt or .csv, or name the format");
+            path + ": cannot tell which format to write; use .c3d, .trc, .txt, .csv or .tsv, or name the format");
     if (!format->canWrite())
         return makeError(ErrorCode::Unsupported, path + ": " + format->displayName() + " cannot be written");
     WriteOptions named = options;

@@ -13,5 +13,7 @@ std::unique_ptr<TrialFormat> makeTrcFormat();
 std::unique_ptr<TrialFormat> makeMokkaFormat();
 std::unique_ptr<TrialFormat> makeNexusCsvFormat();
 std::unique_ptr<TrialFormat> makeCsvFormat();
+std::unique_ptr<TrialFormat> makeQtmTsvFormat();
+std::unique_ptr<TrialFormat> makeMotiveCsvFormat();
 
 } // namespace trajfill
