@@ -48,7 +48,8 @@ int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostr
         "trajfill-cli" };
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string(TRAJFILL_VERSION));
-    app.footer("Exit status: 0 success, 1 bad usage, 2 unreadable input, 3 the operation failed.\n"
+    app.footer("Exit status: 0 success, 1 bad usage, 2 unreadable input, 3 the operation failed, 4 (batch) some files "
+               "failed.\n"
                "Run 'trajfill-cli COMMAND --help' for a command's options.");
     addInfoCommands(app, ctx);
     addMethodsCommand(app, ctx);
@@ -57,6 +58,7 @@ int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostr
     addPaperCommand(app, ctx);
     addCheckCommand(app, ctx);
     addEditCommand(app, ctx);
+    addBatchCommands(app, ctx);
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     if (!reversed.empty())

@@ -13,7 +13,7 @@ class App;
 namespace trajfill::cli {
 
 /// Exit statuses (documented in the README).
-enum Exit { kOk = 0, kUsage = 1, kBadInput = 2, kFailed = 3 };
+enum Exit { kOk = 0, kUsage = 1, kBadInput = 2, kFailed = 3, kSomeFilesFailed = 4 };
 
 struct Context
 {
@@ -33,5 +33,6 @@ void addEvaluateCommand(CLI::App& app, Context& ctx); // evaluate
 void addPaperCommand(CLI::App& app, Context& ctx); // paper
 void addCheckCommand(CLI::App& app, Context& ctx); // check
 void addEditCommand(CLI::App& app, Context& ctx); // edit
+void addBatchCommands(CLI::App& app, Context& ctx); // batch, batch-report
 
 } // namespace trajfill::cli

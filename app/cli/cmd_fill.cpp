@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // trajfill-cli fill
+#include "batch_job.h"
 #include "cli.h"
 #include "cli_common.h"
 
@@ -10,12 +11,12 @@
 #include <iomanip>
 #include <memory>
 #include <ostream>
+#include <span>
+#include <sstream>
 
 namespace trajfill::cli {
 
-namespace {
-
-void printPlan(const Trial& trial, const BatchFillResult& plan, std::ostream& out)
+void printFillPlan(const Trial& trial, const BatchFillResult& plan, std::ostream& out)
 {
     std::size_t w = 6;
     for (const auto& g : plan.gaps)
@@ -36,7 +37,7 @@ void printPlan(const Trial& trial, const BatchFillResult& plan, std::ostream& ou
     }
 }
 
-void printSummary(const BatchFillResult& plan, std::ostream& out)
+void printFillSummary(const BatchFillResult& plan, std::ostream& out)
 {
     out << plan.gaps.size() << " gaps: " << plan.filled << " filled, " << plan.held << " held, " << plan.refused
         << " refused, " << plan.tooLong << " too long, " << plan.atEdge << " at the trial's start or end, "
@@ -46,73 +47,58 @@ void printSummary(const BatchFillResult& plan, std::ostream& out)
     out << "\n";
 }
 
-} // namespace
-
 void addFillCommand(CLI::App& app, Context& ctx)
 {
-    auto* cmd = app.add_subcommand("fill", "Fill the gaps of a trial with one method and write the result");
+    auto* cmd = app.add_subcommand("fill", "Fill the gaps of a trial with one method or a policy and write the result");
     struct Opts
     {
-        std::string in, out, method, markers, includeDonors, excludeDonors;
-        std::int64_t maxGap = 0;
-        std::vector<std::string> params;
-        bool holdEnds = false;
-        bool fillSuspect = false;
+        std::string in, out, markers, report;
+        FillFlags fill;
         bool force = false;
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("IN", o->in, "input trial")->required();
     cmd->add_option("OUT", o->out, "output file; its extension chooses the format (.c3d, .trc, .txt, .csv)")
         ->required();
-    cmd->add_option("--method", o->method, "fill method id (list them with 'trajfill-cli methods')")->required();
-    cmd->add_option("--max-gap", o->maxGap, "leave gaps longer than this many frames missing (0 = no limit)")
-        ->check(CLI::NonNegativeNumber);
+    addFillFlags(cmd, o->fill);
     cmd->add_option("--markers", o->markers, "only these markers, comma-separated (default: all)");
-    cmd->add_option("--param", o->params, "method parameter key=value (repeatable)");
-    cmd->add_flag("--hold-ends", o->holdEnds, "fill gaps at the trial's start or end with the nearest valid value");
-    cmd->add_option("--include-donors", o->includeDonors,
-        "also use these points as donors though their role excludes them, comma-separated");
-    cmd->add_option("--exclude-donors", o->excludeDonors, "never use these markers as donors, comma-separated");
-    cmd->add_flag("--fill-suspect", o->fillSuspect,
-        "also fill gaps whose edges look discontinuous (a label swap, a fragment of another marker); they are listed "
-        "as suspect and left missing otherwise");
+    cmd->add_option("--report", o->report,
+        "also write what happened to each gap as a batch report (JSON; 'trajfill-cli batch-report' merges them), "
+        "also when the input cannot be read");
     cmd->add_flag("--force", o->force,
         "write even when OUT is a symbolic link (to the file it names), a FIFO or a device node; refused otherwise");
     cmd->callback([o, &ctx] {
         if (!checkOutputFormat(o->out, {}, ctx))
             return;
-        const FillMethod* method = findMethod(o->method, ctx);
-        if (!method)
+        FillPolicy policy;
+        if (!resolvePolicy(o->fill, policy, ctx))
             return;
-        BatchFillOptions opt;
-        opt.method = o->method;
-        opt.maxGapFrames = o->maxGap;
-        opt.holdEnds = o->holdEnds;
-        opt.fillSuspect = o->fillSuspect;
-        if (!parseParams(*method, o->params, opt.params, ctx))
-            return;
-        auto ro = loadTrial(o->in, ctx);
-        if (!ro)
-            return;
-        Trial& trial = ro->trial;
-        if (!resolveMarkers(trial, o->markers, o->in, opt.markers, ctx))
-            return;
-        if (!applyDonorOverrides(trial, o->includeDonors, o->excludeDonors, o->in, ctx))
-            return;
-        if (!checkMarkerParams(*method, opt.params, trial, o->in, ctx))
-            return;
-        auto plan = planBatchFill(trial, opt);
-        if (!plan) {
-            reportError(ctx, plan.error(), exitCodeFor(plan.error()));
-            return;
-        }
-        printPlan(trial, *plan, *ctx.out);
-        applyPatches(trial, plan->patches);
-        printSummary(*plan, *ctx.out);
-        WriteOptions wo = cliWriteOptions(o->out);
-        wo.force = o->force;
-        if (writeTrial(trial, o->out, {}, wo, ctx))
+        FileJob job;
+        job.input = o->in;
+        job.output = o->out;
+        job.policy = &policy;
+        job.markers = o->markers;
+        job.force = o->force;
+        job.onPlan = [&](const Trial& trial, const BatchFillResult& plan) {
+            printFillPlan(trial, plan, *ctx.out);
+            printFillSummary(plan, *ctx.out);
+        };
+        FileReport r = runFileJob(job);
+        for (const auto& w : r.warnings)
+            *ctx.err << "warning: " << w << "\n";
+        if (r.failed()) {
+            *ctx.err << "trajfill-cli: " << r.reason << "\n";
+            ctx.exitCode = r.exitCode != kOk ? r.exitCode : kFailed;
+        } else {
             *ctx.out << "wrote " << o->out << "\n";
+        }
+        if (!o->report.empty()) {
+            std::ostringstream s;
+            writeReportJson(s, { r });
+            const std::string text = s.str();
+            if (auto st = writeFileAtomic(o->report, std::as_bytes(std::span(text.data(), text.size()))); !st)
+                reportError(ctx, st.error(), kFailed);
+        }
     });
 }
 

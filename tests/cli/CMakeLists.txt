@@ -11,3 +11,7 @@ target_link_libraries(edit_cli_test PRIVATE trajfill_core trajfill_test_support 
 add_dependencies(edit_cli_test trajfill-cli)
 target_compile_definitions(edit_cli_test PRIVATE TRAJFILL_CLI_EXE="$<TARGET_FILE:trajfill-cli>")
 gtest_discover_tests(edit_cli_test TEST_PREFIX "edit." DISCOVERY_TIMEOUT 30)
+# trajfill-cli batch and batch-report in-process, on a study folder made in the test.
+add_executable(batch_cli_test batch_cli_test.cpp)
+target_link_libraries(batch_cli_test PRIVATE trajfill_cli_lib trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
+gtest_discover_tests(batch_cli_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
