@@ -15,3 +15,8 @@ gtest_discover_tests(edit_cli_test TEST_PREFIX "edit." DISCOVERY_TIMEOUT 30)
 add_executable(batch_cli_test batch_cli_test.cpp)
 target_link_libraries(batch_cli_test PRIVATE trajfill_cli_lib trajfill_core trajfill_test_support trajfill_warnings GTest::gtest_main)
 gtest_discover_tests(batch_cli_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+# The README's GNU parallel recipe, run as written (tests/cli/parallel_recipe_test.sh).
+add_test(NAME cli.ParallelRecipeFromTheReadme
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel_recipe_test.sh ${PROJECT_SOURCE_DIR}/README.md
+          $<TARGET_FILE_DIR:trajfill-cli> ${TRAJFILL_TEST_DATA_DIR}/c3d)
+set_tests_properties(cli.ParallelRecipeFromTheReadme PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
