@@ -16,7 +16,8 @@ WelcomePage::WelcomePage(const QString& samplePath, QWidget* parent)
     setObjectName(QStringLiteral("welcomePage"));
     auto* l = new QVBoxLayout(this);
     l->addStretch();
-    auto* title = new QLabel(tr("<h2>TrajFill</h2><p>Open a C3D, TRC, Mokka text or CSV trial to find and fill "
+    auto* title = new QLabel(tr("<h2>TrajFill</h2><p>Open a C3D, TRC, Mokka text, CSV, Qualisys TSV or OptiTrack "
+                                "Motive CSV trial to find and fill "
                                 "the gaps in its marker trajectories.</p>"),
         this);
     title->setAlignment(Qt::AlignCenter);

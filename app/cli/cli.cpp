@@ -44,7 +44,8 @@ int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostr
     ctx.out = &out;
     ctx.err = &err;
 
-    CLI::App app { "TrajFill: fill gaps in motion-capture marker trajectories (C3D, TRC, Mokka text, CSV)",
+    CLI::App app { "TrajFill: fill gaps in motion-capture marker trajectories (C3D, TRC, Mokka text, CSV, Qualisys "
+                   "TSV, OptiTrack Motive CSV)",
         "trajfill-cli" };
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string(TRAJFILL_VERSION));

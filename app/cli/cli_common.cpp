@@ -168,7 +168,7 @@ bool checkOutputFormat(const std::string& path, const std::string& formatId, Con
 {
     const TrialFormat* f = formatId.empty() ? builtinFormats().writerForPath(path) : builtinFormats().find(formatId);
     if (!f)
-        return usageError(ctx, path + ": cannot tell which format to write; use .c3d, .trc, .txt or .csv");
+        return usageError(ctx, path + ": cannot tell which format to write; use .c3d, .trc, .txt, .csv or .tsv");
     if (!f->canWrite())
         return usageError(ctx, path + ": " + f->displayName() + " cannot be written");
     return true;

@@ -71,7 +71,7 @@ void addCheckCommand(CLI::App& app, Context& ctx)
     auto file = std::make_shared<std::string>();
     auto json = std::make_shared<bool>(false);
     auto kinds = std::make_shared<std::string>();
-    cmd->add_option("FILE", *file, "C3D, TRC, Mokka text or CSV file")->required();
+    cmd->add_option("FILE", *file, "C3D, TRC, Mokka text, CSV, Qualisys TSV or Motive CSV file")->required();
     cmd->add_flag("--json", *json, "machine-readable output (see README)");
     cmd->add_option("--kinds", *kinds, "only these kinds, comma-separated: spike,swap,edge-jump,frozen,drift,fragment");
     cmd->callback([file, json, kinds, &ctx] {

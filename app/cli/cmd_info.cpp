@@ -235,7 +235,7 @@ void addInfoCommands(CLI::App& app, Context& ctx)
             "Describe a trial: format, rate, frames, analog, events, and per marker the missing samples and gaps");
         auto file = std::make_shared<std::string>();
         auto json = std::make_shared<bool>(false);
-        cmd->add_option("FILE", *file, "C3D, TRC, Mokka text or CSV file")->required();
+        cmd->add_option("FILE", *file, "C3D, TRC, Mokka text, CSV, Qualisys TSV or Motive CSV file")->required();
         cmd->add_flag("--json", *json, "machine-readable output (see README)");
         cmd->callback([file, json, &ctx] {
             if (auto ro = loadTrial(*file, ctx, *json))
