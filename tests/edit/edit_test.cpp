@@ -762,3 +762,18 @@ TEST(Edit, EveryC3dOfTheSharedDataCropsAndDeletesPointsCleanly)
     EXPECT_GE(cropped, 80u); // measured: 85 of the 87 files read (two are damaged beyond reading)
     EXPECT_GE(deleted, 80u); // measured: 83 have two points or more
 }
+
+TEST(Edit, CropKeepsATextFilesTimeColumnWithItsFrames)
+{
+    Trial t = test::makeHelix(10, 1);
+    t.text = TextMeta {};
+    t.text->format = "trc";
+    for (int i = 0; i < 10; ++i)
+        t.text->times.push_back(100.0 + 0.5 * i);
+    ASSERT_TRUE(cropTrial(t, { 3, 7 }).ok());
+    EXPECT_EQ(t.text->times, (std::vector<double> { 101.5, 102.0, 102.5, 103.0 }));
+    // Times already out of step with the frames are dropped rather than shifted wrongly.
+    t.text->times.push_back(1.0);
+    ASSERT_TRUE(cropTrial(t, { 1, 3 }).ok());
+    EXPECT_TRUE(t.text->times.empty());
+}

@@ -331,3 +331,73 @@ TEST(TrcWriter, OutputFollowsOpenSimReadingRules)
     EXPECT_EQ(back->trial.markers[2].label, "Marker3");
     EXPECT_EQ(back->trial.markers[1].label, "R Knee");
 }
+
+namespace {
+
+std::vector<std::string> linesOf(const std::string& s)
+{
+    std::vector<std::string> lines;
+    std::size_t b = 0;
+    for (std::size_t e; (e = s.find('\n', b)) != std::string::npos; b = e + 1)
+        lines.push_back(s.substr(b, e - b));
+    return lines;
+}
+
+} // namespace
+
+TEST(TrcWriter, KeepsTheHeaderFieldsAndTheTimeColumnItRead)
+{
+    // A capture exported at 100 Hz from a 200 Hz camera, starting at frame 17 of the original take, with a Time
+    // column that does not start at (frame - 1) / rate and a key no other writer has.
+    const std::string trc = "PathFileType\t3\t(X/Y/Z)\ttake7.trc\n"
+                            "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\t"
+                            "OrigNumFrames\tSubject\n"
+                            "100.00\t200.00\t3\t1\tmm\t200.00\t17\t9000\tP04\n"
+                            "Frame#\tTime\tLASI\t\t\t\n"
+                            "\t\tX1\tY1\tZ1\t\n"
+                            "\n"
+                            "17\t12.3456789\t1\t2\t3\t\n"
+                            "18\t12.3556789\t\t\t\t\n"
+                            "19\t12.3656790\t7\t8\t9\t\n";
+    auto r = readAs("trc", trc);
+    ASSERT_TRUE(r) << r.error().message;
+    const std::vector<std::string> out = linesOf(writeAs("trc", r->trial));
+    ASSERT_GE(out.size(), 9u);
+    EXPECT_EQ(out[0].rfind("PathFileType\t3\t(X/Y/Z)\t", 0), 0u) << out[0];
+    EXPECT_EQ(out[1],
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\tSubject");
+    EXPECT_EQ(out[2], "100\t200.00\t3\t1\tmm\t200.00\t17\t9000\tP04");
+    EXPECT_EQ(out[6].rfind("17\t12.3456789\t", 0), 0u) << out[6];
+    EXPECT_EQ(out[7].rfind("18\t12.3556789\t", 0), 0u) << out[7];
+    EXPECT_EQ(out[8].rfind("19\t12.365679\t", 0), 0u) << out[8];
+    // Read again, it is the same trial with the same times.
+    auto back = readAs("trc", writeAs("trc", r->trial));
+    ASSERT_TRUE(back);
+    ASSERT_TRUE(back->trial.text && r->trial.text);
+    EXPECT_EQ(back->trial.text->times, r->trial.text->times);
+    // Every field as read but DataRate, which is written as the trial's rate (100.00 reads back as 100).
+    const auto& h1 = r->trial.text->header;
+    const auto& h2 = back->trial.text->header;
+    ASSERT_EQ(h2.size(), h1.size());
+    EXPECT_EQ(h2.front(), (std::pair<std::string, std::string> { "DataRate", "100" }));
+    EXPECT_TRUE(std::equal(h1.begin() + 1, h1.end(), h2.begin() + 1));
+    // The numeric CSV writer takes the times too.
+    const std::vector<std::string> csv = linesOf(writeAs("csv", r->trial));
+    ASSERT_GE(csv.size(), 2u);
+    EXPECT_EQ(csv[1].rfind("17,12.3456789,", 0), 0u) << csv[1];
+}
+
+TEST(TrcWriter, TimesThatNoLongerMatchTheFramesAreNotWritten)
+{
+    auto r = readFixture("Gait.trc");
+    ASSERT_TRUE(readBy(r, "trc"));
+    Trial t = r->trial;
+    ASSERT_TRUE(t.text);
+    ASSERT_EQ(t.text->times.size(), t.frameCount());
+    EXPECT_EQ(linesOf(writeAs("trc", t))[2].substr(0, 11), "100\t100.00\t") << "CameraRate kept as written";
+    // A trial whose frames changed without its times: the times follow from the rate again.
+    t.text->times.pop_back();
+    const std::vector<std::string> out = linesOf(writeAs("trc", t));
+    EXPECT_EQ(out[6].rfind("1\t0\t", 0), 0u) << out[6];
+    EXPECT_EQ(out[7].rfind("2\t0.01\t", 0), 0u) << out[7];
+}

@@ -479,6 +479,11 @@ Status cropTrial(Trial& trial, FrameRange range)
         slice(t.cameraMask, 1);
     }
     trial.setFrameCountHint(kept);
+    // A text file's Time column stays with its frames.
+    if (trial.text && trial.text->times.size() == n)
+        slice(trial.text->times, 1);
+    else if (trial.text)
+        trial.text->times.clear();
 
     // Analog samples: samplesPerFrame per point frame, the decoded channels and the C3D's raw words alike.
     const auto spf = static_cast<std::size_t>(std::max(0, trial.analog.samplesPerFrame));

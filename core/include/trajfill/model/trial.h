@@ -70,6 +70,18 @@ struct FillRecord
     bool isEdit() const { return method.rfind("edit-", 0) == 0; }
 };
 
+/// What a text reader read that the model has no field for, so that writing the trial back in the same format
+/// keeps it (TRC: the header's keys and values, the PathFileType line, the Time column).
+struct TextMeta
+{
+    std::string format; ///< the reader's id ("trc"); other formats' writers use only `times`
+    std::vector<std::pair<std::string, std::string>> header; ///< header keys and values, in file order
+    std::vector<std::string> pathFileType; ///< TRC: the PathFileType line's fields before the file name
+    /// The Time column as read, one per frame; writers use it while it has one value per frame (edits that
+    /// change the frames keep it in step or drop it), else times follow from the rate.
+    std::vector<double> times;
+};
+
 /// A motion-capture trial: everything a reader found, in one value.
 struct Trial
 {
@@ -82,6 +94,7 @@ struct Trial
     std::vector<FillRecord> fills; ///< provenance of filled samples
     SourceInfo source;
     std::optional<C3dMeta> c3d; ///< C3D pass-through (parameters, header, raw analog); set by the C3D reader
+    std::optional<TextMeta> text; ///< text-format pass-through; set by the TRC reader
 
     std::size_t frameCount() const { return markers.empty() ? m_frames : markers.front().traj.frameCount(); }
     /// For trials with no markers, the frame count still matters (analog-only C3D).

@@ -357,11 +357,12 @@ Status CsvFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     }
     s += '\n';
     const char* missing = options.missing == MissingStyle::Zero ? "NaN" : "";
+    const std::vector<double>* times = keptTimes(trial);
     Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         const std::int64_t frame = trial.firstFrame + static_cast<std::int64_t>(i);
         appendInteger(s, frame);
         s += S;
-        appendShortest(s, static_cast<double>(frame - 1) / rate);
+        appendShortest(s, times ? (*times)[i] : static_cast<double>(frame - 1) / rate);
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
             const bool ok = writableSample(t, i);

@@ -436,6 +436,16 @@ std::string unescapeLabel(std::string_view field)
     return out;
 }
 
+const std::vector<double>* keptTimes(const Trial& trial)
+{
+    if (!trial.text || trial.text->times.size() != trial.frameCount())
+        return nullptr;
+    for (const double t : trial.text->times)
+        if (!std::isfinite(t))
+            return nullptr;
+    return &trial.text->times;
+}
+
 Status checkFrameNumbers(const Trial& trial, std::string_view format)
 {
     const std::int64_t first = trial.firstFrame;

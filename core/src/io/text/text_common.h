@@ -197,6 +197,9 @@ constexpr std::int64_t kMaxTextFrameNumber = 1'000'000'000'000'000;
 /// +-kMaxTextFrameNumber, so a trial is never written as a file that reads back otherwise.
 Status checkFrameNumbers(const Trial& trial, std::string_view format);
 
+/// The Time column a reader kept (Trial::text), while it still has one finite value per frame; else null.
+const std::vector<double>* keptTimes(const Trial& trial);
+
 /// Writers: true when frame i of the trajectory is present and finite.
 bool writableSample(const Trajectory& t, std::size_t i);
 /// Writers: asks WriteOptions::progress every 65536 frames; true when it says to stop.

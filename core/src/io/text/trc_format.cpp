@@ -84,8 +84,21 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         warnings.push_back("TRC header: line 2 has " + std::to_string(keyCount) + " keys but line 3 has "
             + std::to_string(valueCount) + " values; using those that pair up");
     std::map<std::string, std::string_view> header;
-    for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i)
+    TextMeta meta;
+    meta.format = "trc";
+    for (std::size_t i = 0; i < keys.size() && i < values.size(); ++i) {
         header[std::string(keys[i])] = values[i];
+        meta.header.emplace_back(std::string(trim(keys[i])), std::string(trim(values[i])));
+    }
+    {
+        // PathFileType 4 (X/Y/Z) name: the fields between the keyword and the file name.
+        FieldCursor c(
+            *line1, line1->find('\t') != std::string_view::npos ? std::string_view("\t") : std::string_view());
+        c.skip(1);
+        for (int i = 0; i < 2; ++i)
+            if (auto f = c.next(); f && !trim(*f).empty())
+                meta.pathFileType.emplace_back(trim(*f));
+    }
     auto headerNumber = [&](const char* key) -> std::optional<double> {
         const auto it = header.find(key);
         if (it == header.end())
@@ -235,6 +248,7 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
         }
         lastFrameNo = *frameNo;
         lastTime = *time;
+        meta.times.push_back(*time);
         ++rows;
     }
 
@@ -279,6 +293,7 @@ void TrcFormat::parse(std::span<const std::byte> bytes, const ReadOptions& optio
     if (rows == 0)
         warnings.push_back("TRC file has a header but no data rows");
     trial.setFrameCountHint(rows);
+    trial.text = std::move(meta);
     trial.source.format = "trc";
     trial.source.detail =
         std::string(tabs ? "tab" : "space") + "-separated, " + std::to_string(namedCount) + " named markers";
@@ -347,10 +362,35 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
         if (c == ' ')
             c = '_';
 
-    s += "PathFileType\t4\t(X/Y/Z)\t" + fileName + "\n";
-    s += "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n";
-    s += rate + "\t" + rate + "\t" + std::to_string(frames) + "\t" + std::to_string(nm) + "\t" + units + "\t" + rate
-        + "\t" + std::to_string(trial.firstFrame) + "\t" + std::to_string(frames) + "\n";
+    // A trial read from TRC keeps its header: CameraRate, the Orig* fields and any further keys as read; the fields
+    // that describe the data (DataRate, NumFrames, NumMarkers, Units) always say what is written.
+    const TextMeta* kept = trial.text && trial.text->format == "trc" ? &*trial.text : nullptr;
+    auto keptValue = [&](const char* key, const std::string& fallback) {
+        if (kept)
+            for (const auto& [k, v] : kept->header)
+                if (k == key && !v.empty())
+                    return trcLabel(v, 0);
+        return fallback;
+    };
+    std::string pathType = "4\t(X/Y/Z)";
+    if (kept && kept->pathFileType.size() == 2)
+        pathType = trcLabel(kept->pathFileType[0], 0) + "\t" + trcLabel(kept->pathFileType[1], 0);
+    s += "PathFileType\t" + pathType + "\t" + fileName + "\n";
+    std::vector<std::pair<std::string, std::string>> fields { { "DataRate", rate },
+        { "CameraRate", keptValue("CameraRate", rate) }, { "NumFrames", std::to_string(frames) },
+        { "NumMarkers", std::to_string(nm) }, { "Units", units }, { "OrigDataRate", keptValue("OrigDataRate", rate) },
+        { "OrigDataStartFrame", keptValue("OrigDataStartFrame", std::to_string(trial.firstFrame)) },
+        { "OrigNumFrames", keptValue("OrigNumFrames", std::to_string(frames)) } };
+    if (kept)
+        for (const auto& [k, v] : kept->header)
+            if (std::none_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == k; }) && !k.empty())
+                fields.emplace_back(trcLabel(k, 0), v.empty() ? std::string("-") : trcLabel(v, 0));
+    for (std::size_t i = 0; i < fields.size(); ++i)
+        s += (i ? "\t" : "") + fields[i].first;
+    s += "\n";
+    for (std::size_t i = 0; i < fields.size(); ++i)
+        s += (i ? "\t" : "") + fields[i].second;
+    s += "\n";
     s += "Frame#\tTime\t";
     for (std::size_t m = 0; m < nm; ++m) {
         const std::string label = escapeLabel(trial.markers[m].label, "\t");
@@ -364,11 +404,13 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
     s += "\n\n";
 
     const bool floatOrigin = trial.c3d.has_value();
+    const std::vector<double>* times = keptTimes(trial);
     Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         appendInteger(s, trial.firstFrame + static_cast<std::int64_t>(i));
         s += '\t';
-        appendFixedShortest(
-            s, static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
+        appendFixedShortest(s,
+            times ? (*times)[i]
+                  : static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
         s += '\t';
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
