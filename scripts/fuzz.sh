@@ -33,7 +33,7 @@ echo "fuzz.sh: fuzz targets built in $((built - start)) s"
 bin=build/fuzz/tests/fuzz
 seeds=(tests/data)
 [ -d ../shared/data ] && seeds+=(../shared/data)
-targets=(fuzz_c3d fuzz_trc fuzz_mokka fuzz_nexus_csv fuzz_csv fuzz_fill fuzz_roundtrip)
+targets=(fuzz_c3d fuzz_trc fuzz_mokka fuzz_nexus_csv fuzz_csv fuzz_qtm_tsv fuzz_motive_csv fuzz_fill fuzz_roundtrip)
 work=build/fuzz/fuzz-run
 rm -rf "$work"
 mkdir -p "$work"
@@ -74,6 +74,8 @@ for p in "${pids[@]}"; do wait "$p" || failed=1; done
 for t in "${targets[@]}"; do
   folder="${t#fuzz_}"
   [ "$folder" = nexus_csv ] && folder=nexus-csv
+  [ "$folder" = qtm_tsv ] && folder=qtm-tsv
+  [ "$folder" = motive_csv ] && folder=motive-csv
   # crash-, timeout-, oom- and leak- files are findings; slow-unit- files only notes.
   for f in "$work/$t"/artifacts/{crash,timeout,oom,leak}-*; do
     [ -e "$f" ] || continue
