@@ -36,7 +36,7 @@ std::string lowerExtension(const std::string& name)
 
 /// A read-only memory map of a whole file (empty files map to an empty span).
 /// Files from this size on are mapped without reading them in first (see MappedFile::release).
-constexpr std::size_t kStreamedMapping = std::size_t { 64 } << 20;
+constexpr std::size_t kStreamedMapping = std::size_t { 16 } << 20;
 
 class MappedFile
 {
