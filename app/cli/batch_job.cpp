@@ -124,10 +124,17 @@ FileReport runFileJob(const FileJob& job)
     options.threads = job.fillThreads;
     if (!resolveMarkers(trial, job.markers, job.input, options.markers, ctx))
         return failed(report);
+    if (job.markers.empty() && job.markersOnly) {
+        for (std::size_t m = 0; m < trial.markers.size(); ++m)
+            if (trial.markers[m].role == PointRole::Marker)
+                options.markers.push_back(m);
+    }
+    // No physical marker (an analog-only or model-only file): nothing to fill, the file is still written.
+    const bool noneToFill = job.markers.empty() && job.markersOnly && options.markers.empty();
     const FillMethod* method = builtinFillMethods().find(options.method);
     if (method && !checkMarkerParams(*method, options.params, trial, job.input, ctx))
         return failed(report);
-    auto plan = planBatchFill(trial, options);
+    auto plan = noneToFill ? Result<BatchFillResult>(BatchFillResult {}) : planBatchFill(trial, options);
     if (!plan) {
         reportError(ctx, plan.error(), exitCodeFor(plan.error()));
         return failed(report);

@@ -41,7 +41,10 @@ struct FileJob
     std::string output; ///< the file to write
     std::string formatId; ///< the format to write; empty: from the output's extension
     const FillPolicy* policy = nullptr;
-    std::string markers; ///< comma-separated labels to fill; empty: every marker
+    std::string markers; ///< comma-separated labels to fill; empty: see markersOnly
+    /// With no `markers`: fill only the physical markers (role marker), not model outputs, virtual points,
+    /// unlabelled fragments (batch: what a pipeline recomputes after filling); false: every point (fill).
+    bool markersOnly = false;
     bool dryRun = false; ///< plan only: nothing written
     bool force = false; ///< write over a symlink, FIFO or device node
     /// Donor names of the policy that a trial does not have: an error (fill, one file) or ignored (batch: the

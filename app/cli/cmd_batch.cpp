@@ -105,7 +105,7 @@ struct BatchOpts
     std::vector<std::string> inputs, lists, include, exclude;
     std::string outDir, format, name = kDefaultName, shard;
     FillFlags fill;
-    bool dryRun = false, resume = false, force = false;
+    bool dryRun = false, resume = false, force = false, allPoints = false;
     int jobs = 0;
     std::string progress = "auto";
 };
@@ -165,6 +165,7 @@ void runBatch(const BatchOpts& o, Context& ctx)
         j.force = o.force;
         j.strictDonors = false;
         j.createFolders = true;
+        j.markersOnly = !o.allPoints;
         std::string formatId = o.format;
         if (formatId.empty()) {
             formatId = sniffFormat(j.input);
@@ -422,6 +423,8 @@ void addBatchCommands(CLI::App& app, Context& ctx)
     cmd->add_option("--progress", o->progress, "auto (a bar on a terminal, else a line per file), bar, lines, none")
         ->capture_default_str()
         ->check(CLI::IsMember({ "auto", "bar", "lines", "none" }));
+    cmd->add_flag("--all-points", o->allPoints,
+        "fill every point with gaps, model outputs and virtual points too (default: the physical markers only)");
     cmd->add_flag("--force", o->force, "write over outputs that are symbolic links, FIFOs or device nodes");
     cmd->callback([o, &ctx] { runBatch(*o, ctx); });
 

@@ -104,10 +104,15 @@ TEST_F(BatchCli, FillsAStudyFolderAndSaysWhatHappenedToEveryFileBadOnesIncluded)
     const fs::path gait = out() / "subject2" / "gait-filled.trc";
     ASSERT_TRUE(fs::exists(walk)) << r.out;
     ASSERT_TRUE(fs::exists(gait)) << r.out;
+    // Gait.trc's gaps are in physical markers: filled. The walk's are all in model outputs (angles, powers), which
+    // batch leaves to the pipeline unless --all-points: the walk is written unchanged.
+    auto gaitBefore = readTrialFile(kGaitTrc), gaitAfter = readTrialFile(gait.string());
+    ASSERT_TRUE(gaitBefore && gaitAfter);
+    EXPECT_LT(missingSamples(gaitAfter->trial), missingSamples(gaitBefore->trial));
     auto before = readTrialFile(kPig), after = readTrialFile(walk.string());
     ASSERT_TRUE(before && after);
-    EXPECT_LT(missingSamples(after->trial), missingSamples(before->trial));
-    EXPECT_FALSE(after->trial.fills.empty()) << "the filled file records what was filled";
+    EXPECT_EQ(missingSamples(after->trial), missingSamples(before->trial));
+    EXPECT_TRUE(after->trial.fills.empty());
 
     auto report = cli::readReportJson((out() / "report.json").string());
     ASSERT_TRUE(report) << report.error().message;
@@ -116,22 +121,29 @@ TEST_F(BatchCli, FillsAStudyFolderAndSaysWhatHappenedToEveryFileBadOnesIncluded)
     const auto* b = entry(*report, in("subject2/broken.trc"));
     const auto* e = entry(*report, in("subject2/empty.c3d"));
     ASSERT_TRUE(w && b && e && entry(*report, in("subject2/gait.trc")));
-    EXPECT_FALSE(w->failed());
+    EXPECT_EQ(w->outcome, "nothing to fill");
     EXPECT_EQ(w->output, walk.string());
-    EXPECT_GT(w->filled, 0);
-    EXPECT_EQ(static_cast<std::size_t>(w->gaps), w->gapRows.size());
+    EXPECT_EQ(w->gaps, 0);
     // Gait.trc's gaps are in physical markers (the walk's are in model outputs only).
     const auto* gt = entry(*report, in("subject2/gait.trc"));
     EXPECT_GT(gt->missingBeforePercent, gt->missingAfterPercent);
     EXPECT_GT(gt->filled, 0);
+    EXPECT_EQ(static_cast<std::size_t>(gt->gaps), gt->gapRows.size());
     EXPECT_EQ(b->outcome, "unreadable");
     EXPECT_NE(b->reason.find("broken.trc"), std::string::npos) << b->reason;
     EXPECT_EQ(e->outcome, "unreadable");
     EXPECT_NE(e->reason.find("empty"), std::string::npos) << e->reason;
-    for (const auto& g : w->gapRows) {
+    for (const auto& g : gt->gapRows) {
         EXPECT_LE(g.first, g.last);
         EXPECT_FALSE(g.outcome.empty());
     }
+    // --all-points fills the walk's model outputs too.
+    const CliRun all = runCli({ "batch", in("subject1/walk.c3d"), "--out", (m_dir / "all").string(), "--method",
+        "cubic-spline", "--all-points" });
+    EXPECT_EQ(all.status, 0) << all.err;
+    auto allPoints = readTrialFile((m_dir / "all" / "walk-filled.c3d").string());
+    ASSERT_TRUE(allPoints);
+    EXPECT_LT(missingSamples(allPoints->trial), missingSamples(before->trial));
     // One CSV row per gap, one per file without gaps.
     const std::string csv = slurp(out() / "report.csv");
     EXPECT_EQ(csv.rfind("file,marker,first,last,frames,method,estimated_error_mm,outcome,message\n", 0), 0u);
@@ -151,7 +163,8 @@ TEST_F(BatchCli, FillsAStudyFolderAndSaysWhatHappenedToEveryFileBadOnesIncluded)
 
 TEST_F(BatchCli, DryRunSaysWhatWouldBeFilledAndWritesNothing)
 {
-    const CliRun r = runCli({ "batch", in("subject1"), "--out", out().string(), "--method", "linear", "--dry-run" });
+    const CliRun r =
+        runCli({ "batch", in("subject2/gait.trc"), "--out", out().string(), "--method", "linear", "--dry-run" });
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_FALSE(fs::exists(out()));
     EXPECT_NE(r.out.find("would fill"), std::string::npos) << r.out;
@@ -245,7 +258,7 @@ TEST_F(BatchCli, PolicyFileChoosesMethodsByGapLengthAndBadPoliciesAreRefusedByNa
   "max_gap": 40,
   "hold_ends": true
 })";
-    const CliRun r = runCli({ "batch", in("subject1/walk.c3d"), "--out", out().string(), "--policy", policy.string() });
+    const CliRun r = runCli({ "batch", in("subject2/gait.trc"), "--out", out().string(), "--policy", policy.string() });
     ASSERT_EQ(r.status, 0) << r.err;
     auto report = cli::readReportJson((out() / "report.json").string());
     ASSERT_TRUE(report);
