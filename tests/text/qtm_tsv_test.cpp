@@ -306,3 +306,35 @@ TEST(QtmTsv, TsvPathsAreWrittenAsQtm)
     ASSERT_NE(f, nullptr);
     EXPECT_EQ(f->id(), "qtm-tsv");
 }
+
+TEST(QtmTsv, WriteBackKeepsTheHeaderAndTheTimeColumn)
+{
+    // The real export: its NO_OF_CAMERAS, DESCRIPTION and TIME_STAMP lines come back as they were read.
+    auto real = readTrialFile(qtmFixture("stand_3D.tsv"));
+    ASSERT_TRUE(real.ok());
+    const std::string s = writeAs("qtm-tsv", real->trial);
+    for (const char* line : { "NO_OF_FRAMES\t513\n", "NO_OF_CAMERAS\t3\n", "NO_OF_MARKERS\t14\n", "FREQUENCY\t256\n",
+             "DESCRIPTION\t--\n", "TIME_STAMP\t2010-10-13, 17:05:42\t112096.15739514\n", "DATA_INCLUDED\t3D\n" })
+        EXPECT_NE(s.find(line), std::string::npos) << line;
+    auto back = readTrialBytes(asBytes(s), "back.tsv");
+    ASSERT_TRUE(readBy(back, "qtm-tsv"));
+    expectSameSamples(real->trial, back->trial, "stand_3D");
+
+    // The 2.x layout: the Time column as read (0.045 at frame 10 of a 200 Hz take, not (10 - 1) / 200),
+    // TRAJECTORY_TYPES while the markers are those read.
+    auto r = readTrialBytes(asBytes(kWithColumns), "walk.tsv");
+    ASSERT_TRUE(r.ok());
+    const std::string w = writeAs("qtm-tsv", r->trial);
+    EXPECT_NE(w.find("\n10\t0.045\t1.5\t2.5\t3.5\t-10\t20\t30.25\n"), std::string::npos) << w;
+    EXPECT_NE(w.find("\n13\t0.06\t2\t3\t4\t\t\t\n"), std::string::npos) << w;
+    EXPECT_NE(w.find("TRAJECTORY_TYPES\tMeasured\tMixed\n"), std::string::npos) << w;
+    EXPECT_NE(w.find("NO_OF_CAMERAS\t8\n"), std::string::npos) << w;
+    auto again = readTrialBytes(asBytes(w), "again.tsv");
+    ASSERT_TRUE(again.ok());
+    ASSERT_TRUE(again->trial.text.has_value());
+    EXPECT_EQ(again->trial.text->times, (std::vector<double> { 0.045, 0.050, 0.055, 0.060 }));
+    // A trial with a marker less no longer matches TRAJECTORY_TYPES: not written.
+    Trial fewer = r->trial;
+    fewer.markers.pop_back();
+    EXPECT_EQ(writeAs("qtm-tsv", fewer).find("TRAJECTORY_TYPES"), std::string::npos);
+}

@@ -51,6 +51,15 @@ bool isQtmKey(std::string_view key)
     return false;
 }
 
+/// The header keys the writer computes from the trial (the others are kept in Trial::text and written back).
+bool isComputedKey(std::string_view key)
+{
+    for (const char* k : { "NO_OF_FRAMES", "NO_OF_MARKERS", "FREQUENCY", "DATA_INCLUDED", "MARKER_NAMES" })
+        if (key == k)
+            return true;
+    return false;
+}
+
 /// "LASI X" -> "LASI" for axis 'X'; nullopt when the column is not that axis.
 std::optional<std::string_view> axisColumn(std::string_view cell, char axis)
 {
@@ -114,6 +123,8 @@ void QtmTsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& op
     // The header: every line that starts with a key. The first of each key is kept (EVENT: all).
     std::map<std::string, std::pair<std::string_view, std::int64_t>, std::less<>> header;
     std::vector<std::pair<std::string_view, std::int64_t>> eventLines;
+    TextMeta meta; // what the writer gives back: the header lines it does not compute, the Time column
+    meta.format = "qtm-tsv";
     bool any = false;
     while (auto l = lr.peek()) {
         if (isBlank(*l)) {
@@ -125,10 +136,13 @@ void QtmTsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& op
             break;
         lr.next();
         any = true;
-        if (key == "EVENT")
+        if (key == "EVENT") {
             eventLines.emplace_back(headerValues(*l), lr.lineNumber());
-        else
-            header.emplace(std::string(key), std::make_pair(headerValues(*l), lr.lineNumber()));
+            continue;
+        }
+        const bool first = header.emplace(std::string(key), std::make_pair(headerValues(*l), lr.lineNumber())).second;
+        if (first && !isComputedKey(key))
+            meta.header.emplace_back(std::string(key), std::string(withoutBlankTail(headerValues(*l), kTab)));
     }
     if (!any) {
         if (lr.lineNumber() == 0 && lr.atEnd())
@@ -255,6 +269,8 @@ void QtmTsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& op
         const std::size_t rowsAhead = std::min(lr.linesAhead(), budget / std::max<std::size_t>(1, n));
         for (auto& m : trial.markers)
             reserveRows(m.traj, rowsAhead);
+        if (timeCol >= 0)
+            meta.times.reserve(rowsAhead);
     }
 
     std::size_t rows = 0, zeroSamples = 0;
@@ -324,6 +340,8 @@ void QtmTsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& op
         lastFrame = frame;
         if (haveTime)
             lastTime = time;
+        if (timeCol >= 0)
+            meta.times.push_back(haveTime ? time : std::nan(""));
         ++rows;
     }
 
@@ -369,6 +387,7 @@ void QtmTsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions& op
     trial.units = "mm";
     trial.setFrameCountHint(rows);
     trial.source.format = "qtm-tsv";
+    trial.text = std::move(meta);
     std::string detail = offset > 0 ? "3D export with Frame/Time columns" : "3D export without Frame/Time columns";
     if (const auto cams = value("NO_OF_CAMERAS"); cams && !cams->empty())
         detail += ", " + std::string(*cams) + " cameras";
@@ -412,14 +431,41 @@ Status QtmTsvFormat::write(const Trial& trial, std::vector<std::byte>& out, cons
     s.reserve(4096 + frames * (24 + nm * 36));
     std::string rate;
     appendShortest(rate, trial.frameRate);
-    s += "NO_OF_FRAMES\t" + std::to_string(frames) + "\n";
-    s += "NO_OF_CAMERAS\t0\n";
-    s += "NO_OF_MARKERS\t" + std::to_string(nm) + "\n";
-    s += "FREQUENCY\t" + rate + "\n";
-    s += "NO_OF_ANALOG\t0\n";
-    s += "ANALOG_FREQUENCY\t0\n";
-    s += "DESCRIPTION\t--\n";
+    // A trial read from QTM TSV gives back its header lines as read (NO_OF_CAMERAS, DESCRIPTION, TIME_STAMP, ...);
+    // the lines that describe the data (NO_OF_FRAMES, NO_OF_MARKERS, FREQUENCY, DATA_INCLUDED) say what is written.
+    const TextMeta* kept = trial.text && trial.text->format == "qtm-tsv" ? &*trial.text : nullptr;
+    auto keptValue = [&](std::string_view key) -> const std::string* {
+        if (kept)
+            for (const auto& [k, v] : kept->header)
+                if (k == key)
+                    return &v;
+        return nullptr;
+    };
+    auto headerLine = [&](std::string_view key, const std::string& fallback) {
+        const std::string* v = keptValue(key);
+        if (!v && fallback.empty())
+            return;
+        s += key;
+        s += '\t';
+        s += v ? *v : fallback;
+        s += '\n';
+    };
+    headerLine("NO_OF_FRAMES", std::to_string(frames));
+    headerLine("NO_OF_CAMERAS", "0");
+    headerLine("NO_OF_MARKERS", std::to_string(nm));
+    headerLine("FREQUENCY", rate);
+    headerLine("NO_OF_ANALOG", "0");
+    headerLine("ANALOG_FREQUENCY", "0");
+    headerLine("DESCRIPTION", "--");
+    headerLine("TIME_STAMP", {});
     s += "DATA_INCLUDED\t3D\n";
+    if (kept)
+        for (const auto& [k, v] : kept->header) {
+            static constexpr std::string_view written[] = { "NO_OF_CAMERAS", "NO_OF_ANALOG", "ANALOG_FREQUENCY",
+                "DESCRIPTION", "TIME_STAMP", "TRAJECTORY_TYPES" };
+            if (std::find(std::begin(written), std::end(written), k) == std::end(written) && !headerKey(k).empty())
+                s += k + "\t" + v + "\n";
+        }
     for (const auto& e : trial.events) {
         if (!std::isfinite(e.time))
             continue;
@@ -440,17 +486,24 @@ Status QtmTsvFormat::write(const Trial& trial, std::vector<std::byte>& out, cons
         s += '\t';
         s += labels[m];
     }
-    s += "\nFrame\tTime";
+    s += '\n';
+    // TRAJECTORY_TYPES (Measured, Mixed, ...) names one type per marker: given back while the markers are those read.
+    if (const std::string* types = keptValue("TRAJECTORY_TYPES"); types && countFields(*types, kTab) == nm)
+        s += "TRAJECTORY_TYPES\t" + *types + "\n";
+    s += "Frame\tTime";
     for (std::size_t m = 0; m < nm; ++m)
         s += "\t" + labels[m] + " X\t" + labels[m] + " Y\t" + labels[m] + " Z";
     s += '\n';
 
     const bool zeros = options.missing == MissingStyle::Zero;
+    const std::vector<double>* times = keptTimes(trial);
     std::size_t originSamples = 0;
     Status rows = writeRows(s, frames, options, [&](std::size_t i) {
         appendInteger(s, trial.firstFrame + static_cast<std::int64_t>(i));
         s += '\t';
-        appendShortest(s, static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
+        appendShortest(s,
+            times ? (*times)[i]
+                  : static_cast<double>(trial.firstFrame - 1 + static_cast<std::int64_t>(i)) / trial.frameRate);
         for (std::size_t m = 0; m < nm; ++m) {
             const Trajectory& t = trial.markers[m].traj;
             if (writableSample(t, i)) {
