@@ -278,3 +278,18 @@ TEST(NewFormatSniff, QtmAndMotiveWinTheirFilesAndNoOthers)
     const std::vector<std::byte> qb(asBytes(q).begin(), asBytes(q).end());
     EXPECT_EQ(detected(qb, "out.csv"), "qtm-tsv");
 }
+
+TEST(MotiveCsv, QuotedHeaderCells)
+{
+    // A name in quotes may hold commas; quoted IDs (as Motive writes them) are stepped over like any cell.
+    const std::string s = "Format Version,1.23,Export Frame Rate,100,Length Units,Millimeters\n\n"
+                          ",Type,Marker,Marker,Marker,\"Marker\",\"Marker\",\"Marker\"\n"
+                          ",Name,\"Hand, left\",\"Hand, left\",\"Hand, left\", B , B , B \n"
+                          ",ID,\"1,1\",\"1,1\",\"1,1\",\"2\",\"2\",\"2\"\n"
+                          ",,Position,Position,Position,Position,Position,Position\n"
+                          "Frame,Time (Seconds),X,Y,Z,X,Y,Z\n0,0,1,2,3,4,5,6\n";
+    auto r = readTrialBytes(asBytes(s), "q.csv");
+    ASSERT_TRUE(readBy(r, "motive-csv"));
+    EXPECT_TRUE(hasLabels(r->trial, { "Hand, left", "B" }));
+    EXPECT_DOUBLE_EQ(r->trial.markers[1].traj.z[0], 6.0);
+}

@@ -22,34 +22,36 @@ using namespace text;
 
 constexpr std::string_view kComma = ",";
 
-/// The cells of a CSV line: fields between commas, a field in double quotes may hold commas ("" is
-/// a quote). Used for the header rows only (data rows are numbers, read with a FieldCursor).
-void splitQuoted(std::string_view line, std::vector<std::string>& out)
+/// The cells of a CSV line as views into it, trimmed: fields between commas; a field in double quotes may hold
+/// commas and is given without its quotes (a doubled quote inside stays doubled). Used for the header rows only
+/// (data rows are numbers, read with a FieldCursor); 16 bytes a cell, whatever the cell.
+void splitQuoted(std::string_view line, std::vector<std::string_view>& out)
 {
     out.clear();
-    std::string cell;
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-                cell += '"';
-                ++i;
-            } else if (c == '"') {
-                quoted = false;
-            } else {
-                cell += c;
-            }
-        } else if (c == '"') {
-            quoted = true;
-        } else if (c == ',') {
-            out.push_back(std::string(trim(cell)));
-            cell.clear();
+    std::size_t i = 0;
+    for (;;) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t'))
+            ++i;
+        std::string_view cell;
+        if (i < line.size() && line[i] == '"') {
+            const std::size_t b = ++i;
+            while (i < line.size() && !(line[i] == '"' && (i + 1 >= line.size() || line[i + 1] != '"')))
+                i += (line[i] == '"') ? 2 : 1;
+            cell = line.substr(b, std::min(i, line.size()) - b);
+            i = std::min(i + 1, line.size());
+            const std::size_t comma = line.find(',', i);
+            i = comma == std::string_view::npos ? line.size() : comma;
         } else {
-            cell += c;
+            const std::size_t comma = line.find(',', i);
+            const std::size_t e = comma == std::string_view::npos ? line.size() : comma;
+            cell = trim(line.substr(i, e - i));
+            i = e;
         }
+        out.push_back(cell);
+        if (i >= line.size())
+            return;
+        ++i; // the comma
     }
-    out.push_back(std::string(trim(cell)));
 }
 
 bool isFormatVersionLine(std::string_view line)
@@ -122,12 +124,12 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
         fail(ErrorCode::Malformed, 1, "not a Motive CSV export: the first line does not start with 'Format Version,'");
 
     // Line 1: key, value pairs.
-    std::vector<std::string> cells;
+    std::vector<std::string_view> cells;
     splitQuoted(*line1, cells);
     auto setting = [&](std::string_view key) -> std::optional<std::string_view> {
         for (std::size_t i = 0; i + 1 < cells.size(); i += 2)
             if (equalsNoCase(cells[i], key))
-                return std::string_view(cells[i + 1]);
+                return cells[i + 1];
         return std::nullopt;
     };
     auto settingNumber = [&](std::string_view key) -> double {
@@ -159,7 +161,7 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
     const std::string takeName(setting("Take Name").value_or(""));
 
     // The header rows up to "Frame,Time (Seconds),...": their second cell says what they are.
-    std::vector<std::string> types, names, parents, kinds, axes;
+    std::vector<std::string_view> types, names, parents, kinds, axes;
     std::int64_t axesLine = 0;
     while (auto l = lr.next()) {
         if (isBlank(*l))
@@ -175,8 +177,8 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
                 "expected a header row (',Type,...', ',Name,...', ',ID,...', ',Parent,...' or the Position row), found "
                 "'" + excerpt(*l)
                     + "'; " + layout);
-        const std::string what = cells[1];
-        auto keep = [&](std::vector<std::string>& into) {
+        const std::string_view what = cells[1];
+        auto keep = [&](std::vector<std::string_view>& into) {
             into.assign(
                 cells.begin() + std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(cells.size())), cells.end());
         };
@@ -213,21 +215,22 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
     std::size_t skippedAssets = 0, skippedColumns = 0, rotationColumns = 0;
     std::string lastSkipped;
     for (std::size_t c = 0; c < dataCols;) {
-        const std::string& type = types[c];
+        const std::string_view type = types[c];
         const bool pointType = equalsNoCase(type, "Marker") || equalsNoCase(type, "Rigid Body Marker")
             || equalsNoCase(type, "Bone Marker");
         if (pointType && equalsNoCase(kinds[c], "Position") && c + 2 < dataCols && equalsNoCase(axes[c + 2], "X")
             && equalsNoCase(axes[c + 3], "Y") && equalsNoCase(axes[c + 4], "Z") && types[c + 1] == type
             && types[c + 2] == type && names[c + 1] == names[c] && names[c + 2] == names[c]) {
-            std::string label = names[c];
+            std::string label(names[c]);
             if (label.empty())
                 label = unlabeledName(trial.markers.size());
             else if (!equalsNoCase(type, "Marker") && label.find(':') == std::string::npos && !parents[c].empty())
-                label = parents[c] + ":" + label;
+                label = std::string(parents[c]) + ":" + label;
             if (used.count(label)) {
-                label += " [" + type + "]";
+                const std::string base = label;
+                label = base + " [" + std::string(type) + "]";
                 for (int k = 2; used.count(label); ++k)
-                    label = names[c] + " [" + type + " " + std::to_string(k) + "]";
+                    label = base + " [" + std::string(type) + " " + std::to_string(k) + "]";
             }
             used.insert(label);
             points.push_back({ c + 2, trial.markers.size() });
@@ -237,9 +240,9 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
         }
         if (equalsNoCase(kinds[c], "Rotation"))
             ++rotationColumns;
-        if (!names[c].empty() && names[c] + "\n" + type != lastSkipped) {
+        if (!names[c].empty() && std::string(names[c]) + "\n" + std::string(type) != lastSkipped) {
             ++skippedAssets;
-            lastSkipped = names[c] + "\n" + type;
+            lastSkipped = std::string(names[c]) + "\n" + std::string(type);
         }
         ++skippedColumns;
         ++c;
