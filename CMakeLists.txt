@@ -39,10 +39,13 @@ if(TRAJFILL_BUILD_UI)
 endif()
 
 set(TRAJFILL_SAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources/samples")
+include(GNUInstallDirs)
+include(cmake/TrajFillBuildInfo.cmake)
 
 add_subdirectory(core)
 if(TRAJFILL_BUILD_UI)
   add_subdirectory(ui)
+  trajfill_build_info_definitions("${CMAKE_CURRENT_SOURCE_DIR}/ui" "${CMAKE_CURRENT_SOURCE_DIR}/ui/dialogs/about_dialog.cpp")
 endif()
 add_subdirectory(app)
 if(TRAJFILL_BUILD_TESTS)

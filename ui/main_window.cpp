@@ -3,6 +3,7 @@
 
 #include "commands/command_ids.h"
 #include "compare/compare_view.h"
+#include "dialogs/about_dialog.h"
 #include "dialogs/trial_properties_dialog.h"
 #include "docks/gap_dock.h"
 #include "docks/marker_dock.h"
@@ -137,6 +138,7 @@ MainWindow::MainWindow(QWidget* parent)
         edit->addSeparator();
         m_repair->addToMenu(edit);
     }
+    addHelpMenu(this);
     connectActions();
 
     statusBar()->addPermanentWidget(m_files->warningsButton());
