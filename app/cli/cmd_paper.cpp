@@ -3,6 +3,7 @@
 #include "cli.h"
 #include "cli_common.h"
 #include "eval_report.h"
+#include "sample_paths.h"
 
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/model/roles.h>
@@ -74,8 +75,7 @@ void addPaperCommand(CLI::App& app, Context& ctx)
     cmd->add_option("--seed", o->seed, "random seed of the gap positions (default 1)")->check(seedValidator());
     cmd->add_option("--csv", o->csv, "also write the statistics as CSV");
     cmd->callback([o, &ctx] {
-        const std::string path =
-            o->file.empty() ? std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d" : o->file;
+        const std::string path = o->file.empty() ? findSampleFile("PiG_Motion-FlatFoot-Hole.c3d") : o->file;
         auto ro = loadTrial(path, ctx);
         if (!ro)
             return;
