@@ -16,3 +16,8 @@ if(TRAJFILL_BUILD_UI)
   target_link_libraries(trajfill PRIVATE trajfill_ui trajfill_warnings)
   target_compile_definitions(trajfill PRIVATE TRAJFILL_SAMPLES_DIR="${TRAJFILL_SAMPLES_DIR}" QT_NO_CAST_FROM_ASCII)
 endif()
+
+install(TARGETS trajfill-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TRAJFILL_BUILD_UI)
+  install(TARGETS trajfill RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -11,6 +11,8 @@ bash scripts/check_format.sh
 cmake --preset ci
 cmake --build --preset ci
 ctest --preset ci
+# The Debian package from build/ci: cpack -G DEB, its Depends and file list, and the unpacked trajfill-cli run on its sample.
+bash scripts/package.sh
 # Every libFuzzer target for 60 s (scripts/fuzz.sh: the fuzz preset, clang); TRAJFILL_SKIP_FUZZ=1 skips it.
 if [ "${TRAJFILL_SKIP_FUZZ:-0}" = 1 ]; then
   echo "test.sh: fuzz step skipped (TRAJFILL_SKIP_FUZZ=1)"

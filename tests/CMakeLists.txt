@@ -10,7 +10,7 @@ target_compile_definitions(trajfill_test_support INTERFACE
   TRAJFILL_SHARED_DATA_DIR="${TRAJFILL_SHARED_DATA_DIR}"
   TRAJFILL_SAMPLES_DIR="${TRAJFILL_SAMPLES_DIR}")
 
-foreach(area model c3d text fill scene check edit cli corpus ui view3d bench fuzz)
+foreach(area model c3d text fill scene check edit cli corpus ui view3d bench fuzz install)
   if((area STREQUAL "ui" OR area STREQUAL "view3d") AND NOT TRAJFILL_BUILD_UI)
     continue()
   endif()
