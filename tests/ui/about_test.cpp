@@ -95,6 +95,10 @@ private slots:
         QPointer<AboutDialog> dialog = shownAboutDialog(w);
         QVERIFY(!help->isVisible());
         QCOMPARE(dialog->windowTitle(), QStringLiteral("About TrajFill"));
+        // All of the text is shown: the label is laid out at least as large as its text needs.
+        QTRY_VERIFY(dialog->label()->height() >= dialog->label()->sizeHint().height());
+        QVERIFY(dialog->label()->width() >= dialog->label()->sizeHint().width());
+        QVERIFY(dialog->rect().contains(dialog->label()->geometry()));
 
         const QString text = plainText(dialog);
         QVERIFY2(text.contains(QStringLiteral("TrajFill " TRAJFILL_PROJECT_VERSION)), qPrintable(text));
@@ -108,8 +112,8 @@ private slots:
             { QStringLiteral("Eigen \\d+\\.\\d+\\.\\d+"), QStringLiteral("Mozilla Public License 2.0 \\(MPL-2.0\\)") },
             { QStringLiteral("CLI11 \\(trajfill-cli only\\)"), QStringLiteral("BSD 3-Clause \\(BSD-3-Clause\\)") },
             { QStringLiteral("walkingOptiTrack.c3d"), QStringLiteral("Kinetics Toolkit, Apache-2.0 .*") },
-            { QStringLiteral("PiG_Motion-FlatFoot-Hole.c3d, 561xxa01_anonym.C3D"),
-                QStringLiteral("BTKData, BSD 3-Clause .*") },
+            { QStringLiteral("PiG_Motion-FlatFoot-Hole.c3d"), QStringLiteral("BTKData, BSD 3-Clause .*") },
+            { QStringLiteral("561xxa01_anonym.C3D"), QStringLiteral("BTKData, BSD 3-Clause .*") },
         };
         for (const auto& [what, licence] : rows) {
             const QRegularExpression row(QStringLiteral("<tr><td>") + what + QStringLiteral("</td><td>(&nbsp;)*")

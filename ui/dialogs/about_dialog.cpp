@@ -61,12 +61,14 @@ QString AboutDialog::text()
     t += row(QStringLiteral("Eigen ") + eigen, tr("Mozilla Public License 2.0 (MPL-2.0)"));
     t += row(tr("CLI11 (trajfill-cli only)"), tr("BSD 3-Clause (BSD-3-Clause)"));
     t += QStringLiteral("</table><p><b>") + tr("Bundled sample trials") + QStringLiteral("</b></p><table>");
-    t += row(QStringLiteral("PiG_Motion-FlatFoot-Hole.c3d, 561xxa01_anonym.C3D"),
-        tr("BTKData, BSD 3-Clause style (Copyright 2009-2013 Arnaud Barre)"));
-    t += row(QStringLiteral("walkingOptiTrack.c3d"), tr("Kinetics Toolkit, Apache-2.0 (Copyright Félix Chénier)"));
+    const QString btk = tr("BTKData, BSD 3-Clause style (© 2009-2013 Arnaud Barré)");
+    t += row(QStringLiteral("PiG_Motion-FlatFoot-Hole.c3d"), btk);
+    t += row(QStringLiteral("561xxa01_anonym.C3D"), btk);
+    t += row(QStringLiteral("walkingOptiTrack.c3d"), tr("Kinetics Toolkit, Apache-2.0 (© Félix Chénier)"));
+    // Lines broken here: a word-wrapped rich-text label can be laid out shorter than its text.
     t += QStringLiteral("</table><p>")
-        + tr("TrajFill comes with ABSOLUTELY NO WARRANTY. It is free software: you may redistribute it under the "
-             "terms of the GNU General Public License, version 3 or later.")
+        + tr("TrajFill comes with ABSOLUTELY NO WARRANTY. It is free software: you may<br>redistribute it under "
+             "the terms of the GNU General Public License, version 3 or later.")
         + QStringLiteral("</p>");
     return t;
 }
@@ -87,12 +89,10 @@ AboutDialog::AboutDialog(QWidget* parent)
     m_label->setObjectName(QStringLiteral("aboutText"));
     m_label->setTextFormat(Qt::RichText);
     m_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_label->setWordWrap(true);
     layout->addWidget(m_label);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
-    setMinimumWidth(520);
 }
 
 void addHelpMenu(QMainWindow* window)
