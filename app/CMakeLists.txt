@@ -3,7 +3,9 @@ file(GLOB TRAJFILL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli
 # The command implementations live in a library so tests can call them in-process.
 add_library(trajfill_cli_lib STATIC ${TRAJFILL_CLI_SOURCES})
 target_include_directories(trajfill_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(trajfill_cli_lib PUBLIC trajfill_core PRIVATE trajfill_warnings)
+# Fill policies and batch reports are JSON (Debian's nlohmann-json3-dev, header only).
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(trajfill_cli_lib PUBLIC trajfill_core PRIVATE trajfill_warnings nlohmann_json::nlohmann_json)
 target_compile_definitions(trajfill_cli_lib PRIVATE TRAJFILL_VERSION="${PROJECT_VERSION}"
   TRAJFILL_SAMPLES_DIR="${TRAJFILL_SAMPLES_DIR}")
 
