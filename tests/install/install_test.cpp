@@ -171,7 +171,8 @@ TEST_F(Installed, DesktopEntryValidatesAndOpensC3dAndTrc)
     EXPECT_EQ(v.out + v.err, "") << "desktop-file-validate has remarks";
 
     const std::string text = slurp(entry);
-    EXPECT_EQ(desktopValue(text, "Exec"), "trajfill %F");
+    // One file per editor window: the editor opens the one file it is given (%f, not %F).
+    EXPECT_EQ(desktopValue(text, "Exec"), "trajfill %f");
     EXPECT_EQ(desktopValue(text, "Type"), "Application");
     const std::string mime = desktopValue(text, "MimeType");
     EXPECT_NE(mime.find("application/x-c3d;"), std::string::npos) << mime;
