@@ -113,9 +113,11 @@ TEST(MotiveCsv, RigidBodyMarkersUnitsAndMissingSamples)
     auto r = readTrialBytes(asBytes(kMixed), "mixed.csv");
     ASSERT_TRUE(readBy(r, "motive-csv"));
     const Trial& t = r->trial;
-    // Rigid-body markers keep their names ("Wand:Marker1"; "Marker2" gets its parent), the measured marker
-    // of the same name is told apart, the bone marker is read, the rigid body's and bone's poses are not.
-    EXPECT_TRUE(hasLabels(t, { "Wand:Marker1", "Wand:Marker2", "Wand:Marker1 [Marker]", "Unlabeled 7", "Skel:LFHD" }));
+    // The measured marker keeps its name ("Wand:Marker1"), the rigid-body marker of the same name is told apart
+    // by its type, "Marker2" gets its parent's name, the bone marker is read, the rigid body's and bone's poses
+    // are not.
+    EXPECT_TRUE(hasLabels(
+        t, { "Wand:Marker1 [Rigid Body Marker]", "Wand:Marker2", "Wand:Marker1", "Unlabeled 7", "Skel:LFHD" }));
     ASSERT_EQ(t.frameCount(), 4u);
     EXPECT_EQ(t.firstFrame, 5);
     EXPECT_DOUBLE_EQ(t.frameRate, 120.0); // Export Frame Rate, not Capture Frame Rate

@@ -211,7 +211,8 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
     // Points: X, Y, Z of a Marker's, Rigid Body Marker's or Bone Marker's Position.
     const std::size_t budget = sampleBudget(bytes.size());
     std::vector<PointColumns> points;
-    std::set<std::string> used;
+    std::vector<std::string> labels; // as the file names them; made unique below
+    std::vector<std::string_view> pointTypes;
     std::size_t skippedAssets = 0, skippedColumns = 0, rotationColumns = 0;
     std::string lastSkipped;
     for (std::size_t c = 0; c < dataCols;) {
@@ -223,18 +224,12 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
             && types[c + 2] == type && names[c + 1] == names[c] && names[c + 2] == names[c]) {
             std::string label(names[c]);
             if (label.empty())
-                label = unlabeledName(trial.markers.size());
+                label = unlabeledName(points.size());
             else if (!equalsNoCase(type, "Marker") && label.find(':') == std::string::npos && !parents[c].empty())
                 label = std::string(parents[c]) + ":" + label;
-            if (used.count(label)) {
-                const std::string base = label;
-                label = base + " [" + std::string(type) + "]";
-                for (int k = 2; used.count(label); ++k)
-                    label = base + " [" + std::string(type) + " " + std::to_string(k) + "]";
-            }
-            used.insert(label);
-            points.push_back({ c + 2, trial.markers.size() });
-            addMarker(trial.markers, std::move(label));
+            points.push_back({ c + 2, points.size() });
+            labels.push_back(std::move(label));
+            pointTypes.push_back(type);
             c += 3;
             continue;
         }
@@ -246,6 +241,26 @@ void MotiveCsvFormat::parse(std::span<const std::byte> bytes, const ReadOptions&
         }
         ++skippedColumns;
         ++c;
+    }
+    // Unique names: measured markers (type Marker) first, so that they keep the file's names; a rigid-body or bone
+    // marker (Motive's solved position, often named like the measured one) whose name is taken gets its type appended.
+    {
+        std::set<std::string> used;
+        std::vector<std::string> unique(labels.size());
+        for (const bool measured : { true, false })
+            for (std::size_t k = 0; k < labels.size(); ++k) {
+                if (equalsNoCase(pointTypes[k], "Marker") != measured)
+                    continue;
+                std::string label = labels[k];
+                for (int copy = 1; used.count(label); ++copy)
+                    label = labels[k] + " [" + std::string(pointTypes[k])
+                        + (copy > 1 ? " " + std::to_string(copy) : std::string()) + "]";
+                used.insert(label);
+                unique[k] = std::move(label);
+            }
+        trial.markers.reserve(unique.size());
+        for (auto& label : unique)
+            addMarker(trial.markers, std::move(label));
     }
     const std::size_t n = trial.markers.size();
     if (n == 0) {
