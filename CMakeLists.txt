@@ -48,6 +48,7 @@ if(TRAJFILL_BUILD_UI)
   trajfill_build_info_definitions("${CMAKE_CURRENT_SOURCE_DIR}/ui" "${CMAKE_CURRENT_SOURCE_DIR}/ui/dialogs/about_dialog.cpp")
 endif()
 add_subdirectory(app)
+trajfill_build_info_definitions("${CMAKE_CURRENT_SOURCE_DIR}/app" "${CMAKE_CURRENT_SOURCE_DIR}/app/cli/cli.cpp")
 # Install rules (cmake --install) and the Debian package (cpack -G DEB).
 include(cmake/TrajFillInstall.cmake)
 if(TRAJFILL_BUILD_TESTS)

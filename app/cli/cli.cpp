@@ -8,6 +8,11 @@
 #include <ostream>
 #include <stdexcept>
 
+// Set by CMake (git describe at configure time); a build outside a checkout says so.
+#ifndef TRAJFILL_GIT_COMMIT
+#define TRAJFILL_GIT_COMMIT "unknown"
+#endif
+
 namespace trajfill::cli {
 
 namespace {
@@ -73,7 +78,7 @@ int runSafely(const std::vector<std::string>& args, std::ostream& out, std::ostr
         out << app.help("", CLI::AppFormatMode::All);
         return kOk;
     } catch (const CLI::CallForVersion&) {
-        out << TRAJFILL_VERSION << '\n';
+        out << TRAJFILL_VERSION << " (commit " << TRAJFILL_GIT_COMMIT << ")\n";
         return kOk;
     } catch (const CLI::ParseError& e) {
         // Subcommand help is thrown with the subcommand as the help target.

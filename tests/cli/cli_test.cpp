@@ -696,3 +696,14 @@ TEST_F(CliTest, BadParameterValuesAreRefusedWithExitOne)
         EXPECT_FALSE(fs::exists(out)) << joined;
     }
 }
+
+TEST(CliVersion, NamesTheVersionAndTheCommitItWasBuiltFrom)
+{
+    const CliRun r = runCli({ "--version" });
+    EXPECT_EQ(r.status, 0);
+    // "0.1.0 (commit 047cf5d)" in a checkout, "(commit unknown)" without git.
+    ASSERT_NE(r.out.find(" (commit "), std::string::npos) << r.out;
+    EXPECT_GT(r.out.find(" (commit "), 0u) << "the version comes first";
+    EXPECT_EQ(r.out.substr(r.out.size() - 2), ")\n");
+    EXPECT_EQ(r.out.find("(commit )"), std::string::npos) << "never an empty commit";
+}

@@ -328,6 +328,15 @@ void RepairController::endFixPreview()
     emit fixPreviewChanged(false);
 }
 
+bool RepairController::pushPatches(Result<std::vector<TrajectoryPatch>> patches, const QString& text)
+{
+    if (!patches) {
+        emit reported(QString::fromStdString(patches.error().message), true);
+        return false;
+    }
+    return pushPatches(std::move(patches).value(), text);
+}
+
 bool RepairController::pushPatches(std::vector<TrajectoryPatch> patches, const QString& text)
 {
     if (patches.empty()) {
@@ -379,11 +388,7 @@ void RepairController::onDeleteFrames()
     if (!currentRange(m, r))
         return;
     auto patches = edit::deleteRange(m_document->trial(), m, r);
-    if (!patches) {
-        emit reported(QString::fromStdString(patches.error().message), true);
-        return;
-    }
-    pushPatches(std::move(patches).value(), tr("Delete %1 %2").arg(label(m), frames(r)));
+    pushPatches(std::move(patches), tr("Delete %1 %2").arg(label(m), frames(r)));
 }
 
 std::optional<std::size_t> RepairController::choosePartner(
@@ -434,11 +439,7 @@ void RepairController::onSwapFrames()
     if (!b)
         return;
     auto patches = edit::swapRange(m_document->trial(), m, *b, r);
-    if (!patches) {
-        emit reported(QString::fromStdString(patches.error().message), true);
-        return;
-    }
-    pushPatches(std::move(patches).value(), tr("Swap %1 and %2 %3").arg(label(m), label(*b), frames(r)));
+    pushPatches(std::move(patches), tr("Swap %1 and %2 %3").arg(label(m), label(*b), frames(r)));
 }
 
 void RepairController::onAssignFrames()
@@ -452,11 +453,7 @@ void RepairController::onAssignFrames()
     if (!to)
         return;
     auto patches = edit::assignRange(m_document->trial(), m, *to, r);
-    if (!patches) {
-        emit reported(QString::fromStdString(patches.error().message), true);
-        return;
-    }
-    pushPatches(std::move(patches).value(), tr("Assign %1 %2 to %3").arg(label(m), frames(r), label(*to)));
+    pushPatches(std::move(patches), tr("Assign %1 %2 to %3").arg(label(m), frames(r), label(*to)));
 }
 
 void RepairController::onSmoothFrames()
@@ -490,11 +487,7 @@ void RepairController::onSmoothFrames()
     if (!options)
         return;
     auto patches = edit::smoothRange(m_document->trial(), m, r, *options);
-    if (!patches) {
-        emit reported(QString::fromStdString(patches.error().message), true);
-        return;
-    }
-    pushPatches(std::move(patches).value(),
+    pushPatches(std::move(patches),
         tr("Smooth %1 %2 (Butterworth, %3 Hz, order %4)")
             .arg(label(m), frames(r))
             .arg(options->cutoffHz)

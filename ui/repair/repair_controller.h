@@ -70,6 +70,8 @@ public:
 
     /// Run the check now (on a worker thread); problemsChecked() when done.
     void runCheck();
+    /// True from runCheck() until the problems found are in the model (not only while the
+    /// worker runs: its results are taken on the GUI thread afterwards).
     bool isChecking() const { return m_checking; }
     /// Preview the fix of a problem (Apply / Cancel in the dock); false when it has no fix or
     /// the fix cannot be made (the reason is reported).
@@ -101,6 +103,8 @@ private:
     void endFixPreview();
     /// Push patches as one undo step named `text`; false (reported) when there are none.
     bool pushPatches(std::vector<TrajectoryPatch> patches, const QString& text);
+    /// The result of a core edit: its error is reported, its patches pushed.
+    bool pushPatches(Result<std::vector<TrajectoryPatch>> patches, const QString& text);
     /// Apply a structural edit to a copy of the trial and push it as one undo step.
     bool pushTrialEdit(const std::function<Status(Trial&)>& edit, const QString& text, int selectAfter);
     void onDeleteFrames();
