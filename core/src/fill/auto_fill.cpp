@@ -296,8 +296,13 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     }
     for (std::size_t i = 0; i < sameMarkerTests; ++i)
         punch(tests[i], 0);
-    for (std::size_t i = 0; i < sameMarkerTests; ++i)
-        runTest(tests[i]);
+    {
+        // The window does not change while the same-marker tests are filled: methods may reuse
+        // donor distances measured for an earlier test gap (identical inputs, identical result).
+        DistanceMemo memo;
+        for (std::size_t i = 0; i < sameMarkerTests; ++i)
+            runTest(tests[i]);
+    }
     for (std::size_t i = 0; i < sameMarkerTests; ++i)
         punch(tests[i], 1);
     for (const auto& [m, f] : coBlanked)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace trajfill {
 namespace {
@@ -202,25 +203,75 @@ DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std:
 {
     DistanceStats s;
     countFrames(static_cast<std::int64_t>(frames.size()));
+    // Plain pointers and local accumulators: the loop then keeps everything in registers (a count
+    // kept in `s` made it reload every array pointer each frame). Same sums in the same order.
+    const std::uint8_t *va = a.valid.data(), *vb = b.valid.data();
+    const double *ax = a.x.data(), *ay = a.y.data(), *az = a.z.data();
+    const double *bx = b.x.data(), *by = b.y.data(), *bz = b.z.data();
     double sum = 0.0, sum2 = 0.0;
+    std::size_t count = 0;
     for (const std::int64_t f : frames) {
-        if (!a.isValid(f) || !b.isValid(f))
-            continue;
         const auto i = static_cast<std::size_t>(f);
+        if (!va[i] || !vb[i])
+            continue;
         // sqrt of the sum of squares, not std::hypot: marker coordinates cannot overflow, and the
         // three-argument hypot's scaling made this loop a fifth of a PCA fill's time.
-        const double dx = a.x[i] - b.x[i], dy = a.y[i] - b.y[i], dz = a.z[i] - b.z[i];
+        const double dx = ax[i] - bx[i], dy = ay[i] - by[i], dz = az[i] - bz[i];
         const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
         sum += d;
         sum2 += d * d;
-        ++s.count;
+        ++count;
     }
+    s.count = count;
     if (s.count) {
         const double n = static_cast<double>(s.count);
         s.mean = sum / n;
         s.sd = std::sqrt(std::max(0.0, sum2 / n - s.mean * s.mean));
     }
     return s;
+}
+
+namespace {
+struct DistanceMemoState
+{
+    int depth = 0;
+    struct Entry
+    {
+        std::vector<std::int64_t> frames;
+        DistanceStats stats;
+    };
+    std::map<std::pair<const Trajectory*, const Trajectory*>, std::vector<Entry>> entries;
+};
+DistanceMemoState& distanceMemo()
+{
+    thread_local DistanceMemoState state;
+    return state;
+}
+} // namespace
+
+DistanceMemo::DistanceMemo()
+{
+    ++distanceMemo().depth;
+}
+
+DistanceMemo::~DistanceMemo()
+{
+    auto& m = distanceMemo();
+    if (--m.depth == 0)
+        m.entries.clear();
+}
+
+DistanceStats memoDistanceStats(const Trajectory& a, const Trajectory& b, const std::vector<std::int64_t>& frames)
+{
+    auto& m = distanceMemo();
+    if (m.depth == 0)
+        return distanceStats(a, b, frames);
+    auto& list = m.entries[{ &a, &b }];
+    for (const auto& e : list)
+        if (e.frames == frames)
+            return e.stats;
+    list.push_back({ frames, distanceStats(a, b, frames) });
+    return list.back().stats;
 }
 
 std::vector<std::size_t> nearestDonors(const Trial& trial, std::size_t target, FrameRange gap, std::size_t max)

@@ -83,6 +83,22 @@ struct DistanceStats
 };
 DistanceStats distanceStats(const Trajectory& a, const Trajectory& b, const std::vector<std::int64_t>& frames);
 
+/// While a DistanceMemo lives on this thread, memoDistanceStats() hands back the result of an
+/// earlier call with the same two trajectories (same objects) and the same frames instead of
+/// computing it again. Only for code that leaves those trajectories unchanged while the memo lives:
+/// auto holds one while every method fills its same-marker test gaps (all punched at once), so the
+/// PCA family measures its donor distances once per gap instead of once per test gap. Without a
+/// memo it is distanceStats().
+class DistanceMemo
+{
+public:
+    DistanceMemo();
+    ~DistanceMemo();
+    DistanceMemo(const DistanceMemo&) = delete;
+    DistanceMemo& operator=(const DistanceMemo&) = delete;
+};
+DistanceStats memoDistanceStats(const Trajectory& a, const Trajectory& b, const std::vector<std::int64_t>& frames);
+
 /// The most donors an inter-marker fill considers for one gap. With more physical markers than
 /// this (dense marker sets, several subjects), the nearest ones around the gap are used, so the
 /// cost of a gap does not grow with the marker count beyond one cheap distance scan.

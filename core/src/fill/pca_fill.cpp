@@ -27,8 +27,8 @@
 //     training frames before and after the gap are reconstructed the same way; the offsets
 //     measured - reconstructed there are blended linearly across the gap and added.
 // Cost per gap: O(n_train p^2 + p^3) for p = 3 x (donors + 1) columns, independent of trial length.
-// Decompositions are kept per thread keyed by the training data, so the test gaps of `auto` (all
-// punched at once, hence the same training frames) share one.
+// Decompositions are kept per thread with the training data they came from (compared exactly), so
+// the test gaps of `auto` (all punched at once, hence the same training frames) share one.
 #include "fill/fill_util.h"
 #include "fill/methods.h"
 
@@ -82,42 +82,68 @@ Axes decompose(const Eigen::MatrixXd& cov)
     return a;
 }
 
-std::uint64_t mixHash(std::uint64_t h, std::uint64_t v)
-{
-    return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
-}
-
-std::uint64_t hashMatrix(const Eigen::MatrixXd& m, std::uint64_t seed)
-{
-    std::uint64_t h =
-        mixHash(seed, static_cast<std::uint64_t>(m.rows()) * 1000003u + static_cast<std::uint64_t>(m.cols()));
-    const double* p = m.data();
-    for (Eigen::Index i = 0; i < m.size(); ++i) {
-        std::uint64_t u = 0;
-        std::memcpy(&u, p + i, sizeof u);
-        h = mixHash(h, u);
-    }
-    return h;
-}
-
-/// Per-thread cache of recent decompositions, keyed by a hash of the weighted training data and the
-/// zeroed columns. Repeated fills on the same training data (auto's test gaps) decompose once.
+/// Per-thread cache of recent decompositions. An entry holds the weighted training rows (and the
+/// frame weights of local-pca, and the zeroed columns of a reference-variant decomposition) it was
+/// computed from, compared exactly (bit for bit), so a hit returns what decomposing again would:
+/// repeated fills on the same training data (auto's test gaps, all punched at once) decompose once
+/// and also skip the covariance product. Training matrices above kMaxCachedTrain values are not
+/// kept (a copy would cost more memory than it saves time); they are decomposed every time.
 class AxesCache
 {
 public:
-    const Axes& get(std::uint64_t key, const Eigen::MatrixXd& cov)
+    static constexpr Eigen::Index kMaxCachedTrain = Eigen::Index(1) << 20;
+
+    struct Entry
     {
-        for (auto& e : m_entries)
-            if (e.first == key)
-                return e.second;
+        int kind = 0; ///< 1 pca, 2 local-pca
+        Eigen::MatrixXd train; ///< the weighted training rows
+        Eigen::VectorXd frameWeights; ///< local-pca only
+        std::vector<Eigen::Index> zeroed; ///< reference variant: columns zeroed in the covariance
+        Eigen::MatrixXd cov; ///< the covariance decomposed
+        Axes axes;
+    };
+
+    /// The entry for these inputs, or nullptr.
+    const Entry* find(int kind, const Eigen::Ref<const Eigen::MatrixXd>& train, const Eigen::VectorXd* fw,
+        const std::vector<Eigen::Index>& zeroed) const
+    {
+        for (auto it = m_entries.rbegin(); it != m_entries.rend(); ++it) {
+            const Entry& e = *it;
+            if (e.kind != kind || e.zeroed != zeroed || e.train.rows() != train.rows()
+                || e.train.cols() != train.cols())
+                continue;
+            if (fw && (e.frameWeights.size() != fw->size() || !sameBits(e.frameWeights.data(), fw->data(), fw->size())))
+                continue;
+            bool same = true; // column by column: `train` may be a block of a taller matrix
+            for (Eigen::Index c = 0; same && c < train.cols(); ++c)
+                same = sameBits(e.train.col(c).data(), train.col(c).data(), train.rows());
+            if (!same)
+                continue;
+            return &e;
+        }
+        return nullptr;
+    }
+
+    /// Keeps a new entry (when small enough) and returns it; the oldest of 8 goes.
+    const Entry& put(Entry e)
+    {
+        if (e.train.size() > kMaxCachedTrain) {
+            m_uncached = std::move(e);
+            return m_uncached;
+        }
         if (m_entries.size() >= 8)
             m_entries.pop_front();
-        m_entries.emplace_back(key, decompose(cov));
-        return m_entries.back().second;
+        m_entries.push_back(std::move(e));
+        return m_entries.back();
     }
 
 private:
-    std::deque<std::pair<std::uint64_t, Axes>> m_entries;
+    static bool sameBits(const double* a, const double* b, Eigen::Index n)
+    {
+        return std::memcmp(a, b, static_cast<std::size_t>(n) * sizeof(double)) == 0;
+    }
+    std::deque<Entry> m_entries;
+    Entry m_uncached;
 };
 
 AxesCache& axesCache()
@@ -264,7 +290,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
             seen += d.isValid(f) ? 1 : 0;
         if (seen == 0)
             continue;
-        const auto s = distanceStats(target, d, distFrames);
+        const auto s = memoDistanceStats(target, d, distFrames);
         if (s.count < 3)
             continue;
         donors.push_back({ m, s.mean, seen < req.gap.size() });
@@ -439,7 +465,11 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         w.segment<3>(static_cast<Eigen::Index>(3 * (k + 1)))
             .setConstant(std::exp(-donors[k].dist * donors[k].dist / (2.0 * o.sigma * o.sigma)));
     thread_local Eigen::MatrixXd nn;
-    nn = ((x.rowwise() - mu).array().rowwise() / sd.array()).rowwise() * w.array();
+    // Column by column with scalar operands, so the loop is vectorised; each value is the same
+    // ((x - mu) / sd) * w, rounded the same way.
+    nn.resize(x.rows(), cols);
+    for (Eigen::Index c = 0; c < cols; ++c)
+        nn.col(c) = ((x.col(c).array() - mu(c)) / sd(c)) * w(c);
     // Missing entries of the gap and edge rows: 0 in the normalised space.
     std::vector<std::vector<Eigen::Index>> patternCols; // zeroed columns per distinct pattern
     std::map<std::vector<bool>, int> patternIndex;
@@ -467,8 +497,8 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
 
     // Training covariance (population), frame-weighted for local-pca.
     const auto nnTrain = nn.topRows(nTrain);
-    thread_local Eigen::MatrixXd cov;
-    std::uint64_t key = hashMatrix(nnTrain, m_local ? 2 : 1);
+    const int kind = o.local ? 2 : 1;
+    Eigen::VectorXd fw;
     if (o.local) {
         // Pose distance of each training frame to the edge poses: mean donor distance (centred).
         std::vector<Eigen::Index> refRows;
@@ -498,18 +528,33 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         std::vector<double> sorted(dist.data(), dist.data() + dist.size());
         std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
         const double h = std::max(1e-9, sorted[sorted.size() / 2] * o.bandwidth);
-        Eigen::VectorXd fw = (-(dist.array() / h).square() / 2.0).exp();
+        fw = (-(dist.array() / h).square() / 2.0).exp();
         fw /= fw.sum();
-        cov.noalias() = nnTrain.transpose() * fw.asDiagonal() * nnTrain;
-        key = mixHash(key, hashMatrix(fw, 3));
-    } else {
-        cov.setZero(cols, cols);
-        cov.selfadjointView<Eigen::Lower>().rankUpdate(nnTrain.transpose(), 1.0 / static_cast<double>(nTrain));
-        cov.triangularView<Eigen::StrictlyUpper>() = cov.transpose();
     }
-    const Axes& axesN = axesCache().get(key, cov);
-    const Eigen::MatrixXd vN = axesN.vectors; // copy: the cache may move on below
-    const int kN = componentsNeeded(axesN.values, o.minCum);
+    // The decomposition: from the cache when these exact training rows (and frame weights) were
+    // decomposed before on this thread, else computed (the covariance too) and kept.
+    const AxesCache::Entry* entry = axesCache().find(kind, nnTrain, o.local ? &fw : nullptr, {});
+    if (!entry) {
+        AxesCache::Entry e;
+        e.kind = kind;
+        e.train = nnTrain;
+        e.frameWeights = fw;
+        if (o.local) {
+            e.cov.noalias() = nnTrain.transpose() * fw.asDiagonal() * nnTrain;
+        } else {
+            e.cov.setZero(cols, cols);
+            e.cov.selfadjointView<Eigen::Lower>().rankUpdate(nnTrain.transpose(), 1.0 / static_cast<double>(nTrain));
+            e.cov.triangularView<Eigen::StrictlyUpper>() = e.cov.transpose();
+        }
+        e.axes = decompose(e.cov);
+        entry = &axesCache().put(std::move(e));
+    }
+    // Copies: the cache may move on below.
+    const Eigen::MatrixXd vN = entry->axes.vectors;
+    const int kN = componentsNeeded(entry->axes.values, o.minCum);
+    Eigen::MatrixXd cov;
+    if (!o.leastSquares)
+        cov = entry->cov;
 
     // 5. Reconstruct the target's columns, one frame group at a time.
     Eigen::MatrixXd rec(nGap + nEdge, 3);
@@ -548,10 +593,17 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
                 cov0.row(c).setZero();
                 cov0.col(c).setZero();
             }
-            std::uint64_t key0 = key;
-            for (const auto c : zc)
-                key0 = mixHash(key0, static_cast<std::uint64_t>(c) + 17);
-            const Axes& axes0 = axesCache().get(key0, cov0);
+            const AxesCache::Entry* e0 = axesCache().find(kind, nnTrain, o.local ? &fw : nullptr, zc);
+            if (!e0) {
+                AxesCache::Entry e;
+                e.kind = kind;
+                e.train = nnTrain;
+                e.frameWeights = fw;
+                e.zeroed = zc;
+                e.axes = decompose(cov0);
+                e0 = &axesCache().put(std::move(e));
+            }
+            const Axes& axes0 = e0->axes;
             const Eigen::Index k = std::max(kN, componentsNeeded(axes0.values, o.minCum));
             kUsed = std::max<int>(kUsed, static_cast<int>(k));
             const Eigen::MatrixXd v0 = axes0.vectors.leftCols(k);
