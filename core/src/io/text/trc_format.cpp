@@ -382,9 +382,12 @@ Status TrcFormat::write(const Trial& trial, std::vector<std::byte>& out, const W
         { "OrigDataStartFrame", keptValue("OrigDataStartFrame", std::to_string(trial.firstFrame)) },
         { "OrigNumFrames", keptValue("OrigNumFrames", std::to_string(frames)) } };
     if (kept)
-        for (const auto& [k, v] : kept->header)
+        for (const auto& kv : kept->header) {
+            const std::string& k = kv.first; // (not a structured binding: clang 14 cannot capture one)
+            const std::string& v = kv.second;
             if (std::none_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == k; }) && !k.empty())
                 fields.emplace_back(trcLabel(k, 0), v.empty() ? std::string("-") : trcLabel(v, 0));
+        }
     for (std::size_t i = 0; i < fields.size(); ++i)
         s += (i ? "\t" : "") + fields[i].first;
     s += "\n";
