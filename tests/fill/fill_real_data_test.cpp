@@ -287,3 +287,56 @@ TEST(FillRealData, SharedPigWalkGivesTheSameOrdering)
             EXPECT_GT(lin->meanMm, cs->meanMm) << t->markers[m].label << " " << len;
         }
 }
+
+TEST(FillRealData, PigWalkAutoTestsPcaVariantsOnlyWhereEveryOtherMarkerIsSeen)
+{
+    // auto also tests pca and local-pca with other weights and bandwidths on gaps of 20+ frames
+    // (docs/fill-methods.md measures what that gains), but not where another marker is missing in
+    // the gap: there the narrower weights can leave the fit to far donors and go astray.
+    bool skipped = false;
+    auto t = loadOrSkip(kPig, skipped);
+    if (skipped)
+        GTEST_SKIP() << "C3D reading is not built yet";
+    ASSERT_TRUE(t);
+    const FillMethod* autoFill = builtinFillMethods().find("auto");
+    ASSERT_TRUE(autoFill);
+    ParamValues without;
+    without.set("variants", "false");
+    const auto ms = markersOf(*t, { "LTOE", "RTOE", "LHEE", "RKNE", "LWRA", "RFIN", "LKNE", "RANK" });
+    const int lank = t->findMarker("LANK");
+    ASSERT_GE(lank, 0);
+    auto same = [](const FillOutcome& a, const FillOutcome& b) {
+        return a.patch.x == b.patch.x && a.patch.y == b.patch.y && a.patch.z == b.patch.z;
+    };
+    int differ = 0, named = 0;
+    for (const std::size_t m : ms) {
+        const FrameRange gap { 200, 250 };
+        Trial gapped = *t;
+        for (std::int64_t f = gap.begin; f < gap.end; ++f)
+            gapped.markers[m].traj.valid[static_cast<std::size_t>(f)] = 0;
+        auto with = autoFill->fill({ &gapped, m, gap, {} });
+        auto plain = autoFill->fill({ &gapped, m, gap, without });
+        ASSERT_TRUE(with && plain) << t->markers[m].label;
+        differ += same(*with, *plain) ? 0 : 1;
+        named += with->note.find("(weight-scale=") != std::string::npos
+                || with->note.find("(min-cum-sv=") != std::string::npos
+                || with->note.find("(bandwidth=") != std::string::npos
+            ? 1
+            : 0;
+        EXPECT_EQ(plain->note.find("(weight-scale="), std::string::npos) << plain->note;
+
+        // Another marker missing over part of the gap: the variants are not tested.
+        if (static_cast<int>(m) != lank) {
+            Trial co = gapped;
+            for (std::int64_t f = gap.begin + 10; f < gap.begin + 20; ++f)
+                co.markers[static_cast<std::size_t>(lank)].traj.valid[static_cast<std::size_t>(f)] = 0;
+            auto coWith = autoFill->fill({ &co, m, gap, {} });
+            auto coPlain = autoFill->fill({ &co, m, gap, without });
+            ASSERT_TRUE(coWith && coPlain);
+            EXPECT_TRUE(same(*coWith, *coPlain)) << t->markers[m].label << ": " << coWith->note;
+        }
+    }
+    // Without co-occurring gaps the variants are in the running: some fills use one.
+    EXPECT_GE(differ, 1);
+    EXPECT_GE(named, 1);
+}

@@ -58,6 +58,8 @@ struct TestGap
 struct Candidate
 {
     const FillMethod* method = nullptr;
+    ParamValues params; // what auto passes to the method
+    std::string label; // the method's id, with the parameters that differ from auto's own
     std::vector<double> gapErrors; // per test gap: mean 3D error (trial units)
     std::vector<std::vector<double>> fills; // per test gap: x.., y.., z.. (3 L values)
     double mean = 0.0;
@@ -119,6 +121,10 @@ public:
                 "How far from the gap test gaps and training frames may lie." },
             { "average", "Model averaging", ParamSpec::Kind::Bool, "true", 0, 0, {},
                 "Average the best methods weighted by their test error when that measures better." },
+            { "variants", "Test PCA variants", ParamSpec::Kind::Bool, "true", 0, 0, {},
+                "For gaps of 20 frames or more where every other marker is seen, also test pca with "
+                "weight-scale 100 and min-cum-sv 0.999, and local-pca with bandwidth 1: which suits a gap "
+                "varies from marker to marker (docs/fill-methods.md)." },
             { "kalman", "Test the Kalman smoother", ParamSpec::Kind::Bool, "false", 0, 0, {},
                 "Also test kalman: it costs more than half of auto's time and was the best method on 2% "
                 "of the walking rows measured (docs/fill-methods.md)." } };
@@ -153,6 +159,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     const std::int64_t search = req.params.integer("search", 2000);
     const bool average = req.params.flag("average", true);
     const bool withKalman = req.params.flag("kalman", false);
+    const bool variants = req.params.flag("variants", true);
     if (testGaps < 1 || testGaps > 20 || search < 10)
         return makeError(ErrorCode::InvalidArgument, "test-gaps must be 1..20 and search at least 10 frames");
     const Trial& trial = *req.trial;
@@ -249,14 +256,39 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     std::vector<Candidate> cands;
     for (const auto& method : reg.methods())
         if (!excluded(method->id()) && (withKalman || method->id() != "kalman"))
-            cands.push_back({ method.get(), {}, {}, 0.0 });
+            cands.push_back({ method.get(), candidateParams(*method), method->id(), {}, {}, 0.0 });
+    // Whether another donor is missing somewhere in the gap (a co-occurring gap).
+    bool coMissing = false;
+    for (std::size_t m = 0; m < work.markers.size() && !coMissing; ++m)
+        if (m != target && isDonorCandidate(work.markers[m]))
+            coMissing = !validThroughout(work.markers[m].traj, gap.begin, gap.end);
+    if (variants && len >= 20 && !coMissing) {
+        // The PCA family with other distance weights and bandwidths: which suits a gap varies from
+        // marker to marker, and the test gaps measure it. Below 20 frames the interpolators win;
+        // with co-occurring gaps the narrower weights can leave the fit to far donors of tiny
+        // weight, and a fill that passed its test gaps can go astray in the real one (measured
+        // with 3 markers missing together: errors of metres), so the variants are left out.
+        for (std::size_t c = 0, n = cands.size(); c < n; ++c) {
+            const std::string id = cands[c].method->id();
+            std::vector<std::pair<std::string, std::string>> alt;
+            if (id == "pca")
+                alt = { { "weight-scale", "100" }, { "min-cum-sv", "0.999" } };
+            else if (id == "local-pca")
+                alt = { { "bandwidth", "1" } };
+            for (const auto& [k, v] : alt) {
+                Candidate cd { cands[c].method, cands[c].params, id + "(" + k + "=" + v + ")", {}, {}, 0.0 };
+                cd.params.set(k, v);
+                cands.push_back(std::move(cd));
+            }
+        }
+    }
     std::vector<bool> out(cands.size(), false);
     auto runTest = [&](const TestGap& tg) {
         const Trajectory& truth = trial.markers[orig(tg.marker)].traj;
         for (std::size_t c = 0; c < cands.size(); ++c) {
             if (out[c])
                 continue;
-            FillRequest tr { &work, tg.marker, tg.range, candidateParams(*cands[c].method) };
+            FillRequest tr { &work, tg.marker, tg.range, cands[c].params };
             auto res = cands[c].method->fill(tr);
             if (!res) {
                 out[c] = true;
@@ -330,9 +362,9 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     const std::string testsText = std::to_string(tests.size()) + " test gap" + (tests.size() == 1 ? "" : "s")
         + (tests.size() > sameMarkerTests ? " (" + std::to_string(tests.size() - sameMarkerTests) + " in neighbours)"
                                           : "");
-    auto fillReal = [&](const FillMethod& m) {
-        FillRequest real { &work, target, gap, candidateParams(m) };
-        return m.fill(real);
+    auto fillReal = [&](const Candidate& cd) {
+        FillRequest real { &work, target, gap, cd.params };
+        return cd.method->fill(real);
     };
     auto finish = [&](FillOutcome o, const std::string& chosen, std::vector<double> errors, const std::string& how) {
         o.patch.marker = req.marker;
@@ -411,7 +443,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
             weights[k] /= wsum;
             char b[64];
             std::snprintf(
-                b, sizeof b, "%s%s %.0f%%", k ? " + " : "", cands[members[k]].method->id().c_str(), 100.0 * weights[k]);
+                b, sizeof b, "%s%s %.0f%%", k ? " + " : "", cands[members[k]].label.c_str(), 100.0 * weights[k]);
             how += b;
         }
         return how;
@@ -470,8 +502,8 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                 if (st.weights[k] <= 0.0)
                     continue;
                 char b[64];
-                std::snprintf(b, sizeof b, "%s%s %.0f%%", how.empty() ? "" : " + ",
-                    cands[stack[k]].method->id().c_str(), 100.0 * st.weights[k]);
+                std::snprintf(b, sizeof b, "%s%s %.0f%%", how.empty() ? "" : " + ", cands[stack[k]].label.c_str(),
+                    100.0 * st.weights[k]);
                 how += b;
             }
             st.how = "least-squares blend of " + how;
@@ -504,9 +536,8 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
                     }
                     bl.tau = std::max(1.0, frac * static_cast<double>(len));
                     char b[160];
-                    std::snprintf(b, sizeof b, "%s at the edges into %s (%.0f frames)",
-                        cands[*interp].method->id().c_str(),
-                        averaged ? ("the average of " + interHow).c_str() : cands[inters.front()].method->id().c_str(),
+                    std::snprintf(b, sizeof b, "%s at the edges into %s (%.0f frames)", cands[*interp].label.c_str(),
+                        averaged ? ("the average of " + interHow).c_str() : cands[inters.front()].label.c_str(),
                         bl.tau);
                     bl.how = b;
                     combos.push_back(std::move(bl));
@@ -537,7 +568,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     if (bestCombo) {
         std::vector<FillOutcome> parts;
         for (const std::size_t c : bestCombo->members) {
-            auto r = fillReal(*cands[c].method);
+            auto r = fillReal(cands[c]);
             if (!r)
                 break;
             parts.push_back(std::move(r).value());
@@ -569,9 +600,9 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         }
     }
     for (const std::size_t c : ranked) {
-        auto r = fillReal(*cands[c].method);
+        auto r = fillReal(cands[c]);
         if (r)
-            return finish(std::move(r).value(), cands[c].method->id(), cands[c].gapErrors, cands[c].method->id());
+            return finish(std::move(r).value(), cands[c].method->id(), cands[c].gapErrors, cands[c].label);
     }
 
     // 6. Nothing measured: the fallback order.
@@ -580,7 +611,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         const FillMethod* m = reg.find(id);
         if (!m)
             continue;
-        auto r = fillReal(*m);
+        auto r = fillReal(Candidate { m, candidateParams(*m), id, {}, {}, 0.0 });
         if (r)
             return finish(std::move(r).value(), id, {}, id);
         if (reasons.size() < 300)
