@@ -4,6 +4,7 @@
 // bad file, --dry-run writes nothing, --resume skips what is done, shards partition the study and merge back.
 #include "batch_report.h"
 #include "cli.h"
+#include "cli_run.h"
 #include "fill_policy.h"
 
 #include <trajfill/io/formats.h>
@@ -22,22 +23,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun
-{
-    int status = -1;
-    std::string out, err;
-};
-
-CliRun runCli(std::vector<std::string> args)
-{
-    args.insert(args.begin(), "trajfill-cli");
-    std::ostringstream out, err;
-    CliRun r;
-    r.status = cli::run(args, out, err);
-    r.out = out.str();
-    r.err = err.str();
-    return r;
-}
+using test::CliRun;
+using test::runCli;
 
 const std::string kPig = std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d";
 const std::string kGaitTrc = std::string(TRAJFILL_TEST_DATA_DIR) + "/text/Gait.trc";

@@ -2,6 +2,7 @@
 // trajfill-cli in-process: exit statuses (0 ok, 1 usage, 2 unreadable input, 3 failed) and what
 // fill / evaluate / paper print and write, on the bundled Plug-in Gait walk and a real TRC with gaps.
 #include "cli.h"
+#include "cli_run.h"
 
 #include <trajfill/eval/evaluation.h>
 #include <trajfill/fill/fill_method.h>
@@ -27,22 +28,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun
-{
-    int status = -1;
-    std::string out, err;
-};
-
-CliRun runCli(std::vector<std::string> args)
-{
-    args.insert(args.begin(), "trajfill-cli");
-    std::ostringstream out, err;
-    CliRun r;
-    r.status = cli::run(args, out, err);
-    r.out = out.str();
-    r.err = err.str();
-    return r;
-}
+using test::CliRun;
+using test::runCli;
 
 const std::string kPig = std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d";
 const std::string kGaitTrc = std::string(TRAJFILL_TEST_DATA_DIR) + "/text/Gait.trc";
