@@ -227,3 +227,31 @@ TEST(ModelAveraging, WeightsNeverGoNegativeAndSumToOne)
     EXPECT_NEAR(sum, 1.0, 1e-12);
     EXPECT_TRUE(stackingWeights({}, 0).empty());
 }
+
+TEST(AutoFill, TestGapsAvoidFramesWhereADonorSeenInTheRealGapIsMissing)
+{
+    // M3 is seen throughout M2's real gap but has short holes every 45 frames elsewhere. A test
+    // gap over one of them would be filled without M3, unlike the real gap, by other donors and
+    // other training frames; auto places its test gaps where every such donor is seen, as long
+    // as there is room.
+    Trial t = bodyTrial(3000);
+    const FrameRange gap { 1500, 1530 };
+    test::punch(t, 1, gap.begin, gap.end);
+    std::vector<FrameRange> holes;
+    for (std::int64_t h = 10; h + 6 < 3000; h += 45)
+        if (h + 6 <= gap.begin - 10 || h >= gap.end + 10) {
+            test::punch(t, 2, h, h + 6);
+            holes.push_back({ h, h + 6 });
+        }
+    auto r = builtinFillMethods().find("auto")->fill({ &t, 1, gap, {} });
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_TRUE(r->estimate);
+    ASSERT_EQ(r->estimate->testGaps.size(), 10u) << r->note;
+    for (const auto& tg : r->estimate->testGaps) {
+        EXPECT_EQ(tg.marker, 1u) << "room for every test gap in the marker itself";
+        EXPECT_EQ(tg.frames.size(), gap.size());
+        for (const auto& h : holes)
+            EXPECT_FALSE(tg.frames.begin < h.end && h.begin < tg.frames.end)
+                << "test gap " << tg.frames.begin << "-" << tg.frames.end << " over M3's hole " << h.begin;
+    }
+}

@@ -232,7 +232,7 @@ private slots:
         QCOMPARE(plot.errorBandPointCount(), 0);
         QCOMPARE(plot.errorBandHalfWidth(), 0.0);
 
-        o.estimate = FillEstimate { 2.5, 0.7, 6 };
+        o.estimate = FillEstimate { 2.5, 0.7, 6, {} };
         plot.setPreview(&o);
         QCOMPARE(plot.errorBandPointCount(), 20);
         QCOMPARE(plot.errorBandHalfWidth(), 2.5); // the trial is in mm

@@ -136,7 +136,7 @@ private slots:
         TraceSeries s;
         s.setTrace(&t, 0);
         FillOutcome o = outcome(0, { 20, 30 }, 42.0);
-        o.estimate = FillEstimate { 2.5, 0.5, 10 };
+        o.estimate = FillEstimate { 2.5, 0.5, 10, {} };
         o.contextFrames = { 31, 19, 18 };
         s.setPreview(&o);
         QVERIFY(s.previewShown());
@@ -178,7 +178,7 @@ private slots:
         }
         // A preview far off the measured values (and its band) widens the range where it is in view...
         FillOutcome o = outcome(0, { 200, 210 }, 900.0);
-        o.estimate = FillEstimate { 5.0, 1.0, 10 };
+        o.estimate = FillEstimate { 5.0, 1.0, 10, {} };
         s.setPreview(&o);
         const auto near = s.yRange(0, 190.0, 220.0);
         QVERIFY(near && near->second >= 905.0 && near->first < 200.0);

@@ -5,7 +5,9 @@
 //  2. Test gaps of the gap's length L: up to `test-gaps` stretches of the same marker with
 //     floor(L/2)+5 valid frames either side, spread evenly over the window (not only the nearest,
 //     which may all fall in one slow phase of the movement), apart from one another and from the
-//     real gap. They are punched all at once, so the inter-marker methods train once for all, and
+//     real gap, and first where every donor seen throughout the real gap is seen too (a test gap
+//     over another marker's hole would measure a fill without that donor, and train on other
+//     frames). They are punched all at once, so the inter-marker methods train once for all, and
 //     each copies the real gap's co-missing pattern (markers missing in the gap are blanked at the
 //     same offsets in the test gap), so donors missing in the real gap are missing in the tests.
 //  3. Cross-marker tests: while there are fewer than `test-gaps`, the gap's own frames are punched,
@@ -199,25 +201,45 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         std::vector<std::int64_t> run(static_cast<std::size_t>(wFrames) + 1, 0); // valid run from f on
         for (std::int64_t f = wFrames - 1; f >= 0; --f)
             run[static_cast<std::size_t>(f)] = wt.isValid(f) ? run[static_cast<std::size_t>(f) + 1] + 1 : 0;
-        std::vector<std::int64_t> starts;
+        // Frames where a donor seen throughout the real gap is missing (prefix counts): a test gap
+        // over one would be filled without a donor the real gap has, by other donors and other
+        // training frames, so it would measure another problem. Such test gaps are taken last.
+        std::vector<std::int64_t> lacking(static_cast<std::size_t>(wFrames) + 1, 0);
+        {
+            std::vector<std::uint8_t> missing(static_cast<std::size_t>(wFrames), 0);
+            for (std::size_t m = 0; m < work.markers.size(); ++m) {
+                const Trajectory& t = work.markers[m].traj;
+                if (m == target || !isDonorCandidate(work.markers[m]) || !validThroughout(t, gap.begin, gap.end))
+                    continue;
+                for (std::int64_t f = 0; f < wFrames; ++f)
+                    missing[static_cast<std::size_t>(f)] |= t.isValid(f) ? 0 : 1;
+            }
+            for (std::int64_t f = 0; f < wFrames; ++f)
+                lacking[static_cast<std::size_t>(f) + 1] =
+                    lacking[static_cast<std::size_t>(f)] + missing[static_cast<std::size_t>(f)];
+        }
+        std::vector<std::int64_t> clean, other;
         for (std::int64_t s = ctx; s + len + ctx <= wFrames; ++s)
             if (run[static_cast<std::size_t>(s - ctx)] >= len + 2 * ctx)
-                starts.push_back(s);
-        // Evenly over the candidates, each apart from the others by its context.
+                (lacking[static_cast<std::size_t>(s + len)] == lacking[static_cast<std::size_t>(s)] ? clean : other)
+                    .push_back(s);
+        // Evenly over the candidates, each apart from the others by its context: the clean ones
+        // first, then, if too few, the others.
         std::vector<std::int64_t> chosen;
         const auto want = static_cast<std::size_t>(testGaps);
-        for (int pass = 0; pass < 2 && chosen.size() < want && !starts.empty(); ++pass) {
-            const double step = static_cast<double>(starts.size()) / static_cast<double>(want);
-            for (std::size_t i = 0; i < want; ++i) {
-                const std::size_t idx = std::min(
-                    starts.size() - 1, static_cast<std::size_t>((static_cast<double>(i) + (pass ? 0.0 : 0.5)) * step));
-                const std::int64_t s = starts[idx];
-                const bool clear = std::all_of(
-                    chosen.begin(), chosen.end(), [&](std::int64_t c) { return std::llabs(c - s) >= len + ctx; });
-                if (clear && chosen.size() < want)
-                    chosen.push_back(s);
+        for (const auto* starts : { &clean, &other })
+            for (int pass = 0; pass < 2 && chosen.size() < want && !starts->empty(); ++pass) {
+                const double step = static_cast<double>(starts->size()) / static_cast<double>(want);
+                for (std::size_t i = 0; i < want; ++i) {
+                    const std::size_t idx = std::min(starts->size() - 1,
+                        static_cast<std::size_t>((static_cast<double>(i) + (pass ? 0.0 : 0.5)) * step));
+                    const std::int64_t s = (*starts)[idx];
+                    const bool clear = std::all_of(
+                        chosen.begin(), chosen.end(), [&](std::int64_t c) { return std::llabs(c - s) >= len + ctx; });
+                    if (clear && chosen.size() < want)
+                        chosen.push_back(s);
+                }
             }
-        }
         std::sort(chosen.begin(), chosen.end());
         for (const std::int64_t s : chosen)
             tests.push_back({ target, { s, s + len } });
@@ -376,7 +398,9 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         o.chosenMethod = chosen;
         char buf[200];
         if (!errors.empty()) {
-            FillEstimate e { meanOf(errors) * toMm, sdOf(errors) * toMm, static_cast<int>(errors.size()) };
+            FillEstimate e { meanOf(errors) * toMm, sdOf(errors) * toMm, static_cast<int>(errors.size()), {} };
+            for (const auto& tg : tests)
+                e.testGaps.push_back({ orig(tg.marker), { tg.range.begin + wBegin, tg.range.end + wBegin } });
             std::snprintf(buf, sizeof buf, "auto: %s, %.2f \u00b1 %.2f %s on %s", how.c_str(), e.meanMm, e.sdMm, unit,
                 testsText.c_str());
             o.estimate = e;

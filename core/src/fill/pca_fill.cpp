@@ -40,8 +40,8 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <deque>
 #include <limits>
+#include <list>
 #include <map>
 
 namespace trajfill {
@@ -103,11 +103,11 @@ public:
         Axes axes;
     };
 
-    /// The entry for these inputs, or nullptr.
+    /// The entry for these inputs, or nullptr. A hit becomes the most recently used entry.
     const Entry* find(int kind, const Eigen::Ref<const Eigen::MatrixXd>& train, const Eigen::VectorXd* fw,
-        const std::vector<Eigen::Index>& zeroed) const
+        const std::vector<Eigen::Index>& zeroed)
     {
-        for (auto it = m_entries.rbegin(); it != m_entries.rend(); ++it) {
+        for (auto it = m_entries.begin(); it != m_entries.end(); ++it) {
             const Entry& e = *it;
             if (e.kind != kind || e.zeroed != zeroed || e.train.rows() != train.rows()
                 || e.train.cols() != train.cols())
@@ -119,12 +119,15 @@ public:
                 same = sameBits(e.train.col(c).data(), train.col(c).data(), train.rows());
             if (!same)
                 continue;
-            return &e;
+            m_entries.splice(m_entries.begin(), m_entries, it);
+            return &m_entries.front();
         }
         return nullptr;
     }
 
-    /// Keeps a new entry (when small enough) and returns it; the oldest of 8 goes.
+    /// Keeps a new entry (when small enough) and returns it; the least recently used of 8 goes.
+    /// (Least recently used, not oldest: auto's test gaps each add local-pca decompositions, which
+    /// differ per test gap, and must not push out the pca one all of them share.)
     const Entry& put(Entry e)
     {
         if (e.train.size() > kMaxCachedTrain) {
@@ -132,9 +135,9 @@ public:
             return m_uncached;
         }
         if (m_entries.size() >= 8)
-            m_entries.pop_front();
-        m_entries.push_back(std::move(e));
-        return m_entries.back();
+            m_entries.pop_back();
+        m_entries.push_front(std::move(e));
+        return m_entries.front();
     }
 
 private:
@@ -142,7 +145,7 @@ private:
     {
         return std::memcmp(a, b, static_cast<std::size_t>(n) * sizeof(double)) == 0;
     }
-    std::deque<Entry> m_entries;
+    std::list<Entry> m_entries; ///< most recently used first
     Entry m_uncached;
 };
 

@@ -68,9 +68,17 @@ struct FillRequest
 /// test gap's mean 3D error, in mm.
 struct FillEstimate
 {
+    /// Where one test gap was punched: a marker (the gap's own, or a neighbour's for a
+    /// cross-marker test) over frames of the trial.
+    struct TestGap
+    {
+        std::size_t marker = 0;
+        FrameRange frames;
+    };
     double meanMm = 0.0;
     double sdMm = 0.0;
     int tests = 0;
+    std::vector<TestGap> testGaps; ///< the test gaps measured: the same marker's by frame, then neighbours'
 };
 
 /// A successful fill: the patch to apply plus what a user should see about it.
