@@ -125,8 +125,8 @@ public:
                 "Average the best methods weighted by their test error when that measures better." },
             { "variants", "Test PCA variants", ParamSpec::Kind::Bool, "true", 0, 0, {},
                 "For gaps of 20 frames or more where every other marker is seen, also test pca with "
-                "weight-scale 100 and min-cum-sv 0.999, and local-pca with bandwidth 1: which suits a gap "
-                "varies from marker to marker (docs/fill-methods.md)." },
+                "weight-scale 100, min-cum-sv 0.999 and min-cum-sv 0.95, and local-pca with bandwidth 1: "
+                "which suits a gap varies from marker to marker (docs/fill-methods.md)." },
             { "kalman", "Test the Kalman smoother", ParamSpec::Kind::Bool, "false", 0, 0, {},
                 "Also test kalman: it costs more than half of auto's time and was the best method on 2% "
                 "of the walking rows measured (docs/fill-methods.md)." } };
@@ -294,7 +294,7 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
             const std::string id = cands[c].method->id();
             std::vector<std::pair<std::string, std::string>> alt;
             if (id == "pca")
-                alt = { { "weight-scale", "100" }, { "min-cum-sv", "0.999" } };
+                alt = { { "weight-scale", "100" }, { "min-cum-sv", "0.999" }, { "min-cum-sv", "0.95" } };
             else if (id == "local-pca")
                 alt = { { "bandwidth", "1" } };
             for (const auto& [k, v] : alt) {
