@@ -288,11 +288,12 @@ TEST(FillRealData, SharedPigWalkGivesTheSameOrdering)
         }
 }
 
-TEST(FillRealData, PigWalkAutoTestsPcaVariantsOnlyWhereEveryOtherMarkerIsSeen)
+TEST(FillRealData, PigWalkAutoTestsPcaWeightVariantsOnlyWhereEveryOtherMarkerIsSeen)
 {
-    // auto also tests pca and local-pca with other weights and bandwidths on gaps of 20+ frames
-    // (docs/fill-methods.md measures what that gains), but not where another marker is missing in
-    // the gap: there the narrower weights can leave the fit to far donors and go astray.
+    // auto also tests pca and local-pca with other weights, bandwidths and numbers of axes on gaps
+    // of 20+ frames (docs/fill-methods.md measures what that gains), but where another marker is
+    // missing in the gap only the numbers of axes: there the narrower weights can leave the fit to
+    // far donors and go astray.
     bool skipped = false;
     auto t = loadOrSkip(kPig, skipped);
     if (skipped)
@@ -333,7 +334,13 @@ TEST(FillRealData, PigWalkAutoTestsPcaVariantsOnlyWhereEveryOtherMarkerIsSeen)
             auto coWith = autoFill->fill({ &co, m, gap, {} });
             auto coPlain = autoFill->fill({ &co, m, gap, without });
             ASSERT_TRUE(coWith && coPlain);
-            EXPECT_TRUE(same(*coWith, *coPlain)) << t->markers[m].label << ": " << coWith->note;
+            // Only the min-cum-sv variants (fewer or more axes of the same fit) are in the running.
+            EXPECT_EQ(coWith->note.find("(weight-scale="), std::string::npos) << coWith->note;
+            EXPECT_EQ(coWith->note.find("(bandwidth="), std::string::npos) << coWith->note;
+            if (!same(*coWith, *coPlain)) {
+                EXPECT_NE(coWith->note.find("(min-cum-sv="), std::string::npos)
+                    << t->markers[m].label << ": " << coWith->note;
+            }
         }
     }
     // Without co-occurring gaps the variants are in the running: some fills use one.

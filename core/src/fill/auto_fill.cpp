@@ -124,8 +124,8 @@ public:
             { "average", "Model averaging", ParamSpec::Kind::Bool, "true", 0, 0, {},
                 "Average the best methods weighted by their test error when that measures better." },
             { "variants", "Test PCA variants", ParamSpec::Kind::Bool, "true", 0, 0, {},
-                "For gaps of 20 frames or more where every other marker is seen, also test pca with "
-                "weight-scale 100, min-cum-sv 0.999 and min-cum-sv 0.95, and local-pca with bandwidth 1: "
+                "For gaps of 20 frames or more, also test pca with min-cum-sv 0.999 and 0.95 and, where "
+                "every other marker is seen, pca with weight-scale 100 and local-pca with bandwidth 1: "
                 "which suits a gap varies from marker to marker (docs/fill-methods.md)." },
             { "kalman", "Test the Kalman smoother", ParamSpec::Kind::Bool, "false", 0, 0, {},
                 "Also test kalman: it costs more than half of auto's time and was the best method on 2% "
@@ -284,19 +284,23 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     for (std::size_t m = 0; m < work.markers.size() && !coMissing; ++m)
         if (m != target && isDonorCandidate(work.markers[m]))
             coMissing = !validThroughout(work.markers[m].traj, gap.begin, gap.end);
-    if (variants && len >= 20 && !coMissing) {
-        // The PCA family with other distance weights and bandwidths: which suits a gap varies from
-        // marker to marker, and the test gaps measure it. Below 20 frames the interpolators win;
-        // with co-occurring gaps the narrower weights can leave the fit to far donors of tiny
-        // weight, and a fill that passed its test gaps can go astray in the real one (measured
-        // with 3 markers missing together: errors of metres), so the variants are left out.
+    if (variants && len >= 20) {
+        // The PCA family with other distance weights, bandwidths and numbers of axes: which suits a
+        // gap varies from marker to marker, and the test gaps measure it. Below 20 frames the
+        // interpolators win. With co-occurring gaps only the numbers of axes vary: there the
+        // narrower weights can leave the fit to far donors of tiny weight, and a fill that passed
+        // its test gaps can go astray in the real one (measured with 3 markers missing together:
+        // errors of metres), while fewer or more axes of the same weighted fit stay near it.
         for (std::size_t c = 0, n = cands.size(); c < n; ++c) {
             const std::string id = cands[c].method->id();
             std::vector<std::pair<std::string, std::string>> alt;
-            if (id == "pca")
-                alt = { { "weight-scale", "100" }, { "min-cum-sv", "0.999" }, { "min-cum-sv", "0.95" } };
-            else if (id == "local-pca")
+            if (id == "pca") {
+                alt = { { "min-cum-sv", "0.999" }, { "min-cum-sv", "0.95" } };
+                if (!coMissing)
+                    alt.insert(alt.begin(), { "weight-scale", "100" });
+            } else if (id == "local-pca" && !coMissing) {
                 alt = { { "bandwidth", "1" } };
+            }
             for (const auto& [k, v] : alt) {
                 Candidate cd { cands[c].method, cands[c].params, id + "(" + k + "=" + v + ")", {}, {}, 0.0 };
                 cd.params.set(k, v);
