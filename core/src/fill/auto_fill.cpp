@@ -195,6 +195,19 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     const auto wFrames = wEnd - wBegin;
     Trajectory& wt = work.markers[target].traj;
 
+    // Donor candidates seen throughout the real gap, and whether another is missing somewhere in
+    // it (a co-occurring gap).
+    std::vector<std::size_t> seenInGap;
+    bool coMissing = false;
+    for (std::size_t m = 0; m < work.markers.size(); ++m) {
+        if (m == target || !isDonorCandidate(work.markers[m]))
+            continue;
+        if (validThroughout(work.markers[m].traj, gap.begin, gap.end))
+            seenInGap.push_back(m);
+        else
+            coMissing = true;
+    }
+
     // 2. Same-marker test gaps, spread over the window.
     std::vector<TestGap> tests;
     {
@@ -207,10 +220,8 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
         std::vector<std::int64_t> lacking(static_cast<std::size_t>(wFrames) + 1, 0);
         {
             std::vector<std::uint8_t> missing(static_cast<std::size_t>(wFrames), 0);
-            for (std::size_t m = 0; m < work.markers.size(); ++m) {
+            for (const std::size_t m : seenInGap) {
                 const Trajectory& t = work.markers[m].traj;
-                if (m == target || !isDonorCandidate(work.markers[m]) || !validThroughout(t, gap.begin, gap.end))
-                    continue;
                 for (std::int64_t f = 0; f < wFrames; ++f)
                     missing[static_cast<std::size_t>(f)] |= t.isValid(f) ? 0 : 1;
             }
@@ -279,11 +290,6 @@ Result<FillOutcome> AutoFill::fill(const FillRequest& req) const
     for (const auto& method : reg.methods())
         if (!excluded(method->id()) && (withKalman || method->id() != "kalman"))
             cands.push_back({ method.get(), candidateParams(*method), method->id(), {}, {}, 0.0 });
-    // Whether another donor is missing somewhere in the gap (a co-occurring gap).
-    bool coMissing = false;
-    for (std::size_t m = 0; m < work.markers.size() && !coMissing; ++m)
-        if (m != target && isDonorCandidate(work.markers[m]))
-            coMissing = !validThroughout(work.markers[m].traj, gap.begin, gap.end);
     if (variants && len >= 20) {
         // The PCA family with other distance weights, bandwidths and numbers of axes: which suits a
         // gap varies from marker to marker, and the test gaps measure it. Below 20 frames the
