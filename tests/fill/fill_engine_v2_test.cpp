@@ -43,15 +43,16 @@ Trial load(const std::string& path)
 
 TEST(FillScaling, WorkPerGapDoesNotGrowWithTrialLength)
 {
-    // The same 40-frame gap in the middle of a 30,000- and a 120,000-frame trial: every method
-    // visits the same number of frames.
+    // The same 40-frame gap, at frame 15,000 of a 30,000- and of a 120,000-frame trial with the same
+    // movement (so every choice a method makes from the data is the same): every method visits the
+    // same number of frames.
     for (const char* id :
         { "pca", "local-pca", "rigid-body", "pattern", "kalman", "woltring", "cubic-spline", "auto" }) {
         std::uint64_t visited[2] = { 0, 0 };
         int k = 0;
         for (const std::size_t n : { std::size_t(30000), std::size_t(120000) }) {
             Trial t = bodyTrial(n);
-            const std::int64_t mid = static_cast<std::int64_t>(n / 2);
+            const std::int64_t mid = 15000;
             test::punch(t, 2, mid, mid + 40);
             const FillMethod* m = builtinFillMethods().find(id);
             ASSERT_NE(m, nullptr) << id;

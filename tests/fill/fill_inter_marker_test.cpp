@@ -208,6 +208,62 @@ TEST(PcaFill, EdgeCorrectionMeetsTheMeasuredDataAtBothEdges)
     EXPECT_EQ(plain->note.find("edge-corrected"), std::string::npos) << plain->note;
 }
 
+TEST(PcaFill, DistanceConstraintsKeepTheDistanceToAHingePartner)
+{
+    // T swings on a 250 mm link about marker P through +-50 degrees; P and six more markers move
+    // as parts of a walking-like body. The swing's sine and cosine hold harmonics that no other
+    // marker carries, so the linear reconstruction drifts off the circle mid-gap; only P keeps a
+    // constant distance to T, which the constraint restores.
+    const Trial truth =
+        test::makeTrial(400, { "T", "P", "M2", "M3", "M4", "M5", "M6", "M7" }, [](std::size_t m, std::size_t i) {
+            const double t = static_cast<double>(i) / 100.0;
+            auto body = [t](double md) {
+                return std::array<double, 3> { 300.0 * std::sin(0.5 * t) + 80.0 * md + 30.0 * std::sin(6.0 * t + md),
+                    200.0 * md + 20.0 * std::cos(6.0 * t + 0.5 * md),
+                    900.0 + 40.0 * md + 15.0 * std::sin(12.0 * t + md) };
+            };
+            if (m > 0)
+                return body(static_cast<double>(m));
+            const auto p = body(1.0);
+            const double a = 0.9 * std::sin(6.0 * t + 0.3);
+            return std::array<double, 3> { p[0] + 250.0 * std::sin(a), p[1], p[2] - 250.0 * std::cos(a) };
+        });
+    Trial t = truth;
+    const FrameRange gap { 150, 200 };
+    test::punch(t, 0, gap.begin, gap.end);
+    ParamValues off, on;
+    off.set("distance-constraint", "false");
+    on.set("distance-constraint", "true");
+    auto plain = fillWith("pca", t, 0, gap, off);
+    auto kept = fillWith("pca", t, 0, gap, on);
+    ASSERT_TRUE(plain && kept);
+    EXPECT_EQ(plain->note.find("distances to"), std::string::npos) << plain->note;
+    EXPECT_NE(kept->note.find("distance to 1 marker kept"), std::string::npos) << kept->note;
+    const double ePlain = maxError(*plain, truth, 0), eKept = maxError(*kept, truth, 0);
+    EXPECT_GT(ePlain, 5.0);
+    // The radial part of the error goes; the tangential part stays.
+    EXPECT_LT(eKept, 0.85 * ePlain) << ePlain << " " << eKept;
+    // The distance to the hinge stays at 250 mm, which the plain fill does not.
+    const auto& p = truth.markers[1].traj;
+    auto worstLinkError = [&](const FillOutcome& o) {
+        double worst = 0.0;
+        for (std::size_t i = 0; i < o.patch.x.size(); ++i) {
+            const auto f = static_cast<std::size_t>(gap.begin) + i;
+            worst = std::max(worst,
+                std::abs(std::hypot(o.patch.x[i] - p.x[f], o.patch.y[i] - p.y[f], o.patch.z[i] - p.z[f]) - 250.0));
+        }
+        return worst;
+    };
+    EXPECT_LT(worstLinkError(*kept), 0.1 * worstLinkError(*plain)) << worstLinkError(*plain);
+    // local-pca constrains by default; a partner count outside 1-12 is refused.
+    auto local = fillWith("local-pca", t, 0, gap);
+    ASSERT_TRUE(local);
+    EXPECT_NE(local->note.find("distance to 1 marker kept"), std::string::npos) << local->note;
+    ParamValues bad;
+    bad.set("partners", "0");
+    EXPECT_FALSE(fillWith("local-pca", t, 0, gap, bad));
+}
+
 TEST(PcaFill, RefusesWithoutDonors)
 {
     Trial t = test::makeHelix(100, 2);

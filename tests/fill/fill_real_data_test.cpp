@@ -288,6 +288,43 @@ TEST(FillRealData, SharedPigWalkGivesTheSameOrdering)
         }
 }
 
+TEST(FillRealData, PigWalkLocalPcaDistanceConstraintsHelpLongGaps)
+{
+    // Every physical marker of a real walk in 50-frame gaps: the distance constraints of local-pca
+    // (on by default) must lower the error against the same fill without them (geometric mean of
+    // the per-marker ratios; docs/fill-methods.md measures 0.91 on this trial with other gaps).
+    bool skipped = false;
+    auto t = loadOrSkip(kPig, skipped);
+    if (skipped)
+        GTEST_SKIP() << "C3D reading is not built yet";
+    ASSERT_TRUE(t);
+    EvalConfig c;
+    c.markers = physicalMarkers(*t);
+    ASSERT_GE(c.markers.size(), 30u);
+    c.gapLengths = { 50 };
+    c.gapsPerLength = 6;
+    c.seed = 3;
+    ParamValues off;
+    off.set("distance-constraint", "false");
+    c.methods = { { "local-pca", off, "local-pca-plain" }, { "local-pca", {}, "" } };
+    auto r = evaluateFillMethods(*t, c);
+    ASSERT_TRUE(r) << r.error().message;
+    double logRatio = 0.0;
+    int rows = 0;
+    for (const auto m : c.markers) {
+        const EvalStats* a = r->find(m, 0, 50);
+        const EvalStats* b = r->find(m, 1, 50);
+        ASSERT_TRUE(a && b);
+        EXPECT_EQ(a->failures, b->failures);
+        if (a->failures || !(a->meanMm > 0) || !(b->meanMm > 0))
+            continue;
+        logRatio += std::log(b->meanMm / a->meanMm);
+        ++rows;
+    }
+    ASSERT_GE(rows, 30);
+    EXPECT_LT(std::exp(logRatio / rows), 0.95) << rows << " markers";
+}
+
 TEST(FillRealData, PigWalkAutoTestsPcaWeightVariantsOnlyWhereEveryOtherMarkerIsSeen)
 {
     // auto also tests pca and local-pca with other weights, bandwidths and numbers of axes on gaps

@@ -26,6 +26,10 @@
 //  6. Continuity correction (Tits et al. 2018, on by default, `edge-correction`): the nearest
 //     training frames before and after the gap are reconstructed the same way; the offsets
 //     measured - reconstructed there are blended linearly across the gap and added.
+//  7. Distance constraints (on by default for local-pca, `distance-constraint`; after the soft-skeleton
+//     "space constraint" of Tits et al. 2018, here as a least-squares compromise rather than a
+//     projection): the fill keeps the target's distance to the donors that move most rigidly with it
+//     (see constrainDistances()).
 // Cost per gap: O(n_train p^2 + p^3) for p = 3 x (donors + 1) columns, independent of trial length.
 // Decompositions are kept per thread with the training data they came from (compared exactly), so
 // the test gaps of `auto` (all punched at once, hence the same training frames) share one.
@@ -168,7 +172,59 @@ struct PcaOptions
     bool local = false;
     double minWeight = 1e-4; ///< donors with a smaller weight are left out
     double bandwidth = 0.5; ///< local-pca: Gaussian width, in units of the median pose distance
+    bool distanceConstraint = false;
+    int partners = 6; ///< distance constraints: how many of the most rigid donors
+    double unitsPerMm = 1.0;
 };
+
+/// One donor as a distance constraint: its positions and the target-donor distance at both gap edges.
+struct Partner
+{
+    const Trajectory* traj;
+    double d0, d1; ///< distance at the frame before and after the gap
+    double sd; ///< spread of the distance near the gap
+};
+
+/// Step 7: at every gap frame f (at s in [0, 1] between the edge frames), the fill p0 moves to the
+/// p that minimises
+///   |p - p0|^2 / s_p^2 + sum_r (|p - P_r(f)| - d_r(s))^2 / s_r^2,
+/// d_r(s) = (1 - s) d_r0 + s d_r1 the distance to partner r interpolated between the edges, s_r
+/// its SD near the gap (at least 0.2 mm). s_p is twice the RMS of the reconstruction's misfit at the
+/// two edges (at least 0.3 mm): where the model missed the measured edges by much, the distances
+/// count for more; where it met them, the fill hardly moves. Five Gauss-Newton steps per frame
+/// (3 unknowns). Tuned on the development trials (docs/fill-methods.md).
+void constrainDistances(std::vector<double> (&out)[3], const std::vector<Partner>& partners, std::int64_t gapBegin,
+    std::int64_t edgeBefore, std::int64_t edgeAfter, double edgeMisfitRms, double unitsPerMm)
+{
+    if (partners.empty())
+        return;
+    const double sp = std::max(0.3 * unitsPerMm, 2.0 * edgeMisfitRms);
+    const double wp = 1.0 / (sp * sp);
+    for (std::size_t i = 0; i < out[0].size(); ++i) {
+        const std::int64_t f = gapBegin + static_cast<std::int64_t>(i);
+        const double s = static_cast<double>(f - edgeBefore) / static_cast<double>(edgeAfter - edgeBefore);
+        const Eigen::Vector3d p0(out[0][i], out[1][i], out[2][i]);
+        Eigen::Vector3d p = p0;
+        for (int step = 0; step < 5; ++step) {
+            Eigen::Matrix3d h = Eigen::Matrix3d::Identity() * wp;
+            Eigen::Vector3d g = (p - p0) * wp;
+            for (const auto& r : partners) {
+                const Vec3 q = at(*r.traj, f);
+                const Eigen::Vector3d v = p - Eigen::Vector3d(q[0], q[1], q[2]);
+                const double dist = v.norm();
+                if (!(dist > 1e-9))
+                    continue;
+                const Eigen::Vector3d u = v / dist;
+                const double wr = 1.0 / (r.sd * r.sd);
+                h += wr * (u * u.transpose());
+                g += wr * (dist - ((1.0 - s) * r.d0 + s * r.d1)) * u;
+            }
+            p -= h.ldlt().solve(g);
+        }
+        for (int d = 0; d < 3; ++d)
+            out[d][i] = p(d);
+    }
+}
 
 class PcaFill final : public FillMethod
 {
@@ -218,6 +274,13 @@ public:
         if (m_local)
             p.push_back({ "bandwidth", "Pose bandwidth", ParamSpec::Kind::Double, "0.5", 0.05, 100, {},
                 "Width of the pose weighting, in units of the median pose distance of the training frames." });
+        p.push_back({ "distance-constraint", "Distance constraints", ParamSpec::Kind::Bool, m_local ? "true" : "false",
+            0, 0, {},
+            "Keep the marker's distances to the donors that move most rigidly with it near their values at the gap "
+            "edges (after Tits et al. 2018's soft skeleton); the more the reconstruction missed the edges, the more "
+            "they count." });
+        p.push_back({ "partners", "Distance partners", ParamSpec::Kind::Int, "6", 1, 12, {},
+            "How many of the most rigid donors (distance SD under 20 mm) the distance constraints use." });
         return p;
     }
     FillRequirements requirements(const ParamValues&, std::int64_t) const override { return { 0, 0, 3 }; }
@@ -238,13 +301,16 @@ public:
         o.window = req.params.integer("window", 1500);
         o.maxTrain = req.params.integer("max-train", 300);
         o.local = m_local;
+        o.distanceConstraint = req.params.flag("distance-constraint", m_local);
+        o.partners = static_cast<int>(req.params.integer("partners", 6));
+        o.unitsPerMm = scaleMm;
         o.bandwidth = req.params.number("bandwidth", 0.5);
         o.minWeight = req.params.number("min-weight", m_local ? 1e-2 : 1e-4);
         if (!(o.sigma > 0) || !(o.targetWeight > 0) || !(o.distal >= 0) || !(o.minCum > 0 && o.minCum <= 1)
-            || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0))
+            || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0) || o.partners < 1 || o.partners > 12)
             return makeError(ErrorCode::InvalidArgument,
                 "weight-scale, target-weight and bandwidth must be > 0, "
-                "min-cum-sv in (0, 1], window and max-train >= 0");
+                "min-cum-sv in (0, 1], window and max-train >= 0, partners 1-12");
         if (variant != "reference" && variant != "least-squares")
             return makeError(ErrorCode::InvalidArgument, "variant must be reference or least-squares");
         o.leastSquares = variant == "least-squares";
@@ -284,6 +350,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         std::size_t m;
         double dist;
         bool gapped; // missing somewhere in the gap
+        double sd; // spread of the distance to the target
     };
     std::vector<Donor> donors;
     for (const std::size_t m : nearestDonors(trial, req.marker, req.gap)) {
@@ -296,7 +363,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         const auto s = memoDistanceStats(target, d, distFrames);
         if (s.count < 3)
             continue;
-        donors.push_back({ m, s.mean, seen < req.gap.size() });
+        donors.push_back({ m, s.mean, seen < req.gap.size(), s.sd });
     }
     double meanDist = 0.0;
     for (const auto& d : donors)
@@ -626,9 +693,9 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
             out[d][static_cast<std::size_t>(r)] = position(r, d);
     }
     // 6. Continuity correction: offset(t) = (1 - s) o0 + s o1, s = (t - t0) / (t1 - t0).
+    double o0[3] = { 0, 0, 0 }, o1[3] = { 0, 0, 0 };
     if (nEdge > 0) {
         Eigen::Index r = nGap;
-        double o0[3] = { 0, 0, 0 }, o1[3] = { 0, 0, 0 };
         if (edgeBefore >= 0) {
             const Vec3 p = at(target, edgeBefore);
             for (int d = 0; d < 3; ++d)
@@ -652,6 +719,32 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
             for (int d = 0; d < 3; ++d)
                 out[d][i] += (1.0 - s) * o0[d] + s * o1[d];
         }
+    }
+    // 7. Distance constraints, between two measured edges.
+    std::size_t constrained = 0;
+    if (o.distanceConstraint && edgeBefore >= 0 && edgeAfter >= 0) {
+        std::vector<std::size_t> order;
+        for (std::size_t k = 0; k < nd; ++k)
+            if (!donors[k].gapped && donors[k].sd < 20.0 * o.unitsPerMm)
+                order.push_back(k);
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return donors[a].sd != donors[b].sd ? donors[a].sd < donors[b].sd : a < b;
+        });
+        order.resize(std::min(order.size(), static_cast<std::size_t>(o.partners)));
+        auto distance = [&](const Trajectory& d, std::int64_t f) {
+            const Vec3 a = at(target, f), b = at(d, f);
+            return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        };
+        std::vector<Partner> partners;
+        for (const std::size_t k : order) {
+            const Trajectory& d = trial.markers[donors[k].m].traj;
+            partners.push_back(
+                { &d, distance(d, edgeBefore), distance(d, edgeAfter), std::max(donors[k].sd, 0.2 * o.unitsPerMm) });
+        }
+        const double misfit = std::sqrt(
+            (o0[0] * o0[0] + o0[1] * o0[1] + o0[2] * o0[2] + o1[0] * o1[0] + o1[1] * o1[1] + o1[2] * o1[2]) / 2.0);
+        constrainDistances(out, partners, req.gap.begin, edgeBefore, edgeAfter, misfit, o.unitsPerMm);
+        constrained = partners.size();
     }
     if (!allFinite(out[0]) || !allFinite(out[1]) || !allFinite(out[2]))
         return makeError(ErrorCode::Refused, "the reconstruction is not finite");
@@ -677,7 +770,10 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     if (coMissing)
         out3.note += " (" + std::to_string(coMissing) + " also missing in the gap, reconstructed with it)";
     out3.note += ", " + std::to_string(kUsed) + " components, " + std::to_string(train.size()) + " training frames"
-        + (nEdge > 0 ? ", edge-corrected" : "");
+        + (nEdge > 0 ? ", edge-corrected" : "")
+        + (constrained == 1   ? ", distance to 1 marker kept"
+                : constrained ? ", distances to " + std::to_string(constrained) + " markers kept"
+                              : "");
     return out3;
 }
 
