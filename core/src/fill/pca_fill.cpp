@@ -576,29 +576,31 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
             refRows.push_back(r);
         if (refRows.empty())
             refRows.push_back(nTrain); // no edge: the first gap frame (its seen donors)
-        Eigen::VectorXd dist(nTrain);
-        for (Eigen::Index r = 0; r < nTrain; ++r) {
-            double best = std::numeric_limits<double>::infinity();
-            for (const Eigen::Index e : refRows) {
-                double sum = 0.0;
-                int count = 0;
-                for (std::size_t k = 0; k < nd; ++k) {
-                    const std::int64_t fe = frameOf(e);
-                    if (!trial.markers[donors[k].m].traj.isValid(fe))
-                        continue;
-                    const auto c = static_cast<Eigen::Index>(3 * (k + 1));
-                    sum += (x.row(r).segment<3>(c) - x.row(e).segment<3>(c)).norm();
-                    ++count;
-                }
-                if (count)
-                    best = std::min(best, sum / count);
+        // Column by column over all training rows at once (contiguous, vectorised); per row the
+        // same sums in the same order as a row-by-row loop.
+        Eigen::ArrayXd dist = Eigen::ArrayXd::Constant(nTrain, std::numeric_limits<double>::infinity());
+        Eigen::ArrayXd sum(nTrain);
+        for (const Eigen::Index e : refRows) {
+            const std::int64_t fe = frameOf(e);
+            sum.setZero();
+            int count = 0;
+            for (std::size_t k = 0; k < nd; ++k) {
+                if (!trial.markers[donors[k].m].traj.isValid(fe))
+                    continue;
+                const auto c = static_cast<Eigen::Index>(3 * (k + 1));
+                sum += ((x.col(c).head(nTrain).array() - x(e, c)).square()
+                    + (x.col(c + 1).head(nTrain).array() - x(e, c + 1)).square()
+                    + (x.col(c + 2).head(nTrain).array() - x(e, c + 2)).square())
+                           .sqrt();
+                ++count;
             }
-            dist(r) = best;
+            if (count)
+                dist = dist.min(sum / static_cast<double>(count));
         }
         std::vector<double> sorted(dist.data(), dist.data() + dist.size());
         std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
         const double h = std::max(1e-9, sorted[sorted.size() / 2] * o.bandwidth);
-        fw = (-(dist.array() / h).square() / 2.0).exp();
+        fw = (-(dist / h).square() / 2.0).exp();
         fw /= fw.sum();
     }
     // The decomposition: from the cache when these exact training rows (and frame weights) were
