@@ -44,6 +44,22 @@ std::vector<std::size_t> markersOf(const Trial& t, std::initializer_list<const c
     return out;
 }
 
+/// Punched gaps filled by `method` with the boolean parameter `flag` off (method index 0 of the
+/// report) and with its defaults (index 1).
+Result<EvalReport> evaluateWithoutAndWith(const Trial& t, const std::string& method, const std::string& flag,
+    std::vector<std::size_t> markers, std::vector<std::int64_t> lengths, int gaps, std::uint64_t seed)
+{
+    EvalConfig c;
+    c.markers = std::move(markers);
+    c.gapLengths = std::move(lengths);
+    c.gapsPerLength = gaps;
+    c.seed = seed;
+    ParamValues off;
+    off.set(flag, "false");
+    c.methods = { { method, off, method + "-without-" + flag }, { method, {}, "" } };
+    return evaluateFillMethods(t, c);
+}
+
 const std::string kPig = std::string(TRAJFILL_SAMPLES_DIR) + "/PiG_Motion-FlatFoot-Hole.c3d";
 
 } // namespace
@@ -210,17 +226,10 @@ TEST(FillRealData, PigWalkPcaEdgeCorrectionHelpsShortGaps)
     if (skipped)
         GTEST_SKIP() << "C3D reading is not built yet";
     ASSERT_TRUE(t);
-    EvalConfig c;
-    c.markers = markersOf(*t, { "LBHD", "LWRA", "LANK" });
-    c.gapLengths = { 5, 10 };
-    c.gapsPerLength = 50;
-    c.seed = 1;
-    ParamValues off;
-    off.set("edge-correction", "false");
-    c.methods = { { "pca", off, "pca-plain" }, { "pca", {}, "" } };
-    auto r = evaluateFillMethods(*t, c);
+    const auto markers = markersOf(*t, { "LBHD", "LWRA", "LANK" });
+    auto r = evaluateWithoutAndWith(*t, "pca", "edge-correction", markers, { 5, 10 }, 50, 1);
     ASSERT_TRUE(r) << r.error().message;
-    for (const auto m : c.markers)
+    for (const auto m : markers)
         for (std::int64_t len : { 5, 10 }) {
             const EvalStats* plain = r->find(m, 0, len);
             const EvalStats* corrected = r->find(m, 1, len);
@@ -298,20 +307,13 @@ TEST(FillRealData, PigWalkLocalPcaDistanceConstraintsHelpLongGaps)
     if (skipped)
         GTEST_SKIP() << "C3D reading is not built yet";
     ASSERT_TRUE(t);
-    EvalConfig c;
-    c.markers = physicalMarkers(*t);
-    ASSERT_GE(c.markers.size(), 30u);
-    c.gapLengths = { 50 };
-    c.gapsPerLength = 6;
-    c.seed = 3;
-    ParamValues off;
-    off.set("distance-constraint", "false");
-    c.methods = { { "local-pca", off, "local-pca-plain" }, { "local-pca", {}, "" } };
-    auto r = evaluateFillMethods(*t, c);
+    const auto markers = physicalMarkers(*t);
+    ASSERT_GE(markers.size(), 30u);
+    auto r = evaluateWithoutAndWith(*t, "local-pca", "distance-constraint", markers, { 50 }, 6, 3);
     ASSERT_TRUE(r) << r.error().message;
     double logRatio = 0.0;
     int rows = 0;
-    for (const auto m : c.markers) {
+    for (const auto m : markers) {
         const EvalStats* a = r->find(m, 0, 50);
         const EvalStats* b = r->find(m, 1, 50);
         ASSERT_TRUE(a && b);
