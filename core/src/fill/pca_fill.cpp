@@ -182,14 +182,14 @@ struct Partner
 {
     const Trajectory* traj;
     double d0, d1; ///< distance at the frame before and after the gap
-    double sd; ///< spread of the distance near the gap
+    double sd; ///< SD of the distance over the window's distance frames (step 1)
 };
 
 /// Step 7: at every gap frame f (at s in [0, 1] between the edge frames), the fill p0 moves to the
 /// p that minimises
 ///   |p - p0|^2 / s_p^2 + sum_r (|p - P_r(f)| - d_r(s))^2 / s_r^2,
 /// d_r(s) = (1 - s) d_r0 + s d_r1 the distance to partner r interpolated between the edges, s_r
-/// its SD near the gap (at least 0.2 mm). s_p is twice the RMS of the reconstruction's misfit at the
+/// its SD over the training window (at least 0.2 mm). s_p is twice the RMS of the reconstruction's misfit at the
 /// two edges (at least 0.3 mm): where the model missed the measured edges by much, the distances
 /// count for more; where it met them, the fill hardly moves. Five Gauss-Newton steps per frame
 /// (3 unknowns). Tuned on the development trials (docs/fill-methods.md).
@@ -278,7 +278,7 @@ public:
             0, 0, {},
             "Keep the marker's distances to the donors that move most rigidly with it near their values at the gap "
             "edges (after Tits et al. 2018's soft skeleton); the more the reconstruction missed the edges, the more "
-            "they count." });
+            "they count. Needs edge correction and measured frames on both sides." });
         p.push_back({ "partners", "Distance partners", ParamSpec::Kind::Int, "6", 1, 12, {},
             "How many of the most rigid donors (distance SD under 20 mm) the distance constraints use." });
         return p;
