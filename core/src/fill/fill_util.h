@@ -7,6 +7,7 @@
 #include <trajfill/util/result.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -20,6 +21,12 @@ inline Vec3 at(const Trajectory& t, std::int64_t f)
 {
     const auto i = static_cast<std::size_t>(f);
     return { t.x[i], t.y[i], t.z[i] };
+}
+
+/// Euclidean distance between two points.
+inline double distance(const Vec3& a, const Vec3& b)
+{
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
 
 /// The gap must be inside the trial and every frame of it missing or not; checks the

@@ -733,15 +733,11 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
             return donors[a].sd != donors[b].sd ? donors[a].sd < donors[b].sd : a < b;
         });
         order.resize(std::min(order.size(), static_cast<std::size_t>(o.partners)));
-        auto distance = [&](const Trajectory& d, std::int64_t f) {
-            const Vec3 a = at(target, f), b = at(d, f);
-            return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-        };
         std::vector<Partner> partners;
         for (const std::size_t k : order) {
             const Trajectory& d = trial.markers[donors[k].m].traj;
-            partners.push_back(
-                { &d, distance(d, edgeBefore), distance(d, edgeAfter), std::max(donors[k].sd, 0.2 * o.unitsPerMm) });
+            partners.push_back({ &d, distance(at(target, edgeBefore), at(d, edgeBefore)),
+                distance(at(target, edgeAfter), at(d, edgeAfter)), std::max(donors[k].sd, 0.2 * o.unitsPerMm) });
         }
         const double misfit = std::sqrt(
             (o0[0] * o0[0] + o0[1] * o0[1] + o0[2] * o0[2] + o1[0] * o1[0] + o1[1] * o1[1] + o1[2] * o1[2]) / 2.0);

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "fill/fill_util.h"
+
 #include <trajfill/fill/donors.h>
 #include <trajfill/fill/suspect.h>
 
@@ -20,18 +22,9 @@ std::string toString(SuspectKind kind)
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
-
-Vec3 at(const Trajectory& t, std::int64_t f)
-{
-    const auto i = static_cast<std::size_t>(f);
-    return { t.x[i], t.y[i], t.z[i] };
-}
-
-double dist(const Vec3& a, const Vec3& b)
-{
-    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-}
+using fillutil::at;
+using fillutil::Vec3;
+constexpr auto dist = fillutil::distance;
 
 double unitToMm(const std::string& units)
 {
