@@ -264,6 +264,49 @@ TEST(PcaFill, DistanceConstraintsKeepTheDistanceToAHingePartner)
     EXPECT_FALSE(fillWith("local-pca", t, 0, gap, bad));
 }
 
+TEST(PcaFill, LocalFrameMakesRigidMotionExact)
+{
+    // Five markers of one rigid body turning by up to 1.5 rad: in world axes the coordinates are
+    // not a linear mixture of a few sources, so PCA is close but not exact; in the frame fitted to
+    // the donors (step 3) every coordinate is constant and the reconstruction is exact.
+    const Trial truth = rigidTrial(300);
+    Trial t = truth;
+    test::punch(t, 0, 140, 170);
+    auto local = fillWith("pca", t, 0, { 140, 170 });
+    ASSERT_TRUE(local) << local.error().message;
+    EXPECT_LT(maxError(*local, truth, 0), 1e-6) << local->note;
+    EXPECT_NE(local->note.find("local frame of 4 markers"), std::string::npos) << local->note;
+    ParamValues world;
+    world.set("frame-markers", "0");
+    auto global = fillWith("pca", t, 0, { 140, 170 }, world);
+    ASSERT_TRUE(global) << global.error().message;
+    EXPECT_GT(maxError(*global, truth, 0), 0.05) << global->note;
+    EXPECT_EQ(global->note.find("local frame"), std::string::npos) << global->note;
+    ParamValues bad;
+    bad.set("frame-markers", "13");
+    EXPECT_FALSE(fillWith("pca", t, 0, { 140, 170 }, bad));
+}
+
+TEST(PcaFill, CollinearFrameMarkersKeepTheWorldAxes)
+{
+    // Three donors on one straight line leave the turn about that line undetermined: PCA keeps the
+    // world axes (only the centroid removed) rather than fitting an arbitrary roll.
+    const Trial truth = test::makeTrial(300, { "T", "A", "B", "C" }, [](std::size_t m, std::size_t i) {
+        const double t = static_cast<double>(i) * 0.03;
+        const double a = 0.8 * std::sin(t);
+        const double along = m == 0 ? 50.0 : 100.0 * static_cast<double>(m);
+        const double side = m == 0 ? 40.0 : 0.0;
+        return std::array<double, 3> { 300.0 * t + std::cos(a) * along - std::sin(a) * side,
+            std::sin(a) * along + std::cos(a) * side, 900.0 + 20.0 * std::sin(2 * t) };
+    });
+    Trial t = truth;
+    test::punch(t, 0, 140, 170);
+    auto r = fillWith("pca", t, 0, { 140, 170 });
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_EQ(r->note.find("local frame"), std::string::npos) << r->note;
+    EXPECT_LT(maxError(*r, truth, 0), 5.0) << r->note;
+}
+
 TEST(PcaFill, RefusesWithoutDonors)
 {
     Trial t = test::makeHelix(100, 2);
@@ -280,10 +323,12 @@ TEST(AutoFill, PicksAnExactMethodAndReportsIt)
     test::punch(t, 0, 140, 170);
     auto r = fillWith("auto", t, 0, { 140, 170 });
     ASSERT_TRUE(r) << r.error().message;
-    // Rigid motion: rigid-body is exact on every test gap, so nothing beats it.
-    EXPECT_EQ(r->chosenMethod, "rigid-body") << r->note;
+    // Rigid motion: rigid-body, and PCA in its local frame, are exact on every test gap, so
+    // nothing beats them; auto picks one of them and names it.
+    EXPECT_TRUE(r->chosenMethod == "rigid-body" || r->chosenMethod == "pca" || r->chosenMethod == "local-pca")
+        << r->note;
     EXPECT_LT(maxError(*r, truth, 0), 1e-6);
-    EXPECT_EQ(r->note.rfind("auto: rigid-body, ", 0), 0u) << r->note;
+    EXPECT_EQ(r->note.rfind("auto: " + r->chosenMethod, 0), 0u) << r->note;
 }
 
 TEST(AutoFill, OnASingleMarkerCubicPicksAMethodExactOnCubics)

@@ -14,7 +14,12 @@
 //  2. Training frames: frames of the window, outside the gap, where the target and every donor are
 //     valid (at most `max-train`, evenly strided). If there are too few, the donor missing most
 //     often there is dropped, and again, down to 3 donors.
-//  3. Per frame, the centroid of the "anchor" donors (those seen in every gap frame) is subtracted.
+//  3. Local frame (`frame-markers`, 6 by default): per frame, the markers are expressed in a frame
+//     fitted to the "frame markers", the donors seen in every gap frame ("anchors") whose distance to
+//     the target varies least: their centroid is subtracted and the least-squares rotation onto their
+//     pose at the first edge (Umeyama 1991, without scaling) is applied. The trunk's and the limbs'
+//     turning is then no longer variance the linear model has to explain. With fewer than 3 such
+//     markers, nearly collinear ones, or `frame-markers` 0, only the anchors' centroid is subtracted.
 //  4. Columns z-scored with the training mean and population SD and weighted exp(-d^2/(2 s^2))
 //     (d = mean distance to the target; the target's own columns get the target weight).
 //  5. Gap frames are grouped by which donors are missing there (the co-occurring gaps). For each
@@ -40,6 +45,7 @@
 #include <trajfill/fill/work_count.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -174,6 +180,7 @@ struct PcaOptions
     double bandwidth = 0.5; ///< local-pca: Gaussian width, in units of the median pose distance
     bool distanceConstraint = false;
     int partners = 6; ///< distance constraints: how many of the most rigid donors
+    int frameMarkers = 6; ///< local frame: how many of the most rigid anchors; 0 = world axes
     double unitsPerMm = 1.0;
 };
 
@@ -279,6 +286,9 @@ public:
             "Keep the marker's distances to the donors that move most rigidly with it near their values at the gap "
             "edges (after Tits et al. 2018's soft skeleton); the more the reconstruction missed the edges, the more "
             "they count. Needs edge correction and measured frames on both sides." });
+        p.push_back({ "frame-markers", "Local frame markers", ParamSpec::Kind::Int, "6", 0, 12, {},
+            "Express the markers in a frame fitted, frame by frame, to this many of the donors that move most "
+            "rigidly with the marker (seen throughout the gap); 0 = world axes, only the centroid removed." });
         p.push_back({ "partners", "Distance partners", ParamSpec::Kind::Int, "6", 1, 12, {},
             "How many of the most rigid donors (distance SD under 20 mm) the distance constraints use." });
         return p;
@@ -303,14 +313,16 @@ public:
         o.local = m_local;
         o.distanceConstraint = req.params.flag("distance-constraint", m_local);
         o.partners = static_cast<int>(req.params.integer("partners", 6));
+        o.frameMarkers = static_cast<int>(req.params.integer("frame-markers", 6));
         o.unitsPerMm = scaleMm;
         o.bandwidth = req.params.number("bandwidth", 0.5);
         o.minWeight = req.params.number("min-weight", m_local ? 1e-2 : 1e-4);
         if (!(o.sigma > 0) || !(o.targetWeight > 0) || !(o.distal >= 0) || !(o.minCum > 0 && o.minCum <= 1)
-            || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0) || o.partners < 1 || o.partners > 12)
+            || o.window < 0 || o.maxTrain < 0 || !(o.bandwidth > 0) || o.partners < 1 || o.partners > 12
+            || o.frameMarkers < 0 || o.frameMarkers > 12)
             return makeError(ErrorCode::InvalidArgument,
                 "weight-scale, target-weight and bandwidth must be > 0, "
-                "min-cum-sv in (0, 1], window and max-train >= 0, partners 1-12");
+                "min-cum-sv in (0, 1], window and max-train >= 0, partners 1-12, frame-markers 0-12");
         if (variant != "reference" && variant != "least-squares")
             return makeError(ErrorCode::InvalidArgument, "variant must be reference or least-squares");
         o.leastSquares = variant == "least-squares";
@@ -474,7 +486,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         train = std::move(thin);
     }
 
-    // 3. Anchors for the per-frame centroid: donors seen in every gap frame.
+    // 3. Anchors: donors seen in every gap frame (the frame markers are chosen among them below).
     const std::size_t nd = donors.size();
     std::vector<std::size_t> anchors;
     for (std::size_t k = 0; k < nd; ++k)
@@ -497,15 +509,51 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     thread_local Eigen::MatrixXd x;
     x.resize(nTrain + nGap + nEdge, cols);
     Eigen::MatrixXd centre(x.rows(), 3);
+    // The frame markers (step 3): the anchors whose distance to the target varies least.
+    std::vector<std::size_t> frameSet = anchors;
+    std::sort(frameSet.begin(), frameSet.end(), [&](std::size_t a, std::size_t b) {
+        return donors[a].sd != donors[b].sd ? donors[a].sd < donors[b].sd : a < b;
+    });
+    frameSet.resize(std::min(frameSet.size(), static_cast<std::size_t>(o.frameMarkers)));
+    auto framePoints = [&](std::int64_t f) {
+        Eigen::Matrix3Xd q(3, static_cast<Eigen::Index>(frameSet.size()));
+        for (std::size_t i = 0; i < frameSet.size(); ++i) {
+            const Vec3 p = at(trial.markers[donors[frameSet[i]].m].traj, f);
+            q.col(static_cast<Eigen::Index>(i)) = Eigen::Vector3d(p[0], p[1], p[2]);
+        }
+        return q;
+    };
+    Eigen::Matrix3Xd reference;
+    if (frameSet.size() >= 3) {
+        // Reference pose: the frame markers at the first edge (or the first training frame), centred.
+        reference = framePoints(edgeBefore >= 0 ? edgeBefore : train.front());
+        reference.colwise() -= reference.rowwise().mean();
+        // Nearly collinear frame markers leave the rotation about their line undetermined.
+        const Eigen::Vector3d spread = Eigen::JacobiSVD<Eigen::Matrix3Xd>(reference).singularValues();
+        if (!(spread(1) > 0.05 * spread(0)))
+            frameSet.resize(0);
+    }
+    const bool localFrame = frameSet.size() >= 3;
+    if (!localFrame)
+        frameSet.clear();
+    std::vector<Eigen::Matrix3d> rotation(localFrame ? static_cast<std::size_t>(x.rows()) : 0);
     for (Eigen::Index r = 0; r < x.rows(); ++r) {
         const std::int64_t f = frameOf(r);
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
-        for (const std::size_t k : anchors) {
-            const Vec3 p = at(trial.markers[donors[k].m].traj, f);
-            c += Eigen::Vector3d(p[0], p[1], p[2]);
+        Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+        if (localFrame) {
+            const Eigen::Matrix3Xd q = framePoints(f);
+            c = q.rowwise().mean();
+            R = Eigen::umeyama(q, reference, false).topLeftCorner<3, 3>();
+            rotation[static_cast<std::size_t>(r)] = R;
+        } else {
+            for (const std::size_t k : anchors) {
+                const Vec3 p = at(trial.markers[donors[k].m].traj, f);
+                c += Eigen::Vector3d(p[0], p[1], p[2]);
+            }
+            if (!anchors.empty())
+                c /= static_cast<double>(anchors.size());
         }
-        if (!anchors.empty())
-            c /= static_cast<double>(anchors.size());
         centre.row(r) = c.transpose();
         const bool gapRow = r >= nTrain && r < nTrain + nGap;
         for (std::size_t k = 0; k <= nd; ++k) {
@@ -516,7 +564,11 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
                 continue;
             }
             const Vec3 p = at(t, f);
-            x.row(r).segment<3>(col) = Eigen::RowVector3d(p[0] - c.x(), p[1] - c.y(), p[2] - c.z());
+            const Eigen::Vector3d v(p[0] - c.x(), p[1] - c.y(), p[2] - c.z());
+            if (localFrame)
+                x.row(r).segment<3>(col) = (R * v).transpose();
+            else
+                x.row(r).segment<3>(col) = v.transpose();
         }
     }
 
@@ -687,7 +739,15 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     }
 
     const auto len = static_cast<std::size_t>(nGap);
-    auto position = [&](Eigen::Index r, int d) { return rec(r, d) / w(d) * sd(d) + mu(d) + centre(nTrain + r, d); };
+    // Back to world coordinates: un-weight, un-normalise, rotate back, add the centroid.
+    auto position = [&](Eigen::Index r, int d) {
+        if (!localFrame)
+            return rec(r, d) / w(d) * sd(d) + mu(d) + centre(nTrain + r, d);
+        Eigen::Vector3d l;
+        for (int e = 0; e < 3; ++e)
+            l(e) = rec(r, e) / w(e) * sd(e) + mu(e);
+        return rotation[static_cast<std::size_t>(nTrain + r)].col(d).dot(l) + centre(nTrain + r, d);
+    };
     std::vector<double> out[3];
     for (int d = 0; d < 3; ++d) {
         out[d].resize(len);
@@ -768,6 +828,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     if (coMissing)
         out3.note += " (" + std::to_string(coMissing) + " also missing in the gap, reconstructed with it)";
     out3.note += ", " + std::to_string(kUsed) + " components, " + std::to_string(train.size()) + " training frames"
+        + (localFrame ? ", local frame of " + std::to_string(frameSet.size()) + " markers" : "")
         + (nEdge > 0 ? ", edge-corrected" : "")
         + (constrained == 1   ? ", distance to 1 marker kept"
                 : constrained ? ", distances to " + std::to_string(constrained) + " markers kept"
