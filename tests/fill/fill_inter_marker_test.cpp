@@ -287,6 +287,28 @@ TEST(PcaFill, LocalFrameMakesRigidMotionExact)
     EXPECT_FALSE(fillWith("pca", t, 0, { 140, 170 }, bad));
 }
 
+TEST(PcaFill, LocalFrameFollowsATrialThatChanged)
+{
+    // The per-frame rotations are kept between fills of one thread (auto's test gaps share them).
+    // A second trial with the same markers and the same first frame, but turned by 90 degrees from
+    // frame 100 on, must get rotations of its own: its fill is exact too.
+    const Trial first = rigidTrial(300);
+    Trial turned = first;
+    for (auto& m : turned.markers)
+        for (std::size_t i = 100; i < m.traj.x.size(); ++i) {
+            const double x = m.traj.x[i], y = m.traj.y[i];
+            m.traj.x[i] = -y + 1000.0;
+            m.traj.y[i] = x;
+        }
+    for (const Trial* truth : { &first, static_cast<const Trial*>(&turned) }) {
+        Trial t = *truth;
+        test::punch(t, 0, 140, 170);
+        auto r = fillWith("pca", t, 0, { 140, 170 });
+        ASSERT_TRUE(r) << r.error().message;
+        EXPECT_LT(maxError(*r, *truth, 0), 1e-6) << r->note;
+    }
+}
+
 TEST(PcaFill, CollinearFrameMarkersKeepTheWorldAxes)
 {
     // Three donors on one straight line leave the turn about that line undetermined: PCA keeps the

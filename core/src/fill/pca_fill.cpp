@@ -45,7 +45,6 @@
 #include <trajfill/fill/work_count.h>
 
 #include <Eigen/Dense>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -53,6 +52,7 @@
 #include <limits>
 #include <list>
 #include <map>
+#include <unordered_map>
 
 namespace trajfill {
 namespace {
@@ -162,6 +162,80 @@ private:
 AxesCache& axesCache()
 {
     thread_local AxesCache cache;
+    return cache;
+}
+
+/// Positions of the local-frame markers in one frame (at most 12: fixed capacity, no allocation).
+using FramePoints = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12>;
+
+/// Step 3's per-frame centroid and rotation onto the reference pose, kept for the frames one set of
+/// frame markers (by marker index) and one reference pose were last used with. An entry is used only
+/// when the frame markers' positions in that frame are exactly those it was computed from, so an
+/// edited trial or another trial never gets a stale rotation.
+class RotationCache
+{
+public:
+    struct Pose
+    {
+        FramePoints points;
+        Eigen::Vector3d centroid;
+        Eigen::Matrix3d rotation;
+    };
+    void use(const std::vector<std::size_t>& markers, const FramePoints& reference)
+    {
+        for (auto it = m_sets.begin(); it != m_sets.end(); ++it)
+            if (it->markers == markers && it->reference.cols() == reference.cols() && it->reference == reference) {
+                m_sets.splice(m_sets.begin(), m_sets, it); // most recently used first
+                return;
+            }
+        if (m_sets.size() >= kMaxSets)
+            m_sets.pop_back();
+        m_sets.push_front({ markers, reference, {} });
+    }
+    const Pose& pose(std::int64_t frame, const FramePoints& points)
+    {
+        Set& set = m_sets.front();
+        auto it = set.poses.find(frame);
+        if (it != set.poses.end() && it->second.points == points)
+            return it->second;
+        if (it == set.poses.end() && set.poses.size() >= kMaxFrames)
+            set.poses.clear();
+        Pose p;
+        p.points = points;
+        p.centroid = points.rowwise().mean();
+        FramePoints q = points;
+        q.colwise() -= p.centroid;
+        p.rotation = rotationOnto(set.reference, q);
+        return set.poses.insert_or_assign(frame, std::move(p)).first->second;
+    }
+
+private:
+    struct Set
+    {
+        std::vector<std::size_t> markers;
+        FramePoints reference;
+        std::unordered_map<std::int64_t, Pose> poses;
+    };
+    static constexpr std::size_t kMaxSets = 8; ///< auto tests a marker and its neighbours in turn
+    static constexpr std::size_t kMaxFrames = 4096; ///< per set
+    /// The rotation taking the centred pose q onto the reference in the least-squares sense:
+    /// the R maximising trace(R' H), H = reference q' (Kabsch; Umeyama 1991 without scaling),
+    /// a reflection turned into the nearest rotation.
+    static Eigen::Matrix3d rotationOnto(const FramePoints& reference, const FramePoints& q)
+    {
+        const Eigen::Matrix3d h = reference * q.transpose();
+        const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::Vector3d sign(1.0, 1.0, 1.0);
+        if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0)
+            sign(2) = -1.0;
+        return svd.matrixU() * sign.asDiagonal() * svd.matrixV().transpose();
+    }
+    std::list<Set> m_sets;
+};
+
+RotationCache& rotationCache()
+{
+    thread_local RotationCache cache;
     return cache;
 }
 
@@ -516,20 +590,22 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     });
     frameSet.resize(std::min(frameSet.size(), static_cast<std::size_t>(o.frameMarkers)));
     auto framePoints = [&](std::int64_t f) {
-        Eigen::Matrix3Xd q(3, static_cast<Eigen::Index>(frameSet.size()));
+        FramePoints q(3, static_cast<Eigen::Index>(frameSet.size()));
         for (std::size_t i = 0; i < frameSet.size(); ++i) {
             const Vec3 p = at(trial.markers[donors[frameSet[i]].m].traj, f);
             q.col(static_cast<Eigen::Index>(i)) = Eigen::Vector3d(p[0], p[1], p[2]);
         }
         return q;
     };
-    Eigen::Matrix3Xd reference;
+    FramePoints reference;
     if (frameSet.size() >= 3) {
-        // Reference pose: the frame markers at the first edge (or the first training frame), centred.
-        reference = framePoints(edgeBefore >= 0 ? edgeBefore : train.front());
+        // Reference pose: the frame markers at the first training frame, centred. It depends on the
+        // training frames only, so the test gaps of `auto` (same training frames) share one
+        // decomposition.
+        reference = framePoints(train.front());
         reference.colwise() -= reference.rowwise().mean();
         // Nearly collinear frame markers leave the rotation about their line undetermined.
-        const Eigen::Vector3d spread = Eigen::JacobiSVD<Eigen::Matrix3Xd>(reference).singularValues();
+        const Eigen::Vector3d spread = Eigen::JacobiSVD<FramePoints>(reference).singularValues();
         if (!(spread(1) > 0.05 * spread(0)))
             frameSet.resize(0);
     }
@@ -537,14 +613,23 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     if (!localFrame)
         frameSet.clear();
     std::vector<Eigen::Matrix3d> rotation(localFrame ? static_cast<std::size_t>(x.rows()) : 0);
+    // Rotations and centroids per frame, shared by the fills of one thread that use the same frame
+    // markers and reference (auto's test gaps and variants: the same training frames).
+    RotationCache& rotations = rotationCache();
+    if (localFrame) {
+        std::vector<std::size_t> ids;
+        for (const std::size_t k : frameSet)
+            ids.push_back(donors[k].m);
+        rotations.use(ids, reference);
+    }
     for (Eigen::Index r = 0; r < x.rows(); ++r) {
         const std::int64_t f = frameOf(r);
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
         Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
         if (localFrame) {
-            const Eigen::Matrix3Xd q = framePoints(f);
-            c = q.rowwise().mean();
-            R = Eigen::umeyama(q, reference, false).topLeftCorner<3, 3>();
+            const RotationCache::Pose& pose = rotations.pose(f, framePoints(f));
+            c = pose.centroid;
+            R = pose.rotation;
             rotation[static_cast<std::size_t>(r)] = R;
         } else {
             for (const std::size_t k : anchors) {
