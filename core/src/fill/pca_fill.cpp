@@ -17,9 +17,10 @@
 //  3. Local frame (`frame-markers`, 6 by default): per frame, the markers are expressed in a frame
 //     fitted to the "frame markers", the donors seen in every gap frame ("anchors") whose distance to
 //     the target varies least: their centroid is subtracted and the least-squares rotation onto their
-//     pose at the first edge (Umeyama 1991, without scaling) is applied. The trunk's and the limbs'
-//     turning is then no longer variance the linear model has to explain. With fewer than 3 such
-//     markers, nearly collinear ones, or `frame-markers` 0, only the anchors' centroid is subtracted.
+//     pose in the first training frame (Umeyama 1991, without scaling) is applied. The trunk's and
+//     the limbs' turning is then no longer variance the linear model has to explain. With fewer than
+//     3 such markers, nearly collinear ones, or `frame-markers` 0, only the anchors' centroid is
+//     subtracted.
 //  4. Columns z-scored with the training mean and population SD and weighted exp(-d^2/(2 s^2))
 //     (d = mean distance to the target; the target's own columns get the target weight).
 //  5. Gap frames are grouped by which donors are missing there (the co-occurring gaps). For each
