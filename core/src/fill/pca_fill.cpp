@@ -561,12 +561,18 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         train = std::move(thin);
     }
 
-    // 3. Anchors: donors seen in every gap frame (the frame markers are chosen among them below).
+    // 3. Anchors: donors seen in every gap frame. `rigid`: the same, in order of how little their
+    //    distance to the target varies; the frame markers (step 3) and the distance partners
+    //    (step 7) are taken from its front.
     const std::size_t nd = donors.size();
     std::vector<std::size_t> anchors;
     for (std::size_t k = 0; k < nd; ++k)
         if (!donors[k].gapped)
             anchors.push_back(k);
+    std::vector<std::size_t> rigid = anchors;
+    std::sort(rigid.begin(), rigid.end(), [&](std::size_t a, std::size_t b) {
+        return donors[a].sd != donors[b].sd ? donors[a].sd < donors[b].sd : a < b;
+    });
 
     // Rows: training frames, gap frames, then the edge frames (t0, t1) if any. Column block 0 is
     // the target, block k+1 donor k. `seen(r, k)` tells whether block k holds a measured sample.
@@ -585,11 +591,8 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     x.resize(nTrain + nGap + nEdge, cols);
     Eigen::MatrixXd centre(x.rows(), 3);
     // The frame markers (step 3): the anchors whose distance to the target varies least.
-    std::vector<std::size_t> frameSet = anchors;
-    std::sort(frameSet.begin(), frameSet.end(), [&](std::size_t a, std::size_t b) {
-        return donors[a].sd != donors[b].sd ? donors[a].sd < donors[b].sd : a < b;
-    });
-    frameSet.resize(std::min(frameSet.size(), static_cast<std::size_t>(o.frameMarkers)));
+    std::vector<std::size_t> frameSet(rigid.begin(),
+        rigid.begin() + static_cast<std::ptrdiff_t>(std::min(rigid.size(), std::size_t(o.frameMarkers))));
     auto framePoints = [&](std::int64_t f) {
         FramePoints q(3, static_cast<Eigen::Index>(frameSet.size()));
         for (std::size_t i = 0; i < frameSet.size(); ++i) {
@@ -599,7 +602,8 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         return q;
     };
     FramePoints reference;
-    if (frameSet.size() >= 3) {
+    bool localFrame = frameSet.size() >= 3;
+    if (localFrame) {
         // Reference pose: the frame markers at the first training frame, centred. It depends on the
         // training frames only, so the test gaps of `auto` (same training frames) share one
         // decomposition.
@@ -607,13 +611,12 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         reference.colwise() -= reference.rowwise().mean();
         // Nearly collinear frame markers leave the rotation about their line undetermined.
         const Eigen::Vector3d spread = Eigen::JacobiSVD<FramePoints>(reference).singularValues();
-        if (!(spread(1) > 0.05 * spread(0)))
-            frameSet.resize(0);
+        localFrame = spread(1) > 0.05 * spread(0);
     }
-    const bool localFrame = frameSet.size() >= 3;
     if (!localFrame)
         frameSet.clear();
-    std::vector<Eigen::Matrix3d> rotation(localFrame ? static_cast<std::size_t>(x.rows()) : 0);
+    // The rotations of the gap and edge rows, for the way back to world coordinates.
+    std::vector<Eigen::Matrix3d> rotation(localFrame ? static_cast<std::size_t>(nGap + nEdge) : 0);
     // Rotations and centroids per frame, shared by the fills of one thread that use the same frame
     // markers and reference (auto's test gaps and variants: the same training frames).
     RotationCache& rotations = rotationCache();
@@ -631,7 +634,8 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
             const RotationCache::Pose& pose = rotations.pose(f, framePoints(f));
             c = pose.centroid;
             R = pose.rotation;
-            rotation[static_cast<std::size_t>(r)] = R;
+            if (r >= nTrain)
+                rotation[static_cast<std::size_t>(r - nTrain)] = R;
         } else {
             for (const std::size_t k : anchors) {
                 const Vec3 p = at(trial.markers[donors[k].m].traj, f);
@@ -832,7 +836,7 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
         Eigen::Vector3d l;
         for (int e = 0; e < 3; ++e)
             l(e) = rec(r, e) / w(e) * sd(e) + mu(e);
-        return rotation[static_cast<std::size_t>(nTrain + r)].col(d).dot(l) + centre(nTrain + r, d);
+        return rotation[static_cast<std::size_t>(r)].col(d).dot(l) + centre(nTrain + r, d);
     };
     std::vector<double> out[3];
     for (int d = 0; d < 3; ++d) {
@@ -871,16 +875,10 @@ Result<FillOutcome> PcaFill::run(const FillRequest& req, const PcaOptions& o) co
     // 7. Distance constraints, between two measured edges.
     std::size_t constrained = 0;
     if (o.distanceConstraint && edgeBefore >= 0 && edgeAfter >= 0) {
-        std::vector<std::size_t> order;
-        for (std::size_t k = 0; k < nd; ++k)
-            if (!donors[k].gapped && donors[k].sd < 20.0 * o.unitsPerMm)
-                order.push_back(k);
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            return donors[a].sd != donors[b].sd ? donors[a].sd < donors[b].sd : a < b;
-        });
-        order.resize(std::min(order.size(), static_cast<std::size_t>(o.partners)));
         std::vector<Partner> partners;
-        for (const std::size_t k : order) {
+        for (const std::size_t k : rigid) {
+            if (!(donors[k].sd < 20.0 * o.unitsPerMm) || partners.size() == static_cast<std::size_t>(o.partners))
+                break;
             const Trajectory& d = trial.markers[donors[k].m].traj;
             partners.push_back({ &d, distance(at(target, edgeBefore), at(d, edgeBefore)),
                 distance(at(target, edgeAfter), at(d, edgeAfter)), std::max(donors[k].sd, 0.2 * o.unitsPerMm) });
